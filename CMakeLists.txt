@@ -1,0 +1,39 @@
+cmake_minimum_required(VERSION 3.25)
+project(mfstab VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(MFSTAB_WERROR "Treat warnings as errors (developer option)" OFF)
+option(MFSTAB_BUILD_TESTS "Build the Catch2 test suite" ON)
+
+# --- dependencies: Debian 12 packages only (see scripts/install_dependencies.sh) -----------------
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(LAPACK REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(LAPACKE REQUIRED IMPORTED_TARGET lapacke)
+find_package(CLI11 CONFIG REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(Boost REQUIRED COMPONENTS iostreams filesystem)
+find_package(Threads REQUIRED)
+
+# Per-target warnings, no global flags.
+add_library(mfstab_warnings INTERFACE)
+target_compile_options(mfstab_warnings INTERFACE -Wall -Wextra -Wpedantic
+                                                 $<$<BOOL:${MFSTAB_WERROR}>:-Werror>)
+
+add_subdirectory(src)
+add_subdirectory(analysis)
+add_subdirectory(figures)
+add_subdirectory(cli)
+
+if(MFSTAB_BUILD_TESTS)
+  find_package(Catch2 REQUIRED)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,11 @@
+# Dispersion and stability analysis: D(k), verdicts, stable-domain maps.
+add_library(mfstab_analysis
+  mfstab/dispersion.cpp
+  mfstab/eigenvalues.cpp
+  mfstab/stability.cpp
+  mfstab/stability_map.cpp
+  mfstab/swegle.cpp)
+add_library(mfstab::analysis ALIAS mfstab_analysis)
+target_include_directories(mfstab_analysis PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(mfstab_analysis PUBLIC mfstab::core
+                      PRIVATE PkgConfig::LAPACKE LAPACK::LAPACK Threads::Threads mfstab_warnings)

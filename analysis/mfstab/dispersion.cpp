@@ -1,0 +1,242 @@
+#include "mfstab/dispersion.hpp"
+
+#include <unsupported/Eigen/AutoDiff>
+
+#include <algorithm>
+#include <cmath>
+
+namespace mfstab {
+
+void DiscretisationSpec::validate() const {
+  if (dim != 1 && dim != 2)
+    throw InvalidInput("dimension " + std::to_string(dim) +
+                       ": the dispersion analysis supports 1 and 2");
+  if (!(spacing > 0.0) || !std::isfinite(spacing))
+    throw InvalidInput("particle spacing h = " + num(spacing) + " m: must be positive");
+  if (!(density > 0.0) || !std::isfinite(density))
+    throw InvalidInput("density rho0 = " + num(density) + " kg/m^3: must be positive");
+  kernel.validate();
+}
+
+double particle_mass(const DiscretisationSpec& spec) {
+  return spec.density * std::pow(spec.spacing, spec.dim);
+}
+
+template <int dim>
+ParticleModel<dim> periodic_patch(const DiscretisationSpec& spec, int cells) {
+  if constexpr (dim == 1) {
+    return make_chain(cells, spec.spacing, spec.integration, true);
+  } else {
+    return make_lattice(spec.arrangement, cells, cells, spec.spacing, spec.integration, true);
+  }
+}
+
+template <int dim>
+int patch_cells_needed(const DiscretisationSpec& spec, const Mat<dim>& F) {
+  const double alpha = spec.kernel.support_ratio;
+  double reach = 2.0 * alpha + 1.0; // in units of h, Lagrangian: two supports plus a cell
+  double current_width_needed = 0.0;
+  if (spec.kernel.frame == KernelFrame::eulerian) {
+    // smallest singular value of F: sqrt of the least eigenvalue of F^T F
+    const Mat<dim> C = F.transpose() * F;
+    const double smin = std::sqrt(Eigen::SelfAdjointEigenSolver<Mat<dim>>(C).eigenvalues()(0));
+    double Rc = alpha;
+    if (spec.kernel.eulerian_support == EulerianSupport::scaled)
+      Rc *= std::pow(F.determinant(), 1.0 / dim);
+    reach = Rc / smin + std::max(Rc / smin, alpha) + 1.0;
+    current_width_needed = 2.0 * Rc / smin;
+  }
+  const int n =
+      static_cast<int>(std::ceil(std::max(2.0 * reach + 1.0, current_width_needed + 1.0)));
+  return std::max(n, 3);
+}
+
+namespace {
+
+using Derivatives = Eigen::Matrix<double, 8, 1>; // chunk of forward-mode directions
+using AD = Eigen::AutoDiffScalar<Derivatives>;
+constexpr int chunk = 8;
+
+// Minimal-image reference offset of particle J from particle 0.
+template <int dim>
+Vec<dim> reference_offset(const ParticleModel<dim>& m, int J) {
+  Vec<dim> d = m.X[J] - m.X[0];
+  Vec<dim> s = m.box.cell.inverse() * d;
+  for (int a = 0; a < dim; ++a)
+    s(a) -= std::round(s(a));
+  return m.box.cell * s;
+}
+
+template <int dim>
+double periodic_distance(const Mat<dim>& cell, const Vec<dim>& d) {
+  Vec<dim> s = cell.inverse() * d;
+  for (int a = 0; a < dim; ++a)
+    s(a) -= std::round(s(a));
+  return (cell * s).norm();
+}
+
+} // namespace
+
+template <int dim>
+std::vector<StiffnessBlock<dim>> stiffness_blocks(const DiscretisationSpec& spec,
+                                                  const Material& material, const Mat<dim>& F) {
+  spec.validate();
+  const int cells = patch_cells_needed<dim>(spec, F);
+  const InternalForce<dim> force(periodic_patch<dim>(spec, cells), spec.kernel, material);
+  const ParticleModel<dim>& m = force.model();
+  const Configuration<dim> cfg = homogeneous_configuration(m, F);
+  std::optional<NeighbourSearch<dim>> search;
+  const bool eulerian = spec.kernel.frame == KernelFrame::eulerian;
+  if (eulerian) search.emplace(force.current_search(cfg));
+  const Mat<dim> cell_now = F * m.box.cell;
+  const double Rc = force.current_support_radius(F);
+
+  const std::size_t np = m.num_particles();
+  std::vector<Mat<dim>> K(np, Mat<dim>::Zero());
+  std::vector<int> slot(np, -1);
+  std::vector<int> dofs; // local particles of one quadrature point
+
+  auto value_pos = [&](int J) -> const Vec<dim>& { return cfg.x[J]; };
+  for (std::size_t q = 0; q < m.quadrature.size(); ++q) {
+    const ReferenceStencil<dim>& st = force.stencil(q);
+    dofs.clear();
+    if (!eulerian) {
+      if (std::find(st.particle.begin(), st.particle.end(), 0) == st.particle.end()) continue;
+      dofs = st.particle;
+    } else {
+      const Vec<dim> xq = force.template quadrature_position<double>(q, value_pos, cell_now);
+      if (!(periodic_distance<dim>(cell_now, xq - cfg.x[0]) < Rc)) continue;
+      if (m.quadrature[q].is_stress_point())
+        dofs = st.particle;
+      else
+        dofs.push_back(m.quadrature[q].particle);
+      search->for_each_within(xq, [&](int j, const Vec<dim>&, const Eigen::Matrix<int, dim, 1>&) {
+        if (std::find(dofs.begin(), dofs.end(), j) == dofs.end()) dofs.push_back(j);
+      });
+    }
+    const int ndof = static_cast<int>(dofs.size()) * dim;
+    for (int first = 0; first < ndof; first += chunk) {
+      // Seed directions first .. first+7: derivative slot s <-> (particle dofs[(first+s)/dim],
+      // comp)
+      for (std::size_t k = 0; k < dofs.size(); ++k)
+        slot[dofs[k]] = static_cast<int>(k);
+      auto pos = [&](int J) {
+        Vec<dim, AD> x;
+        for (int a = 0; a < dim; ++a) {
+          x(a) = AD(cfg.x[J](a), Derivatives::Zero());
+          const int s = slot[J] * dim + a - first;
+          if (slot[J] >= 0 && s >= 0 && s < chunk) x(a).derivatives()(s) = 1.0;
+        }
+        return x;
+      };
+      const QuadratureContribution<dim, AD> qc =
+          force.template contribution<AD>(q, pos, cfg, eulerian ? &*search : nullptr);
+      for (std::size_t k = 0; k < qc.particle.size(); ++k) {
+        if (qc.particle[k] != 0) continue;
+        for (int s = 0; s < chunk && first + s < ndof; ++s) {
+          const int J = dofs[(first + s) / dim], b = (first + s) % dim;
+          for (int a = 0; a < dim; ++a)
+            K[J](a, b) += qc.force[k](a).derivatives()(s);
+        }
+      }
+      for (int J : dofs)
+        slot[J] = -1;
+    }
+  }
+  std::vector<StiffnessBlock<dim>> blocks;
+  for (std::size_t J = 0; J < np; ++J)
+    if (K[J].cwiseAbs().maxCoeff() > 0.0) blocks.push_back({reference_offset(m, int(J)), K[J]});
+  return blocks;
+}
+
+template <int dim>
+Vec<dim> base_state_residual(const DiscretisationSpec& spec, const Material& material,
+                             const Mat<dim>& F) {
+  const int cells = patch_cells_needed<dim>(spec, F);
+  const InternalForce<dim> force(periodic_patch<dim>(spec, cells), spec.kernel, material);
+  return force.assemble(homogeneous_configuration(force.model(), F))[0];
+}
+
+template <int dim>
+ComplexMat<dim> dispersion_matrix(const std::vector<StiffnessBlock<dim>>& blocks,
+                                  const Vec<dim>& k) {
+  ComplexMat<dim> D = ComplexMat<dim>::Zero();
+  for (const StiffnessBlock<dim>& b : blocks) {
+    const double phase = k.dot(b.offset);
+    D += b.K.template cast<std::complex<double>>() *
+         std::complex<double>(std::cos(phase), std::sin(phase));
+  }
+  return D;
+}
+
+template <int dim>
+LagrangianSymbol<dim>::LagrangianSymbol(const DiscretisationSpec& spec) {
+  spec.validate();
+  DiscretisationSpec lag = spec;
+  lag.kernel.frame = KernelFrame::lagrangian;
+  const int cells = patch_cells_needed<dim>(lag, Mat<dim>::Identity());
+  // The stencils of the patch's first cell [0, h)^dim are those of every cell.
+  const InternalForce<dim> force(periodic_patch<dim>(lag, cells), lag.kernel, PaperHyperelastic{});
+  const ParticleModel<dim>& m = force.model();
+  for (std::size_t q = 0; q < m.quadrature.size(); ++q) {
+    const Vec<dim> s = m.quadrature[q].X / spec.spacing;
+    bool in_first = true;
+    for (int a = 0; a < dim; ++a)
+      in_first = in_first && s(a) >= -1e-9 && s(a) < 1.0 - 1e-9;
+    if (!in_first) continue;
+    const ReferenceStencil<dim>& st = force.stencil(q);
+    points_.push_back({m.quadrature[q].volume, st.offset, st.grad});
+  }
+}
+
+template <int dim>
+std::vector<ComplexVec<dim>> LagrangianSymbol<dim>::beta(const Vec<dim>& k) const {
+  std::vector<ComplexVec<dim>> b(points_.size(), ComplexVec<dim>::Zero());
+  for (std::size_t s = 0; s < points_.size(); ++s)
+    for (std::size_t J = 0; J < points_[s].offset.size(); ++J) {
+      const double phase = k.dot(points_[s].offset[J]);
+      b[s] += points_[s].grad[J].template cast<std::complex<double>>() *
+              std::complex<double>(std::cos(phase), std::sin(phase));
+    }
+  return b;
+}
+
+template <int dim>
+ComplexMat<dim> LagrangianSymbol<dim>::moment(const Vec<dim>& k) const {
+  const std::vector<ComplexVec<dim>> b = beta(k);
+  ComplexMat<dim> B = ComplexMat<dim>::Zero();
+  for (std::size_t s = 0; s < points_.size(); ++s)
+    B += points_[s].volume * (b[s].conjugate() * b[s].transpose());
+  return B;
+}
+
+template <int dim>
+ComplexMat<dim> LagrangianSymbol<dim>::matrix(const Tensor4<3>& A, const ComplexMat<dim>& B) {
+  ComplexMat<dim> D;
+  for (int i = 0; i < dim; ++i)
+    for (int k = 0; k < dim; ++k) {
+      std::complex<double> v = 0.0;
+      for (int J = 0; J < dim; ++J)
+        for (int L = 0; L < dim; ++L)
+          v += A(i * 3 + J, k * 3 + L) * B(J, L);
+      D(i, k) = v;
+    }
+  return D;
+}
+
+template ParticleModel<1> periodic_patch<1>(const DiscretisationSpec&, int);
+template ParticleModel<2> periodic_patch<2>(const DiscretisationSpec&, int);
+template int patch_cells_needed<1>(const DiscretisationSpec&, const Mat<1>&);
+template int patch_cells_needed<2>(const DiscretisationSpec&, const Mat<2>&);
+template std::vector<StiffnessBlock<1>> stiffness_blocks<1>(const DiscretisationSpec&,
+                                                            const Material&, const Mat<1>&);
+template std::vector<StiffnessBlock<2>> stiffness_blocks<2>(const DiscretisationSpec&,
+                                                            const Material&, const Mat<2>&);
+template Vec<1> base_state_residual<1>(const DiscretisationSpec&, const Material&, const Mat<1>&);
+template Vec<2> base_state_residual<2>(const DiscretisationSpec&, const Material&, const Mat<2>&);
+template ComplexMat<1> dispersion_matrix<1>(const std::vector<StiffnessBlock<1>>&, const Vec<1>&);
+template ComplexMat<2> dispersion_matrix<2>(const std::vector<StiffnessBlock<2>>&, const Vec<2>&);
+template class LagrangianSymbol<1>;
+template class LagrangianSymbol<2>;
+
+} // namespace mfstab

@@ -1,0 +1,104 @@
+// The dispersion matrix D(k) of a homogeneously deformed, infinite particle arrangement
+// (paper section 2.3, eq. 9).
+//
+// A plane-wave perturbation u_J = g exp(i (k.X_J - omega t)) of the lattice under x = F X gives
+//   rho0 V0 omega^2 g = D(k) g,   D(k) = sum_J K_0J exp(i k.(X_J - X_0)),   K_0J = d f_int,0 / d
+//   x_J,
+// with V0 the lumped volume per particle and f_int the internal force of
+// src/mfstab/internal_force.hpp. The general path forms K_0J by forward-mode automatic
+// differentiation of that very routine on a periodic patch large enough that no quadrature point
+// sees two images of one particle: it is the exact linearisation of what the solver integrates. For
+// the Lagrangian kernel a closed form (the fast path) holds: with beta_s(k) = sum_J g_J(X_s) exp(i
+// k.(X_J - X_s)) for each quadrature point s of one cell,
+//   D_ik(k) = sum_s V_s A_iJkL(F) conj(beta_sJ) beta_sL,
+// which is Hermitian and needs only A(F) per state; a test proves it equal to the general path.
+//
+// Units: k in rad/m (reference frame), D in Pa m^(dim-2), mass rho0 V0 in kg m^(dim-3), omega in
+// rad/s.
+#pragma once
+
+#include "mfstab/arrangement.hpp"
+#include "mfstab/internal_force.hpp"
+
+#include <complex>
+#include <vector>
+
+namespace mfstab {
+
+/// Everything `mfstab map` needs to describe the discretisation.
+struct DiscretisationSpec {
+  int dim = 2;                                   // 1 (chain) or 2 (lattice)
+  Arrangement arrangement = Arrangement::centre; // 2D only
+  Integration integration = Integration::stress_points;
+  KernelSettings kernel;
+  double spacing = 1.0e-3; // h (m)
+  double density = 1000.0; // rho0 (kg/m^3)
+  void validate() const;
+};
+
+template <int dim>
+using ComplexMat = Eigen::Matrix<std::complex<double>, dim, dim>;
+template <int dim>
+using ComplexVec = Eigen::Matrix<std::complex<double>, dim, 1>;
+
+/// One block K_0J with the reference offset X_J - X_0 (m).
+template <int dim>
+struct StiffnessBlock {
+  Vec<dim> offset;
+  Mat<dim> K; // Pa m^(dim-2)
+};
+
+/// The periodic unit-cell model of one arrangement (one particle per lattice cell).
+template <int dim>
+ParticleModel<dim> periodic_patch(const DiscretisationSpec& spec, int cells);
+
+/// Number of lattice cells per direction a patch needs so that no image is seen twice at state F.
+template <int dim>
+int patch_cells_needed(const DiscretisationSpec& spec, const Mat<dim>& F);
+
+/// K_0J blocks at state F by automatic differentiation of InternalForce on a periodic patch.
+/// Throws DegenerateDiscretisation where the discretisation breaks down at that state.
+template <int dim>
+std::vector<StiffnessBlock<dim>> stiffness_blocks(const DiscretisationSpec& spec,
+                                                  const Material& material, const Mat<dim>& F);
+
+/// Internal force on particle 0 of the patch at state F (zero at a homogeneous state; a check).
+template <int dim>
+Vec<dim> base_state_residual(const DiscretisationSpec& spec, const Material& material,
+                             const Mat<dim>& F);
+
+/// D(k) = sum_J K_0J exp(i k.offset_J).
+template <int dim>
+ComplexMat<dim> dispersion_matrix(const std::vector<StiffnessBlock<dim>>& blocks,
+                                  const Vec<dim>& k);
+
+/// The Lagrangian-kernel closed form: state-independent stencil data of one lattice cell.
+/// With B_JL(k) = sum_s V_s conj(beta_sJ) beta_sL (Hermitian, state-independent),
+/// D_ik(k) = sum_JL A_iJkL(F) B_JL(k).
+template <int dim>
+class LagrangianSymbol {
+public:
+  explicit LagrangianSymbol(const DiscretisationSpec& spec);
+  /// beta_s(k) for every quadrature point s of the cell (1/m).
+  std::vector<ComplexVec<dim>> beta(const Vec<dim>& k) const;
+  /// B(k) (m^(dim-2)).
+  ComplexMat<dim> moment(const Vec<dim>& k) const;
+  /// D(k) from the tangent A (3D storage, row i*3+J) and B(k).
+  static ComplexMat<dim> matrix(const Tensor4<3>& A, const ComplexMat<dim>& B);
+  ComplexMat<dim> matrix(const Tensor4<3>& A, const Vec<dim>& k) const {
+    return matrix(A, moment(k));
+  }
+
+private:
+  struct Point {
+    double volume;
+    std::vector<Vec<dim>> offset; // X_J - X_s
+    std::vector<Vec<dim>> grad;   // g_J(X_s)
+  };
+  std::vector<Point> points_;
+};
+
+/// Lumped mass per particle rho0 V0 (kg m^(dim-3)).
+double particle_mass(const DiscretisationSpec& spec);
+
+} // namespace mfstab

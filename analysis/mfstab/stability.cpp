@@ -1,0 +1,243 @@
+#include "mfstab/stability.hpp"
+
+#include "mfstab/eigenvalues.hpp"
+
+#include <cmath>
+
+namespace mfstab {
+
+std::string to_string(Verdict v) {
+  switch (v) {
+  case Verdict::stable:
+    return "stable";
+  case Verdict::neutral:
+    return "neutral";
+  case Verdict::unstable:
+    return "unstable";
+  case Verdict::degenerate:
+    return "degenerate";
+  }
+  return "?";
+}
+
+void StabilityOptions::validate() const {
+  if (k_samples < 2 || k_samples > 4096)
+    throw InvalidInput("k samples per half axis = " + std::to_string(k_samples) +
+                       ": allowed 2 to 4096");
+  if (!(zero_tolerance > 0.0) || !(zero_tolerance < 1.0))
+    throw InvalidInput("zero tolerance = " + num(zero_tolerance) + ": allowed (0, 1)");
+  if (!(imag_tolerance > 0.0) || !(imag_tolerance < 1.0))
+    throw InvalidInput("imaginary tolerance = " + num(imag_tolerance) + ": allowed (0, 1)");
+}
+
+template <int dim>
+StateAnalyser<dim>::StateAnalyser(DiscretisationSpec spec, Material material,
+                                  StabilityOptions options)
+    : spec_(std::move(spec)), material_(std::move(material)), options_(options) {
+  spec_.validate();
+  if (spec_.dim != dim)
+    throw InvalidInput("discretisation of dimension " + std::to_string(spec_.dim) + " given to a " +
+                       std::to_string(dim) + "D analyser");
+  options_.validate();
+  mass_ = particle_mass(spec_);
+  mu0_ = shear_modulus(material_);
+  V0_ = std::pow(spec_.spacing, dim);
+  const int n = options_.k_samples;
+  const double dk = std::acos(-1.0) / spec_.spacing / n;
+  if constexpr (dim == 1) {
+    for (int i = 1; i <= n; ++i)
+      k_.push_back(Vec<1>(i * dk));
+  } else {
+    for (int j = 0; j <= n; ++j)
+      for (int i = -n + 1; i <= n; ++i) {
+        if (i == 0 && j == 0) continue;
+        if (j == 0 && i < 0) continue; // k and -k give the same eigenvalues
+        if (j == n && i < 0) continue; // k2 = pi/h is the same line as k2 = -pi/h
+        k_.push_back(Vec<2>(i * dk, j * dk));
+      }
+  }
+  if (use_fast_path()) {
+    symbol_.emplace(spec_);
+    moment_.reserve(k_.size());
+    for (const Vec<dim>& k : k_)
+      moment_.push_back(symbol_->moment(k));
+  }
+}
+
+template <int dim>
+bool StateAnalyser<dim>::use_fast_path() const {
+  return options_.fast_path && spec_.kernel.frame == KernelFrame::lagrangian;
+}
+
+template <int dim>
+ComplexMat<dim> StateAnalyser<dim>::matrix(const Mat<dim>& F, const Vec<dim>& k) const {
+  if (use_fast_path())
+    return symbol_->matrix(tangent_moduli(material_, embed_in_3d<dim, double>(F), dim), k);
+  return dispersion_matrix<dim>(stiffness_blocks<dim>(spec_, material_, F), k);
+}
+
+namespace {
+
+template <int dim>
+struct Probe {
+  double r = 0.0;      // min Re(mu)/s
+  double i = 0.0;      // max |Im(mu)|/s
+  double growth = 0.0; // max Im(omega), 1/s
+  double omega2 = 0.0; // min Re(mu)/m
+  double max_abs_omega = 0.0;
+  std::complex<double> critical_mu;
+};
+
+} // namespace
+
+template <int dim>
+StateResult<dim> StateAnalyser<dim>::analyse(const Mat<dim>& F) const {
+  StateResult<dim> res;
+  const bool hermitian = spec_.kernel.frame == KernelFrame::lagrangian;
+  std::vector<StiffnessBlock<dim>> blocks;
+  Tensor4<3> A;
+  try {
+    if (use_fast_path())
+      A = tangent_moduli(material_, embed_in_3d<dim, double>(F), dim);
+    else
+      blocks = stiffness_blocks<dim>(spec_, material_, F);
+  } catch (const DegenerateDiscretisation& e) {
+    res.verdict = Verdict::degenerate;
+    res.reason = e.what();
+    res.min_omega2 = res.min_normalised = std::nan("");
+    return res;
+  }
+  auto D_at = [&](const Vec<dim>& k, const ComplexMat<dim>* B) {
+    if (use_fast_path()) return B ? LagrangianSymbol<dim>::matrix(A, *B) : symbol_->matrix(A, k);
+    return dispersion_matrix<dim>(blocks, k);
+  };
+  auto probe = [&](const Vec<dim>& k, const ComplexMat<dim>* B) {
+    const ComplexMat<dim> D = D_at(k, B);
+    std::array<std::complex<double>, dim> mu;
+    if (options_.fast_path) {
+      mu = small_eigenvalues<dim>(D, hermitian);
+    } else {
+      const std::vector<std::complex<double>> m = lapack_eigenvalues(D, hermitian);
+      for (int a = 0; a < dim; ++a)
+        mu[a] = m[a];
+    }
+    const double s = mu0_ * V0_ * k.squaredNorm();
+    Probe<dim> p;
+    p.r = 1e300;
+    double max_abs = 0.0, growth_sq = 0.0; // |mu| and (|mu| - Re mu)/2, square roots taken once
+    for (const std::complex<double>& m : mu) {
+      const double r = m.real() / s;
+      if (r < p.r) p.r = r, p.critical_mu = m;
+      p.i = std::max(p.i, std::abs(m.imag()) / s);
+      const double a = m.imag() == 0.0 ? std::abs(m.real()) : std::abs(m);
+      max_abs = std::max(max_abs, a);
+      growth_sq = std::max(growth_sq, 0.5 * (a - m.real()));
+    }
+    p.omega2 = p.critical_mu.real() / mass_;
+    p.growth = growth_sq > 0.0 ? std::sqrt(growth_sq / mass_) : 0.0;
+    p.max_abs_omega = max_abs / mass_; // omega^2 here; square root taken for the result
+    return p;
+  };
+  auto is_unstable = [&](const Probe<dim>& p) {
+    return p.r < -options_.zero_tolerance || p.i > options_.imag_tolerance;
+  };
+
+  bool unstable = false;
+  double best_r = 1e300, best_g = -1.0;
+  std::size_t arg_r = 0, arg_g = 0;
+  res.min_omega2 = 1e300;
+  for (std::size_t n = 0; n < k_.size(); ++n) {
+    const Probe<dim> p = probe(k_[n], use_fast_path() ? &moment_[n] : nullptr);
+    if (is_unstable(p)) {
+      unstable = true;
+      if (p.growth > best_g) best_g = p.growth, arg_g = n;
+    }
+    if (p.r < best_r) best_r = p.r, arg_r = n;
+    res.min_omega2 = std::min(res.min_omega2, p.omega2);
+    res.max_omega = std::max(res.max_omega, p.max_abs_omega);
+  }
+  res.max_omega = std::sqrt(res.max_omega);
+
+  // Compass-search refinement of the deciding quantity: -growth (unstable) or r (otherwise).
+  Vec<dim> k_best = unstable ? k_[arg_g] : k_[arg_r];
+  auto objective = [&](const Vec<dim>& k) {
+    if (k.squaredNorm() == 0.0) return std::make_pair(1e300, Probe<dim>{});
+    const Probe<dim> p = probe(k, nullptr);
+    return std::make_pair(unstable ? -p.growth : p.r, p);
+  };
+  auto [f_best, p_best] = objective(k_best);
+  if (options_.refine && (unstable || best_r < options_.refine_margin)) {
+    const double kmax = std::acos(-1.0) / spec_.spacing;
+    double step = kmax / options_.k_samples;
+    const double step_min = 1e-2 * step;
+    int evaluations = 0;
+    while (step > step_min && evaluations < 400) {
+      bool moved = false;
+      for (int a = 0; a < dim && !moved; ++a)
+        for (double sign : {1.0, -1.0}) {
+          Vec<dim> k = k_best;
+          k(a) += sign * step;
+          if (std::abs(k(a)) > kmax) continue; // stay inside the zone
+          auto [f, p] = objective(k);
+          ++evaluations;
+          if (f < f_best) {
+            f_best = f, p_best = p, k_best = k, moved = true;
+            break;
+          }
+        }
+      if (!moved) step *= 0.5;
+    }
+    if (!unstable && is_unstable(p_best)) unstable = true; // refinement crossed the threshold
+  }
+  res.min_normalised = unstable ? std::min(best_r, p_best.r) : std::min(best_r, f_best);
+  res.min_omega2 = std::min(res.min_omega2, p_best.omega2);
+  res.k_critical = k_best;
+  // Polarisation: eigenvector of the deciding eigenvalue at the critical k.
+  const ComplexMat<dim> Dc = D_at(k_best, nullptr);
+  const std::array<std::complex<double>, dim> mu = small_eigenvalues<dim>(Dc, hermitian);
+  std::size_t pick = 0;
+  for (std::size_t a = 1; a < mu.size(); ++a) {
+    const auto growth = [&](std::complex<double> m) { return std::abs(m) - m.real(); };
+    if (unstable ? growth(mu[a]) > growth(mu[pick]) : mu[a].real() < mu[pick].real()) pick = a;
+  }
+  res.polarisation = small_eigenvector<dim>(Dc, mu[pick]);
+  if (unstable) {
+    res.verdict = Verdict::unstable;
+    res.growth_rate = std::max(best_g, p_best.growth);
+  } else if (res.min_normalised < options_.zero_tolerance) {
+    res.verdict = Verdict::neutral;
+  } else {
+    res.verdict = Verdict::stable;
+  }
+  return res;
+}
+
+template <int dim>
+StateResult<dim> exact_state(const Material& material, double density, const Mat<dim>& F,
+                             double zero_tolerance) {
+  if (!(F.determinant() > 0.0))
+    throw InvalidInput("deformation gradient with det F = " + num(F.determinant()) +
+                       ": must be positive");
+  const AcousticMinimum<dim> am =
+      minimum_acoustic_eigenvalue<dim>(tangent_moduli(material, embed_in_3d<dim, double>(F), dim));
+  StateResult<dim> res;
+  const double mu0 = shear_modulus(material);
+  res.min_normalised = am.min_eigenvalue / mu0;
+  res.min_omega2 = am.min_eigenvalue / density;
+  res.k_critical = am.direction;
+  res.polarisation = am.polarisation.template cast<std::complex<double>>();
+  if (res.min_normalised < -zero_tolerance) {
+    res.verdict = Verdict::unstable;
+    res.growth_rate = std::sqrt(-am.min_eigenvalue / density);
+  } else if (res.min_normalised < zero_tolerance) {
+    res.verdict = Verdict::neutral;
+  }
+  return res;
+}
+
+template StateResult<1> exact_state<1>(const Material&, double, const Mat<1>&, double);
+template StateResult<2> exact_state<2>(const Material&, double, const Mat<2>&, double);
+template class StateAnalyser<1>;
+template class StateAnalyser<2>;
+
+} // namespace mfstab

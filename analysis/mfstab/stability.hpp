@@ -1,0 +1,87 @@
+// Verdict on one homogeneously deformed state, from the eigenvalues of D(k) over the Brillouin
+// zone.
+//
+// Sampling: k_a = (pi/h) i/n on the reference lattice's zone (-pi/h, pi/h]^dim, corners and edges
+// included; only the half k_dim >= 0 is scanned, because K is real and so D(-k) = conj D(k) has the
+// same eigenvalues. Refinement: a compass search from the best sample (steps halved from the grid
+// spacing down to 1e-2 of it) on the quantity that decides the verdict, whenever the sampled
+// minimum of Re(mu)/s is below refine_margin or the state is unstable.
+//
+// Tolerances are physical: eigenvalues mu of D(k) are measured against the material's small-strain
+// shear stiffness at that wave number, s(k) = mu0 V0 |k|^2 (mu0 = small-strain shear modulus), so a
+// stiff compressed state is not mistaken for a soft one. With r = Re(mu)/s and i = |Im(mu)|/s:
+//   unstable   some sampled or refined k has r < -zero_tolerance or i > imag_tolerance;
+//              growth rate Im(omega) = sqrt((|mu| - Re mu) / (2 rho0 V0)), reported at its maximum;
+//   neutral    otherwise, if min r < zero_tolerance at some k != 0 (a zero-energy mode);
+//   stable     otherwise;
+//   degenerate the discretisation itself breaks (singular moment matrix, empty kernel, det F <= 0).
+#pragma once
+
+#include "mfstab/dispersion.hpp"
+#include "mfstab/material_stability.hpp"
+
+#include <memory>
+#include <optional>
+#include <string>
+
+namespace mfstab {
+
+enum class Verdict { stable, neutral, unstable, degenerate };
+std::string to_string(Verdict v);
+
+struct StabilityOptions {
+  int k_samples = 16;           // samples per half axis of the zone (n above)
+  double zero_tolerance = 1e-6; // on Re(mu)/s(k)
+  double imag_tolerance = 1e-6; // on |Im(mu)|/s(k)
+  bool refine = true;
+  /// Refine only when the sampled minimum of Re(mu)/s lies below this margin (or the state is
+  /// unstable): far from a threshold the verdict cannot change between samples.
+  double refine_margin = 0.25;
+  bool fast_path = true; // Lagrangian closed form and closed-form 2 x 2 eigenvalues
+  void validate() const;
+};
+
+template <int dim>
+struct StateResult {
+  Verdict verdict = Verdict::stable;
+  double min_omega2 = 0.0;                // min over k of Re(mu)/(rho0 V0), rad^2/s^2
+  double min_normalised = 0.0;            // min over k of Re(mu)/s(k)
+  double growth_rate = 0.0;               // max Im(omega) over k, 1/s (0 unless unstable)
+  double max_omega = 0.0;                 // max |omega| over the sampled zone, rad/s
+  Vec<dim> k_critical = Vec<dim>::Zero(); // rad/m: fastest-growing k (unstable) or minimiser of r
+  ComplexVec<dim> polarisation = ComplexVec<dim>::Zero();
+  std::string reason; // why degenerate
+};
+
+/// Analyses states of one discretisation; holds what does not depend on the state.
+template <int dim>
+class StateAnalyser {
+public:
+  StateAnalyser(DiscretisationSpec spec, Material material, StabilityOptions options = {});
+  StateResult<dim> analyse(const Mat<dim>& F) const;
+  /// D(k) at state F along the path: used by `mfstab point`.
+  ComplexMat<dim> matrix(const Mat<dim>& F, const Vec<dim>& k) const;
+  /// The sampled wave vectors (rad/m).
+  const std::vector<Vec<dim>>& samples() const { return k_; }
+  double mass() const { return mass_; }
+  const DiscretisationSpec& spec() const { return spec_; }
+
+private:
+  DiscretisationSpec spec_;
+  Material material_;
+  StabilityOptions options_;
+  double mass_, mu0_, V0_;
+  std::vector<Vec<dim>> k_;
+  std::optional<LagrangianSymbol<dim>> symbol_;
+  std::vector<ComplexMat<dim>> moment_; // B(k) of the Lagrangian symbol at the samples
+  bool use_fast_path() const;
+};
+
+/// Material (PDE) verdict at F: stable iff min_N Q(N) > zero_tolerance * mu0. min_omega2 holds
+/// min_N Q / rho0 (m^2/s^2: omega^2 per kappa^2), growth_rate sqrt(-min Q / rho0) (m/s: Im omega
+/// per kappa), k_critical the unit direction N.
+template <int dim>
+StateResult<dim> exact_state(const Material& material, double density, const Mat<dim>& F,
+                             double zero_tolerance = 1e-6);
+
+} // namespace mfstab

@@ -1,0 +1,182 @@
+#include "mfstab/stability_map.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <exception>
+#include <map>
+#include <mutex>
+#include <sstream>
+#include <thread>
+
+namespace mfstab {
+
+GridRange GridRange::parse(const std::string& text, const std::string& name) {
+  GridRange r;
+  std::stringstream ss(text);
+  std::string a, b, c;
+  if (!std::getline(ss, a, ':') || !std::getline(ss, b, ':') || !std::getline(ss, c))
+    throw InvalidInput(name + " = '" + text + "': expected lo:hi:n, e.g. 0.5:3:51");
+  try {
+    std::size_t pa, pb, pc;
+    r.lo = std::stod(a, &pa);
+    r.hi = std::stod(b, &pb);
+    r.n = std::stoi(c, &pc);
+    if (pa != a.size() || pb != b.size() || pc != c.size()) throw std::invalid_argument("trailing");
+  } catch (const std::exception&) {
+    throw InvalidInput(name + " = '" + text + "': expected lo:hi:n with numbers, e.g. 0.5:3:51");
+  }
+  r.validate(name);
+  return r;
+}
+
+void GridRange::validate(const std::string& name) const {
+  if (!(lo > 0.0) || !std::isfinite(lo) || !std::isfinite(hi))
+    throw InvalidInput(name + " lower end " + num(lo) + ": stretches must be positive and finite");
+  if (n < 1 || n > 100000)
+    throw InvalidInput(name + " with n = " + std::to_string(n) + " points: allowed 1 to 100000");
+  if (n > 1 && !(hi > lo))
+    throw InvalidInput(name + " = " + num(lo) + ":" + num(hi) + ": hi must exceed lo when n > 1");
+}
+
+void MapRequest::validate() const {
+  lambda1.validate("lambda1");
+  lambda2.validate("lambda2");
+  if (!(boundary_tolerance > 0.0))
+    throw InvalidInput("boundary tolerance = " + num(boundary_tolerance) + ": must be > 0");
+  if (threads < 0 || threads > 1024)
+    throw InvalidInput("threads = " + std::to_string(threads) + ": allowed 0 (all) to 1024");
+}
+
+int StabilityMap::count(Verdict v) const {
+  return static_cast<int>(std::count_if(states.begin(), states.end(),
+                                        [&](const StateResult<2>& s) { return s.verdict == v; }));
+}
+
+void parallel_for(int n, int threads, const std::function<void(int)>& f) {
+  int t =
+      threads > 0 ? threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  t = std::max(1, std::min(t, n));
+  if (t == 1) {
+    for (int i = 0; i < n; ++i)
+      f(i);
+    return;
+  }
+  std::exception_ptr error;
+  std::mutex m;
+  std::vector<std::thread> pool;
+  for (int w = 0; w < t; ++w)
+    pool.emplace_back([&, w] {
+      try {
+        for (int i = w; i < n; i += t)
+          f(i);
+      } catch (...) {
+        std::lock_guard<std::mutex> lock(m);
+        if (!error) error = std::current_exception();
+      }
+    });
+  for (auto& th : pool)
+    th.join();
+  if (error) std::rethrow_exception(error);
+}
+
+namespace {
+
+Mat<2> stretch(double l1, double l2) {
+  Mat<2> F = Mat<2>::Zero();
+  F(0, 0) = l1;
+  F(1, 1) = l2;
+  return F;
+}
+
+} // namespace
+
+StabilityMap compute_map(const MapRequest& request, const StateFunction& state) {
+  request.validate();
+  StabilityMap map;
+  map.request = request;
+  const int n1 = request.lambda1.n, n2 = request.lambda2.n;
+  map.states.resize(static_cast<std::size_t>(n1) * n2);
+  parallel_for(n1 * n2, request.threads, [&](int idx) {
+    map.states[idx] =
+        state(stretch(request.lambda1.value(idx % n1), request.lambda2.value(idx / n1)));
+  });
+  if (!request.locate_boundary) return map;
+
+  // Grid edges with a crossing: horizontal (i1, i2)-(i1+1, i2) id 2*(i2*n1+i1), vertical id +1.
+  auto inside = [&](int i1, int i2) { return in_stable_domain(map.at(i1, i2).verdict); };
+  std::vector<int> edges;
+  for (int i2 = 0; i2 < n2; ++i2)
+    for (int i1 = 0; i1 < n1; ++i1) {
+      if (i1 + 1 < n1 && inside(i1, i2) != inside(i1 + 1, i2)) edges.push_back(2 * (i2 * n1 + i1));
+      if (i2 + 1 < n2 && inside(i1, i2) != inside(i1, i2 + 1))
+        edges.push_back(2 * (i2 * n1 + i1) + 1);
+    }
+  std::vector<Vec<2>> crossing(edges.size());
+  parallel_for(static_cast<int>(edges.size()), request.threads, [&](int e) {
+    const int node = edges[e] / 2, i1 = node % n1, i2 = node / n1;
+    const bool vertical = edges[e] % 2;
+    Vec<2> a(request.lambda1.value(i1), request.lambda2.value(i2));
+    Vec<2> b = vertical ? Vec<2>(a(0), request.lambda2.value(i2 + 1))
+                        : Vec<2>(request.lambda1.value(i1 + 1), a(1));
+    const bool in_a = inside(i1, i2);
+    while ((b - a).norm() > request.boundary_tolerance) {
+      const Vec<2> m = 0.5 * (a + b);
+      if (in_stable_domain(state(stretch(m(0), m(1))).verdict) == in_a)
+        a = m;
+      else
+        b = m;
+    }
+    crossing[e] = 0.5 * (a + b);
+  });
+  std::map<int, Vec<2>> at_edge;
+  for (std::size_t e = 0; e < edges.size(); ++e)
+    at_edge[edges[e]] = crossing[e];
+
+  // Marching squares: each cell's crossings in the order bottom, right, top, left.
+  for (int i2 = 0; i2 + 1 < n2; ++i2)
+    for (int i1 = 0; i1 + 1 < n1; ++i1) {
+      const int ids[4] = {2 * (i2 * n1 + i1), 2 * (i2 * n1 + i1 + 1) + 1, 2 * ((i2 + 1) * n1 + i1),
+                          2 * (i2 * n1 + i1) + 1};
+      std::vector<Vec<2>> pts;
+      for (int id : ids) {
+        auto it = at_edge.find(id);
+        if (it != at_edge.end()) pts.push_back(it->second);
+      }
+      if (pts.size() == 2) map.boundary.push_back({pts[0], pts[1]});
+      if (pts.size() ==
+          4) { // saddle: pair each crossing with its neighbour, keeping the inside corner
+        const bool corner_in = inside(i1, i2);
+        if (corner_in) {
+          map.boundary.push_back({pts[0], pts[3]});
+          map.boundary.push_back({pts[1], pts[2]});
+        } else {
+          map.boundary.push_back({pts[0], pts[1]});
+          map.boundary.push_back({pts[2], pts[3]});
+        }
+      }
+    }
+  return map;
+}
+
+double misclassified_area(const StabilityMap& a, const StabilityMap& b) {
+  const MapRequest& r = a.request;
+  if (r.lambda1.n != b.request.lambda1.n || r.lambda2.n != b.request.lambda2.n ||
+      r.lambda1.lo != b.request.lambda1.lo || r.lambda1.hi != b.request.lambda1.hi ||
+      r.lambda2.lo != b.request.lambda2.lo || r.lambda2.hi != b.request.lambda2.hi)
+    throw InvalidInput("misclassified area needs two maps on the same grid");
+  const int n1 = r.lambda1.n, n2 = r.lambda2.n;
+  const double d1 = n1 > 1 ? r.lambda1.step() : 1.0, d2 = n2 > 1 ? r.lambda2.step() : 1.0;
+  double area = 0.0;
+  for (int i2 = 0; i2 < n2; ++i2)
+    for (int i1 = 0; i1 < n1; ++i1) {
+      if (in_stable_domain(a.at(i1, i2).verdict) == in_stable_domain(b.at(i1, i2).verdict))
+        continue;
+      double w = 1.0;
+      if (n1 > 1 && (i1 == 0 || i1 == n1 - 1)) w *= 0.5;
+      if (n2 > 1 && (i2 == 0 || i2 == n2 - 1)) w *= 0.5;
+      area += w * d1 * d2;
+    }
+  return area;
+}
+
+} // namespace mfstab

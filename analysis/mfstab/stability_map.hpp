@@ -1,0 +1,68 @@
+// Stable-domain maps over the plane-strain stretches (lambda1, lambda2), lambda3 = 1.
+//
+// A map evaluates a state function (the discrete analysis or the exact material) on a regular grid,
+// then locates the boundary of the stable domain: on every grid edge whose ends fall on different
+// sides (inside = stable or neutral: no exponentially growing mode; outside = unstable or
+// degenerate), the crossing is bisected until the bracket is shorter than `boundary_tolerance`;
+// marching squares joins the crossings of each grid cell into segments. States are computed in
+// parallel by a fixed number of threads, each result stored at its grid index, so the output is
+// identical for any thread count.
+#pragma once
+
+#include "mfstab/stability.hpp"
+
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace mfstab {
+
+/// lo:hi:n, n >= 1 equally spaced values (n = 1: lo only).
+struct GridRange {
+  double lo = 1.0, hi = 1.0;
+  int n = 1;
+  double value(int i) const { return n == 1 ? lo : lo + (hi - lo) * i / (n - 1); }
+  double step() const { return n == 1 ? 0.0 : (hi - lo) / (n - 1); }
+  /// Parses "lo:hi:n"; throws InvalidInput naming the text and the rule.
+  static GridRange parse(const std::string& text, const std::string& name);
+  void validate(const std::string& name) const;
+};
+
+struct MapRequest {
+  GridRange lambda1{0.5, 3.0, 51}, lambda2{0.5, 3.0, 51};
+  double boundary_tolerance = 1e-3; // on lambda
+  bool locate_boundary = true;
+  int threads = 0; // 0: all hardware threads
+  void validate() const;
+};
+
+struct BoundarySegment {
+  Vec<2> a, b; // (lambda1, lambda2) end points
+};
+
+struct StabilityMap {
+  MapRequest request;
+  std::vector<StateResult<2>> states; // index i2 * n1 + i1
+  std::vector<BoundarySegment> boundary;
+  const StateResult<2>& at(int i1, int i2) const { return states[i2 * request.lambda1.n + i1]; }
+  int count(Verdict v) const;
+};
+
+/// Whether a verdict lies inside the stable domain: stable or neutral.
+inline bool in_stable_domain(Verdict v) {
+  return v == Verdict::stable || v == Verdict::neutral;
+}
+
+using StateFunction = std::function<StateResult<2>(const Mat<2>&)>;
+
+/// Runs the map. `state` must be safe to call from several threads at once.
+StabilityMap compute_map(const MapRequest& request, const StateFunction& state);
+
+/// Area of the (lambda1, lambda2) plane where the two maps disagree on in_stable_domain, integrated
+/// with trapezoidal node weights over the grid (the maps must share the grid).
+double misclassified_area(const StabilityMap& a, const StabilityMap& b);
+
+/// Runs f(i) for i in [0, n) on `threads` threads (0: hardware), indices interleaved.
+void parallel_for(int n, int threads, const std::function<void(int)>& f);
+
+} // namespace mfstab

@@ -1,0 +1,18 @@
+# The command-line program: parses, validates, calls one library function, writes results.
+add_custom_target(mfstab_version
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+          -DINPUT=${CMAKE_CURRENT_SOURCE_DIR}/version.hpp.in
+          -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/version.hpp
+          -DPROJECT_VERSION=${PROJECT_VERSION}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/write_version.cmake
+  BYPRODUCTS ${CMAKE_CURRENT_BINARY_DIR}/version.hpp
+  COMMENT "Recording the git revision")
+
+add_library(mfstab_cli STATIC options.cpp output.cpp commands.cpp)
+add_dependencies(mfstab_cli mfstab_version)
+target_include_directories(mfstab_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
+target_link_libraries(mfstab_cli PUBLIC mfstab::analysis mfstab::figures CLI11::CLI11
+                      nlohmann_json::nlohmann_json PRIVATE mfstab_warnings)
+
+add_executable(mfstab mfstab_main.cpp)
+target_link_libraries(mfstab PRIVATE mfstab_cli mfstab_warnings)

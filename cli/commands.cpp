@@ -1,0 +1,422 @@
+#include "commands.hpp"
+
+#include "output.hpp"
+#include "plots.hpp"
+#include "version.hpp"
+
+#include "mfstab/eigenvalues.hpp"
+#include "mfstab/stability_map.hpp"
+#include "mfstab/swegle.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <iostream>
+#include <sstream>
+
+namespace mfstab::cli {
+
+std::string version_string() {
+  return std::string(MFSTAB_VERSION) + " (" + MFSTAB_GIT_REVISION + ")";
+}
+
+namespace {
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+nlohmann::json to_json(const MapRequest& r) {
+  return {{"lambda1", {{"lo", r.lambda1.lo}, {"hi", r.lambda1.hi}, {"n", r.lambda1.n}}},
+          {"lambda2", {{"lo", r.lambda2.lo}, {"hi", r.lambda2.hi}, {"n", r.lambda2.n}}},
+          {"lambda3", 1.0},
+          {"boundary_tolerance", r.boundary_tolerance},
+          {"threads", r.threads}};
+}
+
+nlohmann::json verdict_counts(const StabilityMap& m) {
+  return {{"stable", m.count(Verdict::stable)},
+          {"neutral", m.count(Verdict::neutral)},
+          {"unstable", m.count(Verdict::unstable)},
+          {"degenerate", m.count(Verdict::degenerate)}};
+}
+
+void require_output(const std::string& output) {
+  if (output.empty()) throw InvalidInput("--output is required (a .csv file)");
+}
+
+struct MapRun {
+  StabilityMap map, exact;
+  double seconds = 0.0, exact_seconds = 0.0, area = 0.0;
+};
+
+MapRun run_method_map(const DiscretisationSpec& spec, const Material& material,
+                      const StabilityOptions& options, const MapRequest& request) {
+  MapRun r;
+  const auto t0 = std::chrono::steady_clock::now();
+  const StateAnalyser<2> analyser(spec, material, options);
+  r.map = compute_map(request, [&](const Mat<2>& F) { return analyser.analyse(F); });
+  r.seconds = seconds_since(t0);
+  const auto t1 = std::chrono::steady_clock::now();
+  r.exact = compute_map(request, [&](const Mat<2>& F) {
+    return exact_state<2>(material, spec.density, F, options.zero_tolerance);
+  });
+  r.exact_seconds = seconds_since(t1);
+  r.area = misclassified_area(r.map, r.exact);
+  return r;
+}
+
+// Writes <csv>, <csv stem>_boundary.csv and <csv>.json.
+void write_map(const std::string& csv, const StabilityMap& map, nlohmann::json sidecar) {
+  write_file_atomically(csv, map_csv(map));
+  write_file_atomically(boundary_path(csv), boundary_csv(map));
+  sidecar["outputs"] = {{"states", csv}, {"boundary", boundary_path(csv)}};
+  sidecar["verdict_counts"] = verdict_counts(map);
+  sidecar["boundary_segments"] = map.boundary.size();
+  write_file_atomically(csv + ".json", sidecar.dump(2) + "\n");
+}
+
+} // namespace
+
+Commands::Commands(CLI::App& app, int argc, char** argv) : argc_(argc), argv_(argv) {
+  map_ = app.add_subcommand("map", "stable-domain map of a discretisation over (lambda1, lambda2), "
+                                   "lambda3 = 1 (plane strain)");
+  add_discretisation_options(*map_, disc_);
+  add_material_options(*map_, material_);
+  add_analysis_options(*map_, analysis_);
+  for (CLI::App* c : {map_}) {
+    c->add_option("--lambda1", lambda1_, "stretch range lo:hi:n")->capture_default_str();
+    c->add_option("--lambda2", lambda2_, "stretch range lo:hi:n")->capture_default_str();
+  }
+  map_->add_option("--output", output_,
+                   "CSV file of states (also writes <stem>_boundary.csv and "
+                   "<file>.json)")
+      ->required();
+  map_->add_option("--boundary-tolerance", boundary_tolerance_, "bisection tolerance on lambda")
+      ->capture_default_str();
+  map_->add_flag("--no-boundary", no_boundary_, "skip locating the boundary");
+  map_->add_option("--threads", threads_, "worker threads, 0 = all cores")->capture_default_str();
+
+  exact_ = app.add_subcommand("exact", "the material's own (PDE) stable domain: loss of strong "
+                                       "ellipticity of the acoustic tensor");
+  add_material_options(*exact_, material_);
+  exact_->add_option("--lambda1", lambda1_, "stretch range lo:hi:n")->capture_default_str();
+  exact_->add_option("--lambda2", lambda2_, "stretch range lo:hi:n")->capture_default_str();
+  exact_->add_option("--density", disc_.density, "reference density rho0 in kg/m^3")
+      ->capture_default_str();
+  exact_->add_option("--output", output_, "CSV file of states")->required();
+  exact_->add_option("--boundary-tolerance", boundary_tolerance_, "bisection tolerance on lambda")
+      ->capture_default_str();
+  exact_->add_option("--threads", threads_, "worker threads, 0 = all cores")->capture_default_str();
+
+  point_ = app.add_subcommand("point", "dispersion branches of one state along G-X-M-Y-G, its "
+                                       "verdict and critical mode");
+  add_discretisation_options(*point_, disc_);
+  add_material_options(*point_, material_);
+  add_analysis_options(*point_, analysis_);
+  point_->add_option("--lambda1", l1_, "stretch lambda1")->capture_default_str();
+  point_->add_option("--lambda2", l2_, "stretch lambda2")->capture_default_str();
+  point_->add_option("--points-per-leg", path_points_, "samples per leg of the path")
+      ->capture_default_str();
+  point_->add_option("--output", output_, "CSV file of the branches (optional)");
+  point_->add_option("--plot", plot_,
+                     "file stem for a PNG and SVG plot of the branches (optional)");
+
+  figure1_ =
+      app.add_subcommand("figure1", "both panels of the paper's Figure 1: stable domains "
+                                    "with stress points, (a) Lagrangian, (b) Eulerian kernel");
+  add_discretisation_options(*figure1_, disc_);
+  add_material_options(*figure1_, material_);
+  add_analysis_options(*figure1_, analysis_);
+  figure1_->add_option("--lambda1", lambda1_, "stretch range lo:hi (n from --resolution)")
+      ->capture_default_str();
+  figure1_->add_option("--output-dir", figure_dir_, "folder for figures and data")
+      ->capture_default_str();
+  figure1_
+      ->add_option("--resolution", resolution_, "grid points per axis, exact and Lagrangian panels")
+      ->capture_default_str();
+  figure1_
+      ->add_option("--eulerian-resolution", eulerian_resolution_,
+                   "grid points per axis, Eulerian panel")
+      ->capture_default_str();
+  figure1_->add_option("--boundary-tolerance", boundary_tolerance_, "bisection tolerance on lambda")
+      ->capture_default_str();
+  figure1_->add_option("--threads", threads_, "worker threads, 0 = all cores")
+      ->capture_default_str();
+
+  chain_ =
+      app.add_subcommand("chain", "1D chain analysis with Swegle's criterion as a cross-check");
+  add_discretisation_options(*chain_, disc_);
+  add_material_options(*chain_, material_);
+  add_analysis_options(*chain_, analysis_);
+  chain_->add_option("--stretch", stretch_, "uniaxial stretch of the chain")->capture_default_str();
+}
+
+int Commands::run() {
+  if (*map_) return run_map();
+  if (*exact_) return run_exact();
+  if (*point_) return run_point();
+  if (*figure1_) return run_figure1();
+  if (*chain_) return run_chain();
+  return 2;
+}
+
+int Commands::run_map() {
+  require_output(output_);
+  const DiscretisationSpec spec = disc_.to_spec(2);
+  const Material material = material_.to_material();
+  const StabilityOptions options = analysis_.to_options();
+  MapRequest request;
+  request.lambda1 = GridRange::parse(lambda1_, "--lambda1");
+  request.lambda2 = GridRange::parse(lambda2_, "--lambda2");
+  request.boundary_tolerance = boundary_tolerance_;
+  request.locate_boundary = !no_boundary_;
+  request.threads = threads_;
+  const MapRun r = run_method_map(spec, material, options, request);
+  nlohmann::json j = provenance(argc_, argv_);
+  j["what"] = "stable-domain map of a meshfree discretisation";
+  j["discretisation"] = to_json(spec);
+  j["material"] = to_json(material);
+  j["analysis"] = to_json(options);
+  j["grid"] = to_json(request);
+  j["misclassified_area_vs_exact"] = r.area;
+  j["seconds"] = r.seconds;
+  write_map(output_, r.map, j);
+  std::cout << "map: " << r.map.states.size() << " states in " << fmt(r.seconds)
+            << " s: " << r.map.count(Verdict::stable) << " stable, "
+            << r.map.count(Verdict::neutral) << " neutral, " << r.map.count(Verdict::unstable)
+            << " unstable, " << r.map.count(Verdict::degenerate) << " degenerate; "
+            << r.map.boundary.size() << " boundary segments\n"
+            << "misclassified area against the exact material domain: " << fmt(r.area)
+            << " (lambda1 x lambda2 units)\nwrote " << output_ << ", " << boundary_path(output_)
+            << ", " << output_ << ".json\n";
+  return 0;
+}
+
+int Commands::run_exact() {
+  require_output(output_);
+  const Material material = material_.to_material();
+  if (!(disc_.density > 0.0))
+    throw InvalidInput("density = " + num(disc_.density) + ": must be > 0");
+  MapRequest request;
+  request.lambda1 = GridRange::parse(lambda1_, "--lambda1");
+  request.lambda2 = GridRange::parse(lambda2_, "--lambda2");
+  request.boundary_tolerance = boundary_tolerance_;
+  request.threads = threads_;
+  const auto t0 = std::chrono::steady_clock::now();
+  const StabilityMap map = compute_map(
+      request, [&](const Mat<2>& F) { return exact_state<2>(material, disc_.density, F); });
+  nlohmann::json j = provenance(argc_, argv_);
+  j["what"] =
+      "material (PDE) stable domain: least eigenvalue of the acoustic tensor over directions";
+  j["material"] = to_json(material);
+  j["density_kg_m3"] = disc_.density;
+  j["grid"] = to_json(request);
+  j["columns"] = {{"min_omega2", "min over N of Q(N)/rho0, m^2/s^2 (omega^2 per kappa^2)"},
+                  {"growth_rate", "sqrt(-min Q/rho0), m/s (Im omega per kappa)"},
+                  {"k1,k2", "critical unit direction N"}};
+  j["seconds"] = seconds_since(t0);
+  write_map(output_, map, j);
+  std::cout << "exact: " << map.states.size() << " states, " << map.count(Verdict::unstable)
+            << " unstable; wrote " << output_ << "\n";
+  return 0;
+}
+
+int Commands::run_point() {
+  const DiscretisationSpec spec = disc_.to_spec(2);
+  const Material material = material_.to_material();
+  const StabilityOptions options = analysis_.to_options();
+  if (!(l1_ > 0.0) || !(l2_ > 0.0))
+    throw InvalidInput("stretches (" + num(l1_) + ", " + num(l2_) + "): must be positive");
+  if (path_points_ < 2 || path_points_ > 100000)
+    throw InvalidInput("--points-per-leg = " + std::to_string(path_points_) +
+                       ": allowed 2 to 100000");
+  Mat<2> F = Mat<2>::Zero();
+  F(0, 0) = l1_;
+  F(1, 1) = l2_;
+  const StateAnalyser<2> analyser(spec, material, options);
+  const StateResult<2> res = analyser.analyse(F);
+  const StateResult<2> ex = exact_state<2>(material, spec.density, F, options.zero_tolerance);
+  std::cout << "state lambda1 = " << l1_ << ", lambda2 = " << l2_ << ", lambda3 = 1\n"
+            << "verdict: " << to_string(res.verdict) << "\n";
+  if (res.verdict == Verdict::degenerate)
+    std::cout << "reason: " << res.reason << "\n";
+  else
+    std::cout << "min Re(mu)/(mu0 V0 |k|^2) = " << fmt(res.min_normalised)
+              << "\nmin omega^2 = " << fmt(res.min_omega2) << " rad^2/s^2"
+              << "\ngrowth rate Im(omega) = " << fmt(res.growth_rate) << " 1/s"
+              << (res.max_omega > 0 ? " (" + fmt(res.growth_rate / res.max_omega) +
+                                          " of max omega " + fmt(res.max_omega) + " rad/s)"
+                                    : "")
+              << "\ncritical k = (" << fmt(res.k_critical(0)) << ", " << fmt(res.k_critical(1))
+              << ") rad/m = (" << fmt(res.k_critical(0) * spec.spacing / M_PI) << ", "
+              << fmt(res.k_critical(1) * spec.spacing / M_PI) << ") pi/h"
+              << "\npolarisation g = (" << fmt(res.polarisation(0).real())
+              << (res.polarisation(0).imag() >= 0 ? "+" : "") << fmt(res.polarisation(0).imag())
+              << "i, " << fmt(res.polarisation(1).real())
+              << (res.polarisation(1).imag() >= 0 ? "+" : "") << fmt(res.polarisation(1).imag())
+              << "i)\n";
+  std::cout << "exact material: " << to_string(ex.verdict)
+            << " (min Q / mu0 = " << fmt(ex.min_normalised) << ")\n";
+  if (res.verdict == Verdict::degenerate || (output_.empty() && plot_.empty())) return 0;
+
+  // Path G(0,0) - X(pi/h,0) - M(pi/h,pi/h) - Y(0,pi/h) - G.
+  const double kz = M_PI / spec.spacing;
+  const Vec<2> corners[5] = {Vec<2>(0, 0), Vec<2>(kz, 0), Vec<2>(kz, kz), Vec<2>(0, kz),
+                             Vec<2>(0, 0)};
+  const char* names[5] = {"G", "X", "M", "Y", "G"};
+  std::ostringstream csv;
+  csv << "s,k1,k2,omega2_1,omega2_2,omega2_1_imag,omega2_2_imag,growth_rate\n";
+  std::vector<std::pair<double, std::string>> ticks;
+  double s = 0.0;
+  const bool hermitian = spec.kernel.frame == KernelFrame::lagrangian;
+  for (int leg = 0; leg < 4; ++leg) {
+    ticks.emplace_back(s, names[leg]);
+    const double len = (corners[leg + 1] - corners[leg]).norm() / kz;
+    for (int p = (leg == 0 ? 0 : 1); p <= path_points_; ++p) {
+      const double t = double(p) / path_points_;
+      Vec<2> k = corners[leg] + t * (corners[leg + 1] - corners[leg]);
+      if (k.norm() == 0.0) k = 1e-6 * (corners[1] - corners[0]); // avoid k = 0 exactly
+      const std::vector<std::complex<double>> mu =
+          lapack_eigenvalues(analyser.matrix(F, k), hermitian);
+      std::vector<std::complex<double>> w2 = {mu[0] / analyser.mass(), mu[1] / analyser.mass()};
+      std::sort(w2.begin(), w2.end(), [](auto a, auto b) { return a.real() < b.real(); });
+      double g = 0.0;
+      for (auto m : w2)
+        g = std::max(g, std::sqrt(std::max(0.0, 0.5 * (std::abs(m) - m.real()))));
+      csv << fmt(s + t * len) << ',' << fmt(k(0)) << ',' << fmt(k(1)) << ',' << fmt(w2[0].real())
+          << ',' << fmt(w2[1].real()) << ',' << fmt(w2[0].imag()) << ',' << fmt(w2[1].imag()) << ','
+          << fmt(g) << '\n';
+    }
+    s += len;
+  }
+  ticks.emplace_back(s, names[4]);
+  std::string csv_path = output_.empty() ? plot_ + ".csv" : output_;
+  write_file_atomically(csv_path, csv.str());
+  nlohmann::json j = provenance(argc_, argv_);
+  j["what"] = "dispersion branches along G-X-M-Y-G";
+  j["discretisation"] = to_json(spec);
+  j["material"] = to_json(material);
+  j["analysis"] = to_json(options);
+  j["state"] = {{"lambda1", l1_}, {"lambda2", l2_}, {"lambda3", 1.0}};
+  j["verdict"] = to_string(res.verdict);
+  j["growth_rate_per_s"] = res.growth_rate;
+  j["critical_k_rad_per_m"] = {res.k_critical(0), res.k_critical(1)};
+  write_file_atomically(csv_path + ".json", j.dump(2) + "\n");
+  std::cout << "wrote " << csv_path << "\n";
+  if (!plot_.empty()) {
+    figures::plot_dispersion_branches(csv_path,
+                                      to_string(spec.kernel.frame) + " kernel, " +
+                                          to_string(spec.integration) + ", lambda = (" + fmt(l1_) +
+                                          ", " + fmt(l2_) + "): " + to_string(res.verdict),
+                                      ticks, plot_);
+    std::cout << "wrote " << plot_ << ".png, " << plot_ << ".svg\n";
+  }
+  return 0;
+}
+
+int Commands::run_figure1() {
+  DiscretisationSpec spec = disc_.to_spec(2);
+  spec.integration = Integration::stress_points; // Figure 1 is the stress-point method
+  const Material material = material_.to_material();
+  const StabilityOptions options = analysis_.to_options();
+  if (resolution_ < 3 || resolution_ > 2001 || eulerian_resolution_ < 3 ||
+      eulerian_resolution_ > 2001)
+    throw InvalidInput("resolutions " + std::to_string(resolution_) + ", " +
+                       std::to_string(eulerian_resolution_) + ": allowed 3 to 2001 per axis");
+  GridRange range = GridRange::parse(lambda1_, "--lambda1");
+  std::filesystem::create_directories(figure_dir_ + "/data");
+  const std::string data = figure_dir_ + "/data/";
+  auto request = [&](int n) {
+    MapRequest r;
+    r.lambda1 = {range.lo, range.hi, n};
+    r.lambda2 = {range.lo, range.hi, n};
+    r.boundary_tolerance = boundary_tolerance_;
+    r.threads = threads_;
+    return r;
+  };
+  const auto t_all = std::chrono::steady_clock::now();
+  nlohmann::json summary = provenance(argc_, argv_);
+  summary["what"] = "paper Figure 1: stable domains with stress points";
+  summary["material"] = to_json(material);
+  summary["analysis"] = to_json(options);
+
+  // Exact material domain at both resolutions (the Eulerian panel is compared on its own grid).
+  for (const auto& [name, frame, n] : {std::tuple<std::string, KernelFrame, int>{
+                                           "lagrangian", KernelFrame::lagrangian, resolution_},
+                                       {"eulerian", KernelFrame::eulerian, eulerian_resolution_}}) {
+    DiscretisationSpec s = spec;
+    s.kernel.frame = frame;
+    const MapRun r = run_method_map(s, material, options, request(n));
+    const std::string exact_csv = data + "figure1_exact_" + std::to_string(n) + ".csv";
+    const std::string csv = data + "figure1_" + name + ".csv";
+    nlohmann::json j = summary;
+    j["discretisation"] = to_json(s);
+    j["grid"] = to_json(request(n));
+    j["misclassified_area_vs_exact"] = r.area;
+    j["seconds"] = r.seconds;
+    write_map(csv, r.map, j);
+    nlohmann::json je = summary;
+    je["what"] = "exact material domain for Figure 1";
+    je["grid"] = to_json(request(n));
+    je["seconds"] = r.exact_seconds;
+    write_map(exact_csv, r.exact, je);
+    const std::string panel = name == "lagrangian" ? "a" : "b";
+    figures::plot_stable_domain(
+        {"Figure 1(" + panel + "): " + name + " kernel with stress points (" +
+             to_string(s.arrangement) + ", " + to_string(s.kernel.weight) +
+             ", R0/h = " + fmt(s.kernel.support_ratio) + ")",
+         csv, boundary_path(csv), boundary_path(exact_csv), figure_dir_ + "/figure1" + panel});
+    summary["panels"][name] = {{"states", r.map.states.size()},
+                               {"seconds_method", r.seconds},
+                               {"seconds_exact", r.exact_seconds},
+                               {"misclassified_area_vs_exact", r.area},
+                               {"verdict_counts", verdict_counts(r.map)}};
+    std::cout << "figure1(" << panel << ") " << name << ": " << n << " x " << n << " states in "
+              << fmt(r.seconds) << " s (exact " << fmt(r.exact_seconds) << " s); "
+              << r.map.count(Verdict::stable) << " stable, " << r.map.count(Verdict::neutral)
+              << " neutral, " << r.map.count(Verdict::unstable) << " unstable, "
+              << r.map.count(Verdict::degenerate) << " degenerate; misclassified area "
+              << fmt(r.area) << "\n";
+  }
+  summary["seconds_total"] = seconds_since(t_all);
+  write_file_atomically(figure_dir_ + "/figure1.json", summary.dump(2) + "\n");
+  std::cout << "wrote " << figure_dir_
+            << "/figure1a.png, figure1a.svg, figure1b.png, figure1b.svg in "
+            << fmt(seconds_since(t_all)) << " s\n";
+  return 0;
+}
+
+int Commands::run_chain() {
+  const DiscretisationSpec spec = disc_.to_spec(1);
+  const Material material = material_.to_material();
+  const StabilityOptions options = analysis_.to_options();
+  if (!(stretch_ > 0.0)) throw InvalidInput("--stretch = " + num(stretch_) + ": must be positive");
+  const Mat<1> F = Mat<1>::Constant(stretch_);
+  const StateResult<1> res = StateAnalyser<1>(spec, material, options).analyse(F);
+  const Mat3 F3 = embed_in_3d<1, double>(F);
+  const double sigma = first_piola(material, F3)(0, 0) * stretch_ / F3.determinant();
+  double Rc = spec.kernel.support_ratio * spec.spacing;
+  if (spec.kernel.frame == KernelFrame::eulerian &&
+      spec.kernel.eulerian_support == EulerianSupport::scaled)
+    Rc *= stretch_;
+  if (spec.kernel.frame == KernelFrame::lagrangian)
+    Rc *= stretch_; // Lagrangian support is fixed in X
+  const SweglePrediction sw =
+      swegle_prediction(spec.kernel.weight, stretch_, spec.spacing, Rc, sigma);
+  std::cout << "chain: stretch " << stretch_ << ", " << to_string(spec.kernel.frame) << " kernel, "
+            << to_string(spec.integration) << ", " << to_string(spec.kernel.gradient)
+            << " gradient\n"
+            << "verdict: " << to_string(res.verdict);
+  if (res.verdict == Verdict::degenerate) std::cout << " (" << res.reason << ")";
+  std::cout << "\nmin Re(mu)/(mu0 V0 k^2) = " << fmt(res.min_normalised) << ", growth rate "
+            << fmt(res.growth_rate)
+            << " 1/s at k h/pi = " << fmt(res.k_critical(0) * spec.spacing / M_PI)
+            << "\nSwegle: sigma = " << fmt(sigma) << " Pa, W''(r/R0 = " << fmt(sw.q)
+            << ") = " << fmt(sw.curvature) << ": stress term "
+            << (sw.destabilising ? "destabilising" : "stabilising") << "\n";
+  return 0;
+}
+
+} // namespace mfstab::cli

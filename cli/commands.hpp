@@ -1,0 +1,49 @@
+// The subcommands of mfstab. Each registers its options and runs one library call.
+#pragma once
+
+#include "options.hpp"
+
+#include <CLI/CLI.hpp>
+
+#include <string>
+
+namespace mfstab::cli {
+
+std::string version_string();
+
+class Commands {
+public:
+  Commands(CLI::App& app, int argc, char** argv);
+  int run();
+
+private:
+  int argc_;
+  char** argv_;
+  CLI::App* map_;
+  CLI::App* exact_;
+  CLI::App* point_;
+  CLI::App* figure1_;
+  CLI::App* chain_;
+
+  DiscretisationOptions disc_;
+  MaterialOptions material_;
+  AnalysisOptions analysis_;
+  std::string lambda1_ = "0.5:3:51", lambda2_ = "0.5:3:51";
+  double l1_ = 1.0, l2_ = 1.0, stretch_ = 1.0;
+  std::string output_;
+  std::string plot_;
+  double boundary_tolerance_ = 1e-3;
+  int threads_ = 0;
+  bool no_boundary_ = false;
+  int path_points_ = 60;
+  std::string figure_dir_ = "figures";
+  int resolution_ = 201, eulerian_resolution_ = 81;
+
+  int run_map();
+  int run_exact();
+  int run_point();
+  int run_figure1();
+  int run_chain();
+};
+
+} // namespace mfstab::cli

@@ -1,0 +1,42 @@
+// mfstab: linearised (plane-wave) stability of meshfree particle discretisations of solids.
+//
+// Sample runs:
+//   mfstab figure1                                   # both panels of the paper's Figure 1 under
+//   figures/ mfstab map --kernel eulerian --lambda1 0.5:3:41 --lambda2 0.5:3:41 --output eul.csv
+//   mfstab exact --lambda1 0.5:3:101 --lambda2 0.5:3:101 --output exact.csv
+//   mfstab point --kernel eulerian --lambda1 1.2 --lambda2 1.0 --output branches.csv --plot
+//   branches mfstab chain --kernel eulerian --gradient shepard --stretch 1.1
+//
+// Steps: (1) parse and validate the options, (2) call one library function, (3) write the results
+// atomically with a JSON sidecar that records every parameter. Errors go to stderr, exit code 2 for
+// bad input, 1 for anything else.
+#include "commands.hpp"
+
+#include "mfstab/types.hpp"
+
+#include <CLI/CLI.hpp>
+
+#include <iostream>
+
+int main(int argc, char** argv) {
+  CLI::App app{
+      "mfstab: plane-wave stability analysis of meshfree particle discretisations "
+      "(Xiao & Yang 2006). Lengths in m, moduli in MPa on the command line, omega in rad/s."};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", std::string("mfstab ") + mfstab::cli::version_string());
+  mfstab::cli::Commands commands(app, argc, argv);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  }
+  try {
+    return commands.run();
+  } catch (const mfstab::InvalidInput& e) {
+    std::cerr << "mfstab: error: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "mfstab: error: " << e.what() << "\n";
+    return 1;
+  }
+}

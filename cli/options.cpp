@@ -1,0 +1,110 @@
+#include "options.hpp"
+
+#include <variant>
+
+namespace mfstab::cli {
+
+DiscretisationSpec DiscretisationOptions::to_spec(int dim) const {
+  DiscretisationSpec s;
+  s.dim = dim;
+  s.kernel.frame = kernel_frame_from_string(kernel);
+  s.integration = integration_from_string(integration);
+  s.arrangement = arrangement_from_string(arrangement);
+  s.kernel.weight = weight_kind_from_string(weight);
+  s.kernel.support_ratio = support;
+  s.kernel.gradient = gradient_kind_from_string(gradient);
+  s.kernel.eulerian_support = eulerian_support_from_string(eulerian_support);
+  s.spacing = spacing;
+  s.density = density;
+  s.validate();
+  return s;
+}
+
+Material MaterialOptions::to_material() const {
+  return make_material(name, mu_mpa * 1e6, lambda_mpa * 1e6);
+}
+
+StabilityOptions AnalysisOptions::to_options() const {
+  StabilityOptions o;
+  o.k_samples = k_samples;
+  o.zero_tolerance = zero_tolerance;
+  o.imag_tolerance = imag_tolerance;
+  o.refine = !no_refine;
+  o.fast_path = !general_path;
+  o.validate();
+  return o;
+}
+
+void add_discretisation_options(CLI::App& app, DiscretisationOptions& o) {
+  app.add_option("--kernel", o.kernel, "lagrangian (reference frame) | eulerian (current frame)")
+      ->capture_default_str();
+  app.add_option("--integration", o.integration, "nodal | stress-points")->capture_default_str();
+  app.add_option("--arrangement", o.arrangement,
+                 "centre (square lattice, cell-centre stress points) | triangles (finite-element "
+                 "mapping on a triangulated lattice)")
+      ->capture_default_str();
+  app.add_option("--weight", o.weight, "quartic (eq. 4) | cubic | wendland-c2")
+      ->capture_default_str();
+  app.add_option("--support", o.support, "support ratio R0/h, in (1, 10]")->capture_default_str();
+  app.add_option("--gradient", o.gradient, "corrected | shepard (uncorrected)")
+      ->capture_default_str();
+  app.add_option("--eulerian-support", o.eulerian_support,
+                 "Eulerian support R0 in the current frame: fixed | scaled (by det F^(1/2))")
+      ->capture_default_str();
+  app.add_option("--spacing", o.spacing, "particle spacing h in m")->capture_default_str();
+  app.add_option("--density", o.density, "reference density rho0 in kg/m^3")->capture_default_str();
+}
+
+void add_material_options(CLI::App& app, MaterialOptions& o) {
+  app.add_option(
+         "--material", o.name,
+         "paper (eq. 10: c1 = 0.1256, c2 = 0.01012, lambda = 10.12 MPa) | neo-hookean | stvk")
+      ->capture_default_str();
+  app.add_option("--mu", o.mu_mpa, "shear modulus in MPa (neo-hookean, stvk)")
+      ->capture_default_str();
+  app.add_option("--lame-lambda", o.lambda_mpa, "Lame lambda in MPa (neo-hookean, stvk)")
+      ->capture_default_str();
+}
+
+void add_analysis_options(CLI::App& app, AnalysisOptions& o) {
+  app.add_option("--k-samples", o.k_samples, "Brillouin-zone samples per half axis")
+      ->capture_default_str();
+  app.add_option("--zero-tolerance", o.zero_tolerance,
+                 "zero-mode tolerance on Re(mu) / (mu0 V0 |k|^2)")
+      ->capture_default_str();
+  app.add_option("--imag-tolerance", o.imag_tolerance, "tolerance on |Im(mu)| / (mu0 V0 |k|^2)")
+      ->capture_default_str();
+  app.add_flag("--no-refine", o.no_refine, "skip the local refinement in k");
+  app.add_flag("--general-path", o.general_path,
+               "use automatic differentiation and LAPACK also where closed forms exist");
+}
+
+nlohmann::json to_json(const DiscretisationSpec& s) {
+  return {{"dim", s.dim},
+          {"kernel", to_string(s.kernel.frame)},
+          {"integration", to_string(s.integration)},
+          {"arrangement", to_string(s.arrangement)},
+          {"weight", to_string(s.kernel.weight)},
+          {"support_ratio", s.kernel.support_ratio},
+          {"gradient", to_string(s.kernel.gradient)},
+          {"eulerian_support", to_string(s.kernel.eulerian_support)},
+          {"spacing_m", s.spacing},
+          {"density_kg_m3", s.density}};
+}
+
+nlohmann::json to_json(const Material& m) {
+  nlohmann::json j{{"name", material_name(m)},
+                   {"small_strain_shear_modulus_Pa", shear_modulus(m)},
+                   {"small_strain_lame_lambda_Pa", lame_lambda(m)}};
+  if (const auto* p = std::get_if<PaperHyperelastic>(&m))
+    j["constants_Pa"] = {{"c1", p->c1}, {"c2", p->c2}, {"lambda", p->lambda}};
+  return j;
+}
+
+nlohmann::json to_json(const StabilityOptions& o) {
+  return {{"k_samples_per_half_axis", o.k_samples}, {"zero_tolerance", o.zero_tolerance},
+          {"imag_tolerance", o.imag_tolerance},     {"refine", o.refine},
+          {"refine_margin", o.refine_margin},       {"fast_path", o.fast_path}};
+}
+
+} // namespace mfstab::cli

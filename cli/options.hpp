@@ -1,0 +1,52 @@
+// Command-line options shared by the subcommands: the discretisation and the material.
+#pragma once
+
+#include "mfstab/dispersion.hpp"
+#include "mfstab/stability.hpp"
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include <string>
+
+namespace mfstab::cli {
+
+/// Text form of the options, as typed; turned into library types (and validated) by the to_* calls.
+struct DiscretisationOptions {
+  std::string kernel = "lagrangian";
+  std::string integration = "stress-points";
+  std::string arrangement = "centre";
+  std::string weight = "quartic";
+  double support = 2.0;
+  std::string gradient = "corrected";
+  std::string eulerian_support = "fixed";
+  double spacing = 1.0e-3;
+  double density = 1000.0;
+  DiscretisationSpec to_spec(int dim) const;
+};
+
+struct MaterialOptions {
+  std::string name = "paper";
+  double mu_mpa = 1.0;
+  double lambda_mpa = 1.0;
+  Material to_material() const;
+};
+
+struct AnalysisOptions {
+  int k_samples = 16;
+  double zero_tolerance = 1e-6;
+  double imag_tolerance = 1e-6;
+  bool no_refine = false;
+  bool general_path = false;
+  StabilityOptions to_options() const;
+};
+
+void add_discretisation_options(CLI::App& app, DiscretisationOptions& o);
+void add_material_options(CLI::App& app, MaterialOptions& o);
+void add_analysis_options(CLI::App& app, AnalysisOptions& o);
+
+nlohmann::json to_json(const DiscretisationSpec& s);
+nlohmann::json to_json(const Material& m);
+nlohmann::json to_json(const StabilityOptions& o);
+
+} // namespace mfstab::cli

@@ -1,0 +1,30 @@
+// Writing results: atomic files, CSV tables of map states, JSON sidecars with every parameter.
+#pragma once
+
+#include "mfstab/stability_map.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <string>
+
+namespace mfstab::cli {
+
+/// Writes `content` to `path` through a temporary file in the same folder and a rename, so that a
+/// reader never sees a half-written file. Throws std::runtime_error naming the path on failure.
+void write_file_atomically(const std::string& path, const std::string& content);
+
+/// CSV of a map: header row, then one row per state (lambda1 fastest).
+std::string map_csv(const StabilityMap& map);
+/// CSV of boundary segments: lambda1_a,lambda2_a,lambda1_b,lambda2_b.
+std::string boundary_csv(const StabilityMap& map);
+
+/// "<stem>_boundary.csv" next to "<stem>.csv".
+std::string boundary_path(const std::string& csv_path);
+
+/// The provenance every sidecar records: program, version, git revision, command line, time.
+nlohmann::json provenance(int argc, char** argv);
+
+/// Formats a double with 12 significant digits.
+std::string fmt(double v);
+
+} // namespace mfstab::cli

@@ -1,0 +1,103 @@
+#include "plots.hpp"
+
+#include <gnuplot-iostream.h>
+
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+#include <unistd.h>
+
+namespace mfstab::figures {
+
+namespace {
+
+// Runs `body` once per terminal (PNG, SVG) into temporary files, then renames them into place, and
+// saves the script (PNG variant) as <stem>.gp.
+void render(const std::string& stem, const std::string& body) {
+  const std::string pid = std::to_string(::getpid());
+  const struct {
+    const char* ext;
+    const char* terminal;
+  } outputs[] = {{".png", "pngcairo size 900,800 font 'Sans,12'"},
+                 {".svg", "svg size 900,800 font 'Sans,12' background '#ffffff'"}};
+  for (const auto& o : outputs) {
+    const std::string tmp = stem + o.ext + ".tmp." + pid;
+    std::ostringstream script;
+    script << "set terminal " << o.terminal << "\nset output '" << tmp << "'\n"
+           << body << "\nunset output\n";
+    {
+      Gnuplot gp("gnuplot -persist 2>&1");
+      gp << script.str();
+      gp << "exit\n";
+    } // waits for gnuplot to finish
+    std::ifstream check(tmp);
+    if (!check.good()) throw std::runtime_error("gnuplot did not write '" + tmp + "'");
+    if (std::rename(tmp.c_str(), (stem + o.ext).c_str()) != 0)
+      throw std::runtime_error("cannot move '" + tmp + "' into place");
+    if (std::string(o.ext) == ".png") {
+      const std::string gp_tmp = stem + ".gp.tmp." + pid;
+      std::ofstream(gp_tmp) << "# Redraw with: gnuplot " << stem << ".gp\nset terminal "
+                            << o.terminal << "\nset output '" << stem << ".png'\n"
+                            << body << "\n";
+      std::rename(gp_tmp.c_str(), (stem + ".gp").c_str());
+    }
+  }
+}
+
+} // namespace
+
+void plot_stable_domain(const DomainPanel& p) {
+  std::ostringstream s;
+  s << "set datafile separator ','\n"
+       "set title \""
+    << p.title
+    << "\"\n"
+       "set xlabel 'lambda_1'\nset ylabel 'lambda_2'\n"
+       "set size ratio -1\n"
+       "set palette defined (0 '#9ed39b', 1 '#cfe8a9', 2 '#f4f4f4', 3 '#b0b0b0')\n"
+       "set cbrange [-0.5:3.5]\n"
+       "set cbtics ('stable' 0, 'neutral' 1, 'unstable' 2, 'degenerate' 3)\n"
+       "set key outside bottom center horizontal\n"
+       "code(s) = s eq 'stable' ? 0 : s eq 'neutral' ? 1 : s eq 'unstable' ? 2 : 3\n"
+       "plot '"
+    << p.map_csv
+    << "' every ::1 using 1:2:(code(strcol(3))) with image notitle, \\\n"
+       "     '"
+    << p.boundary_csv
+    << "' every ::1 using 1:2:($3-$1):($4-$2) with vectors nohead lw 3 lc rgb '#1b5e20' title "
+       "'method boundary', \\\n"
+       "     '"
+    << p.exact_boundary_csv
+    << "' every ::1 using 1:2:($3-$1):($4-$2) with vectors nohead lw 2 dt 2 lc rgb '#000000' title "
+       "'exact (material) boundary'\n";
+  render(p.output_stem, s.str());
+}
+
+void plot_dispersion_branches(const std::string& csv, const std::string& title,
+                              const std::vector<std::pair<double, std::string>>& ticks,
+                              const std::string& output_stem) {
+  std::ostringstream s;
+  s << "set datafile separator ','\n"
+       "set title \""
+    << title
+    << "\"\n"
+       "set xlabel 'path through the Brillouin zone'\n"
+       "set ylabel 'Re(omega^2) (rad^2/s^2)'\nset y2label 'growth rate Im(omega) (1/s)'\n"
+       "set y2tics\nset ytics nomirror\nset grid xtics\nset key top left\n"
+       "set xtics (";
+  for (std::size_t i = 0; i < ticks.size(); ++i)
+    s << (i ? ", " : "") << "'" << ticks[i].second << "' " << ticks[i].first;
+  s << ")\n"
+       "plot '"
+    << csv
+    << "' every ::1 using 1:4 with lines lw 2 title 'branch 1', \\\n"
+       "     '"
+    << csv
+    << "' every ::1 using 1:5 with lines lw 2 title 'branch 2', \\\n"
+       "     '"
+    << csv << "' every ::1 using 1:8 axes x1y2 with lines lw 2 dt 2 title 'growth rate'\n";
+  render(output_stem, s.str());
+}
+
+} // namespace mfstab::figures

@@ -1,0 +1,28 @@
+// Figures through gnuplot (gnuplot-iostream). Plotting lives here, never in the numerical
+// libraries. Every figure is written with the gnuplot script that draws it, so it can be redrawn
+// from its data.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace mfstab::figures {
+
+struct DomainPanel {
+  std::string title;
+  std::string map_csv;            // states of the method (mfstab map format)
+  std::string boundary_csv;       // its boundary segments
+  std::string exact_boundary_csv; // the exact material's boundary, drawn over it
+  std::string output_stem;        // writes <stem>.png, <stem>.svg and <stem>.gp
+};
+
+/// A stable-domain panel: verdicts as a coloured image, method and exact boundaries as curves.
+void plot_stable_domain(const DomainPanel& panel);
+
+/// Dispersion branches along a path through the zone (mfstab point CSV): Re(omega^2) of each branch
+/// and the growth rate, against the path coordinate; writes <stem>.png, <stem>.svg, <stem>.gp.
+void plot_dispersion_branches(const std::string& csv, const std::string& title,
+                              const std::vector<std::pair<double, std::string>>& ticks,
+                              const std::string& output_stem);
+
+} // namespace mfstab::figures

@@ -1,0 +1,13 @@
+# Core library: weights, kernels, materials, arrangements, finite-element mapping, internal force.
+add_library(mfstab_core
+  mfstab/weight_function.cpp
+  mfstab/material.cpp
+  mfstab/material_stability.cpp
+  mfstab/particle_model.cpp
+  mfstab/neighbour_search.cpp
+  mfstab/finite_element_mapping.cpp
+  mfstab/arrangement.cpp
+  mfstab/internal_force.cpp)
+add_library(mfstab::core ALIAS mfstab_core)
+target_include_directories(mfstab_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(mfstab_core PUBLIC Eigen3::Eigen PRIVATE mfstab_warnings)

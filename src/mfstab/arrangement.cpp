@@ -1,0 +1,112 @@
+#include "mfstab/arrangement.hpp"
+
+namespace mfstab {
+
+std::string to_string(Arrangement a) {
+  return a == Arrangement::centre ? "centre" : "triangles";
+}
+
+Arrangement arrangement_from_string(const std::string& name) {
+  if (name == "centre") return Arrangement::centre;
+  if (name == "triangles") return Arrangement::triangles;
+  throw InvalidInput("unknown arrangement '" + name + "': allowed are centre, triangles");
+}
+
+namespace {
+
+void check_lattice_size(int n, double h, const char* name) {
+  if (n < 1) throw InvalidInput(std::string(name) + " = " + std::to_string(n) + ": must be >= 1");
+  if (!(h > 0.0) || !std::isfinite(h))
+    throw InvalidInput("particle spacing h = " + num(h) + " m: must be positive");
+}
+
+} // namespace
+
+ParticleModel<1> make_chain(int n, double h, Integration integration, bool periodic) {
+  check_lattice_size(n, h, "number of cells n");
+  ParticleModel<1> m;
+  m.spacing = h;
+  m.integration = integration;
+  m.box.cell(0, 0) = n * h;
+  m.box.periodic[0] = periodic;
+  const int np = periodic ? n : n + 1;
+  const bool sp = integration == Integration::stress_points;
+  for (int i = 0; i < np; ++i) {
+    const bool end = !periodic && (i == 0 || i == n);
+    Vec<1> X(i * h);
+    m.X.push_back(X);
+    m.mass_volume.push_back(end ? 0.5 * h : h);
+    m.quadrature.push_back({X, (sp ? 0.5 : 1.0) * (end ? 0.5 * h : h), i});
+  }
+  if (sp)
+    for (int i = 0; i < n; ++i)
+      m.quadrature.push_back({Vec<1>((i + 0.5) * h), 0.5 * h, -1});
+  return m;
+}
+
+ParticleModel<2> make_square_lattice(int n1, int n2, double h, Integration integration,
+                                     bool periodic) {
+  check_lattice_size(n1, h, "number of cells n1");
+  check_lattice_size(n2, h, "number of cells n2");
+  ParticleModel<2> m;
+  m.spacing = h;
+  m.integration = integration;
+  m.box.cell = Mat<2>::Identity();
+  m.box.cell(0, 0) = n1 * h;
+  m.box.cell(1, 1) = n2 * h;
+  m.box.periodic = {periodic, periodic};
+  const int p1 = periodic ? n1 : n1 + 1, p2 = periodic ? n2 : n2 + 1;
+  const bool sp = integration == Integration::stress_points;
+  for (int j = 0; j < p2; ++j)
+    for (int i = 0; i < p1; ++i) {
+      // Share of the h x h Voronoi cell inside a free block: 1/2 on edges, 1/4 at corners.
+      double share = 1.0;
+      if (!periodic) {
+        if (i == 0 || i == n1) share *= 0.5;
+        if (j == 0 || j == n2) share *= 0.5;
+      }
+      const Vec<2> X(i * h, j * h);
+      m.X.push_back(X);
+      m.mass_volume.push_back(share * h * h);
+      // With stress points the particle's Voronoi cell is the rotated square of area h^2/2;
+      // cut by a free edge, it keeps the same share.
+      m.quadrature.push_back(
+          {X, share * (sp ? 0.5 : 1.0) * h * h, static_cast<int>(m.X.size() - 1)});
+    }
+  if (sp)
+    for (int j = 0; j < n2; ++j)
+      for (int i = 0; i < n1; ++i)
+        m.quadrature.push_back({Vec<2>((i + 0.5) * h, (j + 0.5) * h), 0.5 * h * h, -1});
+  return m;
+}
+
+SimplexMesh<2> make_triangulated_lattice_mesh(int n1, int n2, double h, bool periodic) {
+  check_lattice_size(n1, h, "number of cells n1");
+  check_lattice_size(n2, h, "number of cells n2");
+  SimplexMesh<2> mesh;
+  mesh.box.cell = Mat<2>::Identity();
+  mesh.box.cell(0, 0) = n1 * h;
+  mesh.box.cell(1, 1) = n2 * h;
+  mesh.box.periodic = {periodic, periodic};
+  const int p1 = periodic ? n1 : n1 + 1, p2 = periodic ? n2 : n2 + 1;
+  for (int j = 0; j < p2; ++j)
+    for (int i = 0; i < p1; ++i)
+      mesh.nodes.emplace_back(i * h, j * h);
+  auto node = [&](int i, int j) { return (j % p2) * p1 + (i % p1); };
+  for (int j = 0; j < n2; ++j)
+    for (int i = 0; i < n1; ++i) {
+      const int a = node(i, j), b = node(i + 1, j), c = node(i + 1, j + 1), d = node(i, j + 1);
+      mesh.elements.push_back({a, b, c});
+      mesh.elements.push_back({a, c, d});
+    }
+  return mesh;
+}
+
+ParticleModel<2> make_lattice(Arrangement arrangement, int n1, int n2, double h,
+                              Integration integration, bool periodic) {
+  if (arrangement == Arrangement::centre)
+    return make_square_lattice(n1, n2, h, integration, periodic);
+  return model_from_mesh(make_triangulated_lattice_mesh(n1, n2, h, periodic), integration, h);
+}
+
+} // namespace mfstab

@@ -1,0 +1,41 @@
+// Regular particle arrangements with their quadrature points and volumes.
+//
+//   chain          1D, particles at i h, stress points at the midpoints (i + 1/2) h;
+//                  V^M = V^S = h/2 (the Voronoi cells of the combined set), V^0 = h.
+//   square/centre  2D square lattice, stress points at the cell centres; the combined set is a
+//   square
+//                  lattice rotated by 45 degrees, so V^M = V^S = h^2/2, V^0 = h^2.
+//   triangles      2D square lattice, each cell split into two triangles along the diagonal from
+//                  (0,0) to (1,1); stress points and volumes by the finite-element mapping (eq.
+//                  11-12): V^S = h^2/3 at each centroid, V^M = h^2/3, V^0 = h^2.
+// Nodal integration (eq. 7) keeps only the particles, with V^M = V^0. All arrangements can be
+// periodic (a cell of n1 x n2 lattice cells, n h wide) or free-standing blocks of n + 1 particles
+// per side.
+#pragma once
+
+#include "mfstab/finite_element_mapping.hpp"
+#include "mfstab/particle_model.hpp"
+
+#include <string>
+
+namespace mfstab {
+
+enum class Arrangement { centre, triangles };
+std::string to_string(Arrangement a);
+Arrangement arrangement_from_string(const std::string& name);
+
+/// 1D chain of n cells of spacing h (m). Periodic: n particles; free: n + 1 particles.
+ParticleModel<1> make_chain(int n, double h, Integration integration, bool periodic);
+
+/// 2D square lattice of n1 x n2 cells with cell-centre stress points (or nodal integration).
+ParticleModel<2> make_square_lattice(int n1, int n2, double h, Integration integration,
+                                     bool periodic);
+
+/// The triangle mesh of an n1 x n2 square lattice (two triangles per cell).
+SimplexMesh<2> make_triangulated_lattice_mesh(int n1, int n2, double h, bool periodic);
+
+/// Either arrangement by name.
+ParticleModel<2> make_lattice(Arrangement arrangement, int n1, int n2, double h,
+                              Integration integration, bool periodic);
+
+} // namespace mfstab

@@ -1,0 +1,134 @@
+#include "mfstab/internal_force.hpp"
+
+#include <cmath>
+
+namespace mfstab {
+
+std::string to_string(KernelFrame k) {
+  return k == KernelFrame::lagrangian ? "lagrangian" : "eulerian";
+}
+KernelFrame kernel_frame_from_string(const std::string& name) {
+  if (name == "lagrangian") return KernelFrame::lagrangian;
+  if (name == "eulerian") return KernelFrame::eulerian;
+  throw InvalidInput("unknown kernel '" + name + "': allowed are lagrangian, eulerian");
+}
+std::string to_string(EulerianSupport s) {
+  return s == EulerianSupport::fixed ? "fixed" : "scaled";
+}
+EulerianSupport eulerian_support_from_string(const std::string& name) {
+  if (name == "fixed") return EulerianSupport::fixed;
+  if (name == "scaled") return EulerianSupport::scaled;
+  throw InvalidInput("unknown Eulerian support '" + name + "': allowed are fixed, scaled");
+}
+std::string to_string(GradientKind kind) {
+  return kind == GradientKind::shepard ? "shepard" : "corrected";
+}
+GradientKind gradient_kind_from_string(const std::string& name) {
+  if (name == "shepard") return GradientKind::shepard;
+  if (name == "corrected") return GradientKind::corrected;
+  throw InvalidInput("unknown gradient '" + name + "': allowed are shepard, corrected");
+}
+
+void KernelSettings::validate() const {
+  if (!(support_ratio > 1.0) || !(support_ratio <= 10.0))
+    throw InvalidInput("support ratio R0/h = " + num(support_ratio) +
+                       ": must lie in (1, 10] (R0 <= h leaves a particle without neighbours)");
+}
+
+template <int dim>
+Configuration<dim> homogeneous_configuration(const ParticleModel<dim>& model, const Mat<dim>& F) {
+  if (!(F.determinant() > 0.0))
+    throw InvalidInput("deformation gradient with det F = " + num(F.determinant()) +
+                       ": must be positive");
+  Configuration<dim> c;
+  c.cell_deformation = F;
+  c.x.reserve(model.X.size());
+  for (const Vec<dim>& X : model.X)
+    c.x.push_back(F * X);
+  return c;
+}
+
+template <int dim>
+InternalForce<dim>::InternalForce(ParticleModel<dim> model, KernelSettings settings,
+                                  Material material)
+    : model_(std::move(model)), settings_(settings), material_(std::move(material)) {
+  settings_.validate();
+  if (!(model_.spacing > 0.0))
+    throw InvalidInput("particle spacing h = " + num(model_.spacing) + " m: must be > 0");
+  if (model_.X.empty()) throw InvalidInput("particle model has no particles");
+  cell_inverse_ = model_.box.cell.inverse();
+  const double R0 = support_radius();
+  const NeighbourSearch<dim> search(model_.X, model_.box, R0);
+  stencil_.resize(model_.quadrature.size());
+  for (std::size_t q = 0; q < model_.quadrature.size(); ++q) {
+    ReferenceStencil<dim>& st = stencil_[q];
+    search.for_each_within(model_.quadrature[q].X,
+                           [&](int j, const Vec<dim>& d, const Eigen::Matrix<int, dim, 1>& n) {
+                             st.particle.push_back(j);
+                             st.image.push_back(n);
+                             st.offset.push_back(d);
+                           });
+    try {
+      KernelAtPoint<dim, double> k =
+          evaluate_kernel<dim, double>(st.offset, settings_.weight, R0, settings_.gradient);
+      st.w = std::move(k.w);
+      st.grad = std::move(k.grad);
+    } catch (const DegenerateDiscretisation& e) {
+      throw DegenerateDiscretisation(std::string(e.what()) + ", at " + describe(q) +
+                                     " (support ratio R0/h = " + num(settings_.support_ratio) +
+                                     ")");
+    }
+  }
+}
+
+template <int dim>
+double InternalForce<dim>::current_support_radius(const Mat<dim>& cell_deformation) const {
+  double R0 = support_radius();
+  if (settings_.eulerian_support == EulerianSupport::scaled)
+    R0 *= std::pow(cell_deformation.determinant(), 1.0 / dim);
+  return R0;
+}
+
+template <int dim>
+NeighbourSearch<dim> InternalForce<dim>::current_search(const Configuration<dim>& c) const {
+  PeriodicBox<dim> box = model_.box;
+  box.cell = c.cell_deformation * model_.box.cell;
+  return NeighbourSearch<dim>(c.x, box, current_support_radius(c.cell_deformation));
+}
+
+template <int dim>
+std::vector<Vec<dim>> InternalForce<dim>::assemble(const Configuration<dim>& c) const {
+  if (c.x.size() != model_.X.size())
+    throw InvalidInput("configuration has " + std::to_string(c.x.size()) +
+                       " positions but the model has " + std::to_string(model_.X.size()) +
+                       " particles");
+  std::optional<NeighbourSearch<dim>> search;
+  if (settings_.frame == KernelFrame::eulerian) search.emplace(current_search(c));
+  auto pos = [&](int J) -> const Vec<dim>& { return c.x[J]; };
+  std::vector<Vec<dim>> f(model_.X.size(), Vec<dim>::Zero());
+  for (std::size_t q = 0; q < model_.quadrature.size(); ++q) {
+    const QuadratureContribution<dim, double> qc =
+        contribution<double>(q, pos, c, search ? &*search : nullptr);
+    for (std::size_t k = 0; k < qc.particle.size(); ++k)
+      f[qc.particle[k]] += qc.force[k];
+  }
+  return f;
+}
+
+template <int dim>
+std::string InternalForce<dim>::describe(std::size_t q) const {
+  const QuadraturePoint<dim>& qp = model_.quadrature[q];
+  return std::string(qp.is_stress_point() ? "stress point" : "particle quadrature point") + " " +
+         std::to_string(q) +
+         (qp.is_stress_point() ? "" : " (particle " + std::to_string(qp.particle) + ")") +
+         " at X = " + format_point(qp.X);
+}
+
+template Configuration<1> homogeneous_configuration(const ParticleModel<1>&, const Mat<1>&);
+template Configuration<2> homogeneous_configuration(const ParticleModel<2>&, const Mat<2>&);
+template Configuration<3> homogeneous_configuration(const ParticleModel<3>&, const Mat<3>&);
+template class InternalForce<1>;
+template class InternalForce<2>;
+template class InternalForce<3>;
+
+} // namespace mfstab

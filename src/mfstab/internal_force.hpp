@@ -1,0 +1,237 @@
+// The internal force of the stress-point meshfree method (paper eq. 6-8), written once for the
+// dynamics solver and for the stability analysis, which linearises exactly this code.
+//
+// For each quadrature point q (a particle for nodal integration, eq. 7, or a particle or stress
+// point, eq. 8) with reference volume V_q:
+//   Lagrangian kernel: kernel, neighbours and corrected gradients g_J = grad_X w_J(X_q) fixed in
+//   the
+//     reference frame;  F_q = sum_J x_J (x) g_J (eq. 15),  P_q = dpsi/dF,
+//     f_I += V_q P_q g_I                                         (first Piola-Kirchhoff, reference
+//     volume)
+//   Eulerian kernel: kernel and neighbours in the current frame at x_q;  gamma_J = grad_x w_J(x_q),
+//     F_q^-1 = sum_J X_J (x) gamma_J,  sigma_q = P_q F_q^T / J_q,  v_q = J_q V_q,
+//     f_I += v_q sigma_q gamma_I                                 (Cauchy stress, current volume)
+// Stress points move with the particles through eq. (2): x_s = sum_J w_J(X_s) x_J (reference
+// Shepard functions), for both kernels. The Eulerian support radius is R0 = ratio * h in the
+// current frame, either fixed or scaled by det(F_box)^(1/dim), F_box the deformation of the
+// periodic cell.
+//
+// Forces in N per m^(3-dim) (Pa m^(dim-1)): in 2D, N per metre of thickness.
+//
+// Every function here is templated on the scalar type, so that the analysis can push automatic-
+// differentiation numbers through the same lines that the solver runs with doubles.
+//
+// Example:
+//   InternalForce<2> force(model, settings, PaperHyperelastic{});
+//   Configuration<2> c = homogeneous_configuration(model, F);
+//   std::vector<Vec<2>> f = force.assemble(c);
+#pragma once
+
+#include "mfstab/kernel.hpp"
+#include "mfstab/material.hpp"
+#include "mfstab/neighbour_search.hpp"
+#include "mfstab/particle_model.hpp"
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace mfstab {
+
+enum class KernelFrame { lagrangian, eulerian };
+enum class EulerianSupport { fixed, scaled };
+std::string to_string(KernelFrame k);
+KernelFrame kernel_frame_from_string(const std::string& name);
+std::string to_string(EulerianSupport s);
+EulerianSupport eulerian_support_from_string(const std::string& name);
+
+struct KernelSettings {
+  KernelFrame frame = KernelFrame::lagrangian;
+  WeightKind weight = WeightKind::quartic;
+  double support_ratio = 2.0; // R0 / h
+  GradientKind gradient = GradientKind::corrected;
+  EulerianSupport eulerian_support = EulerianSupport::fixed;
+  /// Throws InvalidInput naming the offending value and the allowed range.
+  void validate() const;
+};
+
+/// The current state: particle positions and the deformation of the periodic cell.
+template <int dim>
+struct Configuration {
+  std::vector<Vec<dim>> x;                          // current positions (m)
+  Mat<dim> cell_deformation = Mat<dim>::Identity(); // current cell = F_box * reference cell
+};
+
+/// x_I = F X_I for every particle, and F_box = F.
+template <int dim>
+Configuration<dim> homogeneous_configuration(const ParticleModel<dim>& model, const Mat<dim>& F);
+
+/// What one quadrature point contributes: its deformation, stress and the forces on its particles.
+template <int dim, class S>
+struct QuadratureContribution {
+  Mat<dim, S> F;                  // deformation gradient at the point
+  Mat<dim, S> P;                  // first Piola-Kirchhoff stress (in-plane block), Pa
+  std::vector<int> particle;      // particles receiving force
+  std::vector<Vec<dim, S>> force; // force on each of them (added to f_int)
+};
+
+/// The reference-frame stencil of a quadrature point: neighbours with their periodic images,
+/// Shepard functions (used for slaving stress points) and corrected gradients (Lagrangian kernel).
+template <int dim>
+struct ReferenceStencil {
+  std::vector<int> particle;
+  std::vector<Eigen::Matrix<int, dim, 1>> image;
+  std::vector<Vec<dim>> offset; // X_J + cell * image - X_q
+  std::vector<double> w;
+  std::vector<Vec<dim>> grad;
+};
+
+template <int dim>
+class InternalForce {
+public:
+  /// Precomputes the reference stencils; throws InvalidInput / DegenerateDiscretisation.
+  InternalForce(ParticleModel<dim> model, KernelSettings settings, Material material);
+
+  const ParticleModel<dim>& model() const { return model_; }
+  const KernelSettings& settings() const { return settings_; }
+  const Material& material() const { return material_; }
+  const ReferenceStencil<dim>& stencil(std::size_t q) const { return stencil_[q]; }
+  /// Reference support radius R0 = ratio * h (m).
+  double support_radius() const { return settings_.support_ratio * model_.spacing; }
+  /// Eulerian support radius in the current frame for this cell deformation (m).
+  double current_support_radius(const Mat<dim>& cell_deformation) const;
+
+  /// Neighbour search over the current positions (needed by the Eulerian kernel only).
+  NeighbourSearch<dim> current_search(const Configuration<dim>& c) const;
+
+  /// Current position of quadrature point q for positions `pos(J)` (eq. 2 for stress points).
+  template <class S, class Positions>
+  Vec<dim, S> quadrature_position(std::size_t q, const Positions& pos,
+                                  const Mat<dim>& cell_now) const;
+
+  /// The contribution of quadrature point q. `pos(J)` returns the current position of particle J as
+  /// a Vec<dim, S>; `cfg` holds the same positions as doubles (for neighbour search and the cell);
+  /// `search` is current_search(cfg) for the Eulerian kernel (ignored for the Lagrangian one).
+  template <class S, class Positions>
+  QuadratureContribution<dim, S> contribution(std::size_t q, const Positions& pos,
+                                              const Configuration<dim>& cfg,
+                                              const NeighbourSearch<dim>* search) const;
+
+  /// All internal forces f_int (eq. 8), one per particle.
+  std::vector<Vec<dim>> assemble(const Configuration<dim>& c) const;
+
+private:
+  ParticleModel<dim> model_;
+  KernelSettings settings_;
+  Material material_;
+  std::vector<ReferenceStencil<dim>> stencil_;
+  Mat<dim> cell_inverse_;
+
+  std::string describe(std::size_t q) const;
+};
+
+// ---- implementation of the templated parts
+// ---------------------------------------------------------
+
+template <int dim>
+template <class S, class Positions>
+Vec<dim, S> InternalForce<dim>::quadrature_position(std::size_t q, const Positions& pos,
+                                                    const Mat<dim>& cell_now) const {
+  const QuadraturePoint<dim>& qp = model_.quadrature[q];
+  if (!qp.is_stress_point()) return pos(qp.particle);
+  // x_s = X_s + sum_J w_J(X_s) (x_J + cell image - X_J - reference image)   (eq. 2, displacement
+  // form)
+  const ReferenceStencil<dim>& st = stencil_[q];
+  Vec<dim, S> x = qp.X.template cast<S>();
+  const Mat<dim> cell_ref = model_.box.cell;
+  for (std::size_t k = 0; k < st.particle.size(); ++k) {
+    const int J = st.particle[k];
+    const Vec<dim> shift =
+        (cell_now - cell_ref) * st.image[k].template cast<double>() - model_.X[J];
+    x += (pos(J) + shift.template cast<S>()) * S(st.w[k]);
+  }
+  return x;
+}
+
+template <int dim>
+template <class S, class Positions>
+QuadratureContribution<dim, S>
+InternalForce<dim>::contribution(std::size_t q, const Positions& pos, const Configuration<dim>& cfg,
+                                 const NeighbourSearch<dim>* search) const {
+  const QuadraturePoint<dim>& qp = model_.quadrature[q];
+  const Mat<dim>& Fbox = cfg.cell_deformation;
+  const Mat<dim> cell_now = Fbox * model_.box.cell;
+  QuadratureContribution<dim, S> out;
+  if (settings_.frame == KernelFrame::lagrangian) {
+    const ReferenceStencil<dim>& st = stencil_[q];
+    // F = sum_J (x_J + image - c) (x) g_J; c (any constant, here the first neighbour) drops out
+    // since sum_J g_J = 0, and keeps round-off independent of the distance to the origin.
+    const Vec<dim> c = cfg.x[st.particle[0]] + cell_now * st.image[0].template cast<double>();
+    out.F = Mat<dim, S>::Constant(S(0.0));
+    for (std::size_t k = 0; k < st.particle.size(); ++k) {
+      const Vec<dim> shift = cell_now * st.image[k].template cast<double>() - c;
+      out.F += (pos(st.particle[k]) + shift.template cast<S>()) *
+               st.grad[k].template cast<S>().transpose();
+    }
+    if (!(value_of(out.F.determinant()) > 0.0))
+      throw DegenerateDiscretisation("det F = " + num(value_of(out.F.determinant())) + " at " +
+                                     describe(q) + ": must be positive");
+    const Mat<3, S> P3 = first_piola(material_, embed_in_3d<dim, S>(out.F));
+    out.P = P3.template topLeftCorner<dim, dim>();
+    out.particle = st.particle;
+    out.force.resize(st.particle.size());
+    for (std::size_t k = 0; k < st.particle.size(); ++k)
+      out.force[k] = (out.P * st.grad[k].template cast<S>()) * S(qp.volume);
+    return out;
+  }
+
+  // Eulerian kernel.
+  const Vec<dim, S> xq = quadrature_position<S>(q, pos, cell_now);
+  Vec<dim> xq_value;
+  for (int a = 0; a < dim; ++a)
+    xq_value(a) = value_of(xq(a));
+  std::vector<int> nb;
+  std::vector<Eigen::Matrix<int, dim, 1>> img;
+  search->for_each_within(xq_value,
+                          [&](int j, const Vec<dim>&, const Eigen::Matrix<int, dim, 1>& n) {
+                            nb.push_back(j);
+                            img.push_back(n);
+                          });
+  std::vector<Vec<dim, S>> offsets(nb.size());
+  for (std::size_t k = 0; k < nb.size(); ++k)
+    offsets[k] = pos(nb[k]) + (cell_now * img[k].template cast<double>()).template cast<S>() - xq;
+  KernelAtPoint<dim, S> kern;
+  try {
+    kern = evaluate_kernel<dim, S>(offsets, settings_.weight, current_support_radius(Fbox),
+                                   settings_.gradient);
+  } catch (const DegenerateDiscretisation& e) {
+    throw DegenerateDiscretisation(std::string(e.what()) + ", at " + describe(q) +
+                                   " (current x = " + format_point(xq_value) + ")");
+  }
+  // F^-1 = sum_J (X_J + reference image - X_q) (x) gamma_J
+  Mat<dim, S> Finv = Mat<dim, S>::Constant(S(0.0));
+  for (std::size_t k = 0; k < nb.size(); ++k) {
+    const Vec<dim> dX = model_.X[nb[k]] + model_.box.cell * img[k].template cast<double>() - qp.X;
+    Finv += dX.template cast<S>() * kern.grad[k].transpose();
+  }
+  if (!(value_of(Finv.determinant()) > 0.0))
+    throw DegenerateDiscretisation("det F^-1 = " + num(value_of(Finv.determinant())) + " at " +
+                                   describe(q) + ": must be positive");
+  out.F = Finv.inverse();
+  const Mat<3, S> P3 = first_piola(material_, embed_in_3d<dim, S>(out.F));
+  out.P = P3.template topLeftCorner<dim, dim>();
+  // v sigma gamma_I = J V (P F^T / J) gamma_I = V P F^T gamma_I
+  const Mat<dim, S> G = (out.P * out.F.transpose()) * S(qp.volume);
+  out.particle = nb;
+  out.force.resize(nb.size());
+  for (std::size_t k = 0; k < nb.size(); ++k)
+    out.force[k] = G * kern.grad[k];
+  return out;
+}
+
+extern template class InternalForce<1>;
+extern template class InternalForce<2>;
+extern template class InternalForce<3>;
+
+} // namespace mfstab

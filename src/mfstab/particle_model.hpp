@@ -1,0 +1,65 @@
+// A particle model: master particles, quadrature points and (optionally) a periodic box.
+//
+// Quadrature of the internal force (paper eq. 7 and 8): every quadrature point carries a reference
+// position and a reference volume. Quadrature points located at particles ("nodal" points, V^M in
+// eq. 8) name their particle; stress points (V^S) do not, and their motion is slaved to the
+// particles through the approximation eq. (2): x_s = sum_J w_J(X_s) x_J with reference-frame
+// Shepard functions. Nodal integration (eq. 7) is the case without stress points, with V^M = V^0.
+// The lumped mass of particle I is m_I = rho0 V^0_I (eq. 5); V^0 is separate from the quadrature
+// volumes.
+#pragma once
+
+#include "mfstab/types.hpp"
+
+#include <array>
+#include <string>
+#include <vector>
+
+namespace mfstab {
+
+enum class Integration { nodal, stress_points };
+std::string to_string(Integration i);
+Integration integration_from_string(const std::string& name);
+
+/// A parallelepiped cell; periodic along the directions flagged. Columns of `cell` are the cell
+/// vectors (m).
+template <int dim>
+struct PeriodicBox {
+  Mat<dim> cell = Mat<dim>::Identity();
+  std::array<bool, dim> periodic{};
+  bool any_periodic() const {
+    for (bool p : periodic)
+      if (p) return true;
+    return false;
+  }
+};
+
+template <int dim>
+struct QuadraturePoint {
+  Vec<dim> X;    // reference position (m)
+  double volume; // reference volume (m^dim)
+  int particle;  // index of the particle it sits at, or -1 for a stress point
+  bool is_stress_point() const { return particle < 0; }
+};
+
+template <int dim>
+struct ParticleModel {
+  std::vector<Vec<dim>> X;         // reference positions of the master particles (m)
+  std::vector<double> mass_volume; // V^0_I, m_I = rho0 V^0_I (m^dim)
+  std::vector<QuadraturePoint<dim>> quadrature;
+  PeriodicBox<dim> box; // reference cell, for periodic models
+  double spacing = 0.0; // characteristic particle spacing h (m); support R0 = ratio * h
+  Integration integration = Integration::nodal;
+
+  std::size_t num_particles() const { return X.size(); }
+  /// Sum of the quadrature volumes (m^dim); equals the body's volume for a consistent model.
+  double quadrature_volume() const;
+  /// Sum of the lumped volumes V^0 (m^dim).
+  double total_mass_volume() const;
+};
+
+extern template struct ParticleModel<1>;
+extern template struct ParticleModel<2>;
+extern template struct ParticleModel<3>;
+
+} // namespace mfstab

@@ -1,0 +1,90 @@
+// Radial weight functions W(q), q = R / R0, with R0 the support radius: W(q) = 0 for q >= 1.
+//
+// Support convention (one for all weights): R0 is the radius beyond which W vanishes. All weights
+// are scaled so that W(0) = 1; the Shepard kernel (eq. 3) divides by sum W, so no normalisation
+// constant is needed. The "support ratio" used by the programs is R0 / h, h the particle spacing.
+//
+//   quartic     W = 1 - 6q^2 + 8q^3 - 3q^4                     (paper eq. 4), C2 at q = 1
+//   cubic       cubic B-spline: with s = 2q,
+//               W = 1 - 3/2 s^2 + 3/4 s^3 (s < 1), 1/4 (2 - s)^3 (1 <= s < 2)
+//   wendland-c2 W = (1 - q)^4 (1 + 4q)                          (Wendland C2)
+//
+// Besides W, dW/dq and d2W/dq2, each weight provides W'(q)/q, finite at q = 0, so that gradients
+// grad_x W = W'(q)/(q R0^2) (x - x_J) are evaluated without dividing by R.
+#pragma once
+
+#include <array>
+#include <string>
+
+namespace mfstab {
+
+enum class WeightKind { quartic, cubic, wendland_c2 };
+
+/// "quartic", "cubic", "wendland-c2".
+std::string to_string(WeightKind kind);
+/// Inverse of to_string; throws InvalidInput naming the text and the allowed names.
+WeightKind weight_kind_from_string(const std::string& name);
+inline constexpr std::array<WeightKind, 3> all_weight_kinds{WeightKind::quartic, WeightKind::cubic,
+                                                            WeightKind::wendland_c2};
+
+/// Value W(q). Zero for q >= 1. q must be >= 0.
+template <class S>
+S weight_value(WeightKind kind, const S& q);
+/// W'(q) / q, finite at q = 0 (all three weights have W'(0) = 0). Zero for q >= 1.
+template <class S>
+S weight_slope_over_q(WeightKind kind, const S& q);
+
+/// First derivative dW/dq (double only; used by analysis and tests).
+double weight_slope(WeightKind kind, double q);
+/// Second derivative d2W/dq2 (double only).
+double weight_curvature(WeightKind kind, double q);
+
+// ---- implementation (templated on the scalar so that automatic differentiation passes through)
+// ----
+
+template <class S>
+S weight_value(WeightKind kind, const S& q) {
+  if (q >= 1.0) return S(0.0);
+  switch (kind) {
+  case WeightKind::quartic: {
+    const S q2 = q * q;
+    return 1.0 - 6.0 * q2 + 8.0 * q2 * q - 3.0 * q2 * q2;
+  }
+  case WeightKind::cubic: {
+    const S s = 2.0 * q;
+    if (s < 1.0) return 1.0 - 1.5 * s * s + 0.75 * s * s * s;
+    const S t = 2.0 - s;
+    return 0.25 * t * t * t;
+  }
+  case WeightKind::wendland_c2: {
+    const S t = 1.0 - q;
+    const S t2 = t * t;
+    return t2 * t2 * (1.0 + 4.0 * q);
+  }
+  }
+  return S(0.0);
+}
+
+template <class S>
+S weight_slope_over_q(WeightKind kind, const S& q) {
+  if (q >= 1.0) return S(0.0);
+  switch (kind) {
+  case WeightKind::quartic: { // W' = -12 q (1 - q)^2
+    const S t = 1.0 - q;
+    return -12.0 * t * t;
+  }
+  case WeightKind::cubic: { // dW/dq = 2 dW/ds
+    const S s = 2.0 * q;
+    if (s < 1.0) return -12.0 + 9.0 * s;
+    const S t = 2.0 - s;
+    return -3.0 * t * t / s;
+  }
+  case WeightKind::wendland_c2: { // W' = -20 q (1 - q)^3
+    const S t = 1.0 - q;
+    return -20.0 * t * t * t;
+  }
+  }
+  return S(0.0);
+}
+
+} // namespace mfstab
