@@ -3,6 +3,7 @@
 #include <unsupported/Eigen/AutoDiff>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 namespace mfstab {
@@ -145,7 +146,11 @@ std::vector<StiffnessBlock<dim>> stiffness_blocks(const DiscretisationSpec& spec
   }
   std::vector<StiffnessBlock<dim>> blocks;
   for (std::size_t J = 0; J < np; ++J)
-    if (K[J].cwiseAbs().maxCoeff() > 0.0) blocks.push_back({reference_offset(m, int(J)), K[J]});
+    if (K[J].cwiseAbs().maxCoeff() > 0.0) {
+      const Vec<dim> d = reference_offset(m, int(J));
+      const Eigen::Matrix<int, dim, 1> n = (d / spec.spacing).array().round().template cast<int>();
+      blocks.push_back({d, n, K[J]});
+    }
   return blocks;
 }
 
@@ -160,11 +165,31 @@ Vec<dim> base_state_residual(const DiscretisationSpec& spec, const Material& mat
 template <int dim>
 ComplexMat<dim> dispersion_matrix(const std::vector<StiffnessBlock<dim>>& blocks,
                                   const Vec<dim>& k) {
+  using C = std::complex<double>;
+  if (blocks.empty()) return ComplexMat<dim>::Zero();
+  // exp(i k.d) = prod_a z_a^n_a with z_a = exp(i k_a h): two sincos per k instead of one per block
+  double h = 0.0; // lattice spacing, from any block off the origin
+  int nmax = 0;
+  for (const auto& b : blocks) {
+    const int n = b.lattice.cwiseAbs().maxCoeff();
+    if (n > 0 && h == 0.0) h = b.offset.norm() / b.lattice.template cast<double>().norm();
+    nmax = std::max(nmax, n);
+  }
+  std::array<std::vector<C>, dim> power;
+  for (int a = 0; a < dim; ++a) {
+    power[a].assign(2 * nmax + 1, C(1.0));
+    const C z(std::cos(k(a) * h), std::sin(k(a) * h));
+    for (int n = 1; n <= nmax; ++n) {
+      power[a][nmax + n] = power[a][nmax + n - 1] * z;
+      power[a][nmax - n] = std::conj(power[a][nmax + n]);
+    }
+  }
   ComplexMat<dim> D = ComplexMat<dim>::Zero();
   for (const StiffnessBlock<dim>& b : blocks) {
-    const double phase = k.dot(b.offset);
-    D += b.K.template cast<std::complex<double>>() *
-         std::complex<double>(std::cos(phase), std::sin(phase));
+    C phase(1.0);
+    for (int a = 0; a < dim; ++a)
+      phase *= power[a][nmax + b.lattice(a)];
+    D += b.K.template cast<C>() * phase;
   }
   return D;
 }

@@ -41,10 +41,11 @@ using ComplexMat = Eigen::Matrix<std::complex<double>, dim, dim>;
 template <int dim>
 using ComplexVec = Eigen::Matrix<std::complex<double>, dim, 1>;
 
-/// One block K_0J with the reference offset X_J - X_0 (m).
+/// One block K_0J with the reference offset X_J - X_0 (m) = h * lattice (one particle per cell).
 template <int dim>
 struct StiffnessBlock {
   Vec<dim> offset;
+  Eigen::Matrix<int, dim, 1> lattice;
   Mat<dim> K; // Pa m^(dim-2)
 };
 
@@ -67,7 +68,7 @@ template <int dim>
 Vec<dim> base_state_residual(const DiscretisationSpec& spec, const Material& material,
                              const Mat<dim>& F);
 
-/// D(k) = sum_J K_0J exp(i k.offset_J).
+/// D(k) = sum_J K_0J exp(i k.offset_J), the phases built from powers of exp(i k_a h).
 template <int dim>
 ComplexMat<dim> dispersion_matrix(const std::vector<StiffnessBlock<dim>>& blocks,
                                   const Vec<dim>& k);

@@ -29,6 +29,12 @@ namespace mfstab {
 enum class Verdict { stable, neutral, unstable, degenerate };
 std::string to_string(Verdict v);
 
+/// Whether a verdict lies inside the stable domain: no exponentially growing mode (stable or
+/// neutral). This is the paper's criterion (unstable iff some omega has a negative imaginary part).
+inline bool in_stable_domain(Verdict v) {
+  return v == Verdict::stable || v == Verdict::neutral;
+}
+
 struct StabilityOptions {
   int k_samples = 16;           // samples per half axis of the zone (n above)
   double zero_tolerance = 1e-6; // on Re(mu)/s(k)

@@ -48,11 +48,6 @@ struct StabilityMap {
   int count(Verdict v) const;
 };
 
-/// Whether a verdict lies inside the stable domain: stable or neutral.
-inline bool in_stable_domain(Verdict v) {
-  return v == Verdict::stable || v == Verdict::neutral;
-}
-
 using StateFunction = std::function<StateResult<2>(const Mat<2>&)>;
 
 /// Runs the map. `state` must be safe to call from several threads at once.

@@ -46,9 +46,9 @@ template <class S>
 S weight_value(WeightKind kind, const S& q) {
   if (q >= 1.0) return S(0.0);
   switch (kind) {
-  case WeightKind::quartic: {
-    const S q2 = q * q;
-    return 1.0 - 6.0 * q2 + 8.0 * q2 * q - 3.0 * q2 * q2;
+  case WeightKind::quartic: { // 1 - 6q^2 + 8q^3 - 3q^4 = (1 - q)^3 (1 + 3q), exact near q = 1
+    const S t = 1.0 - q;
+    return t * t * t * (1.0 + 3.0 * q);
   }
   case WeightKind::cubic: {
     const S s = 2.0 * q;

@@ -1,0 +1,15 @@
+include(Catch)
+add_executable(mfstab_tests
+  main.cpp
+  test_weight_function.cpp
+  test_material.cpp
+  test_kernel.cpp
+  test_neighbour_search.cpp
+  test_finite_element_mapping.cpp
+  test_internal_force.cpp
+  test_dispersion.cpp)
+target_link_libraries(mfstab_tests PRIVATE mfstab::analysis Catch2::Catch2 mfstab_warnings)
+catch_discover_tests(mfstab_tests)
+
+add_test(NAME cli_behaviour COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli.sh $<TARGET_FILE:mfstab>)
+add_subdirectory(bench)

@@ -1,0 +1,3 @@
+# Benchmarks: built with the project, run by hand (README), never part of ctest.
+add_executable(mfstab_bench_dispersion bench_dispersion.cpp)
+target_link_libraries(mfstab_bench_dispersion PRIVATE mfstab::analysis mfstab_warnings)

@@ -1,0 +1,81 @@
+// Speed of the dispersion module (a benchmark, not a test: it prints, it asserts nothing).
+// Run: ./build/tests/bench/mfstab_bench_dispersion [threads]
+// Prints absolute times and ratios between configurations measured in the same run.
+#include "mfstab/stability_map.hpp"
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+
+using namespace mfstab;
+
+namespace {
+
+double now() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+DiscretisationSpec spec(KernelFrame frame, Integration integ) {
+  DiscretisationSpec s;
+  s.kernel.frame = frame;
+  s.integration = integ;
+  return s;
+}
+
+double per_state(const StateAnalyser<2>& an, int repeats) {
+  Mat<2> F = Mat<2>::Zero();
+  const double t0 = now();
+  for (int r = 0; r < repeats; ++r) {
+    F(0, 0) = 0.8 + 0.4 * r / repeats;
+    F(1, 1) = 1.1;
+    volatile double sink = an.analyse(F).min_normalised;
+    (void)sink;
+  }
+  return (now() - t0) / repeats;
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+  const int threads = argc > 1 ? std::atoi(argv[1]) : 0;
+  const Material mat = PaperHyperelastic{};
+  MapRequest req;
+  req.lambda1 = {0.5, 3.0, 201};
+  req.lambda2 = {0.5, 3.0, 201};
+  req.threads = threads;
+
+  const StateAnalyser<2> lag(spec(KernelFrame::lagrangian, Integration::stress_points), mat);
+  double t0 = now();
+  const StabilityMap ml = compute_map(req, [&](const Mat<2>& F) { return lag.analyse(F); });
+  const double t_lag = now() - t0;
+  t0 = now();
+  const StabilityMap me =
+      compute_map(req, [&](const Mat<2>& F) { return exact_state<2>(mat, 1000.0, F); });
+  const double t_exact = now() - t0;
+  std::printf("201 x 201 maps with boundary (threads %d):\n", threads);
+  std::printf("  Lagrangian stress points : %8.3f s  (%6.2f us/state)\n", t_lag,
+              1e6 * t_lag / 40401);
+  std::printf("  exact material           : %8.3f s  (%6.2f us/state)\n", t_exact,
+              1e6 * t_exact / 40401);
+  std::printf("  both panels              : %8.3f s  (target < 1 s)\n", t_lag + t_exact);
+  std::printf("  misclassified area       : %g\n", misclassified_area(ml, me));
+
+  std::printf("one state, full-zone analysis (single thread):\n");
+  const double lag_fast = per_state(lag, 2000);
+  StabilityOptions general;
+  general.fast_path = false;
+  const StateAnalyser<2> lag_gen(spec(KernelFrame::lagrangian, Integration::stress_points), mat,
+                                 general);
+  const double lag_general = per_state(lag_gen, 50);
+  const StateAnalyser<2> eul(spec(KernelFrame::eulerian, Integration::stress_points), mat);
+  const double eul_sp = per_state(eul, 200);
+  const StateAnalyser<2> eul_nodal(spec(KernelFrame::eulerian, Integration::nodal), mat);
+  const double eul_nd = per_state(eul_nodal, 200);
+  std::printf("  Lagrangian, closed form      : %9.1f us\n", 1e6 * lag_fast);
+  std::printf("  Lagrangian, AD + LAPACK      : %9.1f us  (%.0fx the closed form)\n",
+              1e6 * lag_general, lag_general / lag_fast);
+  std::printf("  Eulerian stress points (AD)  : %9.1f us  (target < 2000 us)\n", 1e6 * eul_sp);
+  std::printf("  Eulerian nodal (AD)          : %9.1f us  (%.2fx stress points)\n", 1e6 * eul_nd,
+              eul_nd / eul_sp);
+  return 0;
+}

@@ -1,0 +1,45 @@
+#!/usr/bin/env bash
+# Command-line behaviour: help texts, bad input (message naming the value, exit code 2, no file left
+# behind), and a small map whose CSV, boundary and JSON sidecar are complete.
+set -u
+mfstab="$1"
+work="$(mktemp -d)"
+trap 'rm -rf "$work"' EXIT
+fail=0
+check() { # description, condition...
+  local what="$1"; shift
+  if "$@"; then echo "ok: $what"; else echo "FAILED: $what"; fail=1; fi
+}
+
+for sub in map exact point figure1 chain; do
+  "$mfstab" "$sub" --help > "$work/help.txt" 2>&1
+  check "$sub --help exits 0 and documents its options" grep -q -- "--" "$work/help.txt"
+done
+
+"$mfstab" map --support 0.5 --lambda1 1:2:3 --lambda2 1:2:3 --output "$work/bad.csv" 2> "$work/err.txt"
+rc=$?
+check "bad support ratio exits with 2" test "$rc" -eq 2
+check "bad support ratio names the value and the range" grep -q "support ratio R0/h = 0.5: must lie in (1, 10]" "$work/err.txt"
+check "no output file after bad input" test ! -e "$work/bad.csv"
+
+"$mfstab" map --lambda1 -1:2:3 --lambda2 1:2:3 --output "$work/bad.csv" 2> "$work/err.txt"
+check "non-positive stretch is refused" grep -q "stretches must be positive" "$work/err.txt"
+"$mfstab" map --lambda1 1:2 --lambda2 1:2:3 --output "$work/bad.csv" 2> "$work/err.txt"
+check "malformed range is refused with the expected form" grep -q "expected lo:hi:n" "$work/err.txt"
+"$mfstab" map --kernel lagrangean --output "$work/bad.csv" 2> "$work/err.txt"
+check "unknown kernel lists the allowed names" grep -q "allowed are lagrangian, eulerian" "$work/err.txt"
+check "still no output file" test ! -e "$work/bad.csv"
+
+"$mfstab" map --lambda1 0.8:3:9 --lambda2 0.8:3:9 --output "$work/m.csv" > "$work/out.txt"
+check "small map exits 0" test $? -eq 0
+check "map CSV header" grep -q "^lambda1,lambda2,verdict,min_omega2,growth_rate,k1,k2" "$work/m.csv"
+check "map CSV has one row per state" test "$(($(wc -l < "$work/m.csv") - 1))" -eq 81
+check "boundary file written" test -s "$work/m_boundary.csv"
+check "sidecar records the discretisation" grep -q '"support_ratio": 2.0' "$work/m.csv.json"
+check "sidecar records the version" grep -q '"version"' "$work/m.csv.json"
+check "no temporary files left" test -z "$(ls "$work" | grep tmp)"
+
+"$mfstab" point --kernel eulerian --lambda1 1.1 --lambda2 1.0 > "$work/point.txt"
+check "point reports a verdict" grep -q "^verdict: unstable" "$work/point.txt"
+
+exit $fail
