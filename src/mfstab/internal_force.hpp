@@ -187,6 +187,8 @@ InternalForce<dim>::contribution(std::size_t q, const Positions& pos, const Conf
   }
 
   // Eulerian kernel.
+  if (search == nullptr)
+    throw InvalidInput("the Eulerian kernel needs the current neighbour search (current_search)");
   const Vec<dim, S> xq = quadrature_position<S>(q, pos, cell_now);
   Vec<dim> xq_value;
   for (int a = 0; a < dim; ++a)
