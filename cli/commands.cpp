@@ -5,15 +5,19 @@
 #include "version.hpp"
 
 #include "mfstab/eigenvalues.hpp"
+#include "mfstab/run.hpp"
 #include "mfstab/stability_map.hpp"
 #include "mfstab/swegle.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
+#include <csignal>
 #include <filesystem>
 #include <iostream>
 #include <sstream>
+#include <unistd.h>
 
 namespace mfstab::cli {
 
@@ -151,6 +155,16 @@ Commands::Commands(CLI::App& app, int argc, char** argv) : argc_(argc), argv_(ar
   add_material_options(*chain_, material_);
   add_analysis_options(*chain_, analysis_);
   chain_->add_option("--stretch", stretch_, "uniaxial stretch of the chain")->capture_default_str();
+
+  run_ = app.add_subcommand("run", "explicit dynamics of a scene file (TOML) with the same "
+                                   "discretisation; SIGINT/SIGTERM checkpoint, a rerun resumes");
+  run_->add_option("scene", scene_, "scene file, e.g. solver/scenes/periodic_patch.toml")
+      ->required();
+  run_->add_option("--set", sets_, "override a scene key: section.key=value (repeatable)");
+  run_->add_flag("--dry-run", dry_run_,
+                 "print the parsed set-up (every key with its value) and stop");
+  run_->add_option("--output", output_, "output folder (default: the scene's run.output)");
+  run_->add_flag("--no-resume", no_resume_, "ignore an existing checkpoint and start afresh");
 }
 
 int Commands::run() {
@@ -159,6 +173,7 @@ int Commands::run() {
   if (*point_) return run_point();
   if (*figure1_) return run_figure1();
   if (*chain_) return run_chain();
+  if (*run_) return run_run();
   return 2;
 }
 
@@ -416,6 +431,72 @@ int Commands::run_chain() {
             << "\nSwegle: sigma = " << fmt(sigma) << " Pa, W''(r/R0 = " << fmt(sw.q)
             << ") = " << fmt(sw.curvature) << ": stress term "
             << (sw.destabilising ? "destabilising" : "stabilising") << "\n";
+  return 0;
+}
+
+namespace {
+std::atomic<bool> stop_requested{false};
+extern "C" void request_stop(int) {
+  stop_requested.store(true);
+}
+} // namespace
+
+int Commands::run_run() {
+  Scene scene = Scene::from_file(scene_);
+  for (const std::string& a : sets_)
+    scene.set(a);
+  RunOptions opt;
+  opt.output_dir = output_;
+  opt.dry_run = dry_run_;
+  opt.resume = !no_resume_;
+  opt.stop = &stop_requested;
+  opt.log = [](const std::string& line) { std::cerr << "mfstab: " << line << "\n"; };
+  const bool tty = ::isatty(2);
+  if (tty)
+    opt.progress = [](double f) {
+      const int width = 40, done = static_cast<int>(f * width + 0.5);
+      std::cerr << "\r[" << std::string(done, '#') << std::string(width - done, ' ') << "] "
+                << static_cast<int>(100 * f + 0.5) << "%" << std::flush;
+      if (f >= 1.0) std::cerr << "\n";
+    };
+  std::signal(SIGINT, request_stop);
+  std::signal(SIGTERM, request_stop);
+  const RunResult r = run_scene(std::move(scene), opt);
+  std::signal(SIGINT, SIG_DFL);
+  std::signal(SIGTERM, SIG_DFL);
+  if (r.status == RunResult::Status::dry_run) {
+    std::cout << r.summary.dump(2) << "\n";
+    return 0;
+  }
+  const nlohmann::json& s = r.summary;
+  if (r.status == RunResult::Status::interrupted) {
+    std::cerr << "mfstab: " << r.message << "\n";
+    return 130;
+  }
+  const auto& t = s["timing"];
+  std::cout << "run: " << s["steps"].get<long>()
+            << " steps to t = " << fmt(s["final_time_s"].get<double>()) << " s; "
+            << fmt(t["particle_steps_per_s"].get<double>()) << " particle-steps/s; wall "
+            << fmt(t["wall_s_this_session"].get<double>()) << " s (integration "
+            << fmt(t["integration_s"].get<double>()) << " s, output "
+            << fmt(t["output_s"].get<double>()) << " s)\n";
+  if (s.contains("twin_check"))
+    std::cout << "twin check: " << s["twin_check"].get<std::string>() << " (predicted "
+              << s["prediction"]["verdict"].get<std::string>() << ", growth "
+              << fmt(s["prediction"]["growth_rate_per_s"].get<double>()) << " 1/s; measured "
+              << s["measured"]["behaviour"].get<std::string>() << ", growth "
+              << fmt(s["measured"]["growth_rate_per_s"].get<double>()) << " 1/s)\n";
+  if (s.contains("measured_wave_speed_m_per_s"))
+    std::cout << "wave speed: measured " << fmt(s["measured_wave_speed_m_per_s"].get<double>())
+              << " m/s, continuum " << fmt(s["continuum_wave_speed_m_per_s"].get<double>())
+              << " m/s (relative error " << fmt(s["relative_error"].get<double>()) << ")\n";
+  std::cout << "energy balance: max |E - E0| / largest energy term = "
+            << fmt(s["energy"]["relative_balance_error"].get<double>()) << "\nwrote "
+            << s["output_dir"].get<std::string>() << "/summary.json\n";
+  if (r.status == RunResult::Status::fault) {
+    std::cerr << "mfstab: " << r.message << "\n";
+    return 3;
+  }
   return 0;
 }
 

@@ -6,6 +6,7 @@
 #include <CLI/CLI.hpp>
 
 #include <string>
+#include <vector>
 
 namespace mfstab::cli {
 
@@ -24,6 +25,7 @@ private:
   CLI::App* point_;
   CLI::App* figure1_;
   CLI::App* chain_;
+  CLI::App* run_;
 
   DiscretisationOptions disc_;
   MaterialOptions material_;
@@ -38,12 +40,16 @@ private:
   int path_points_ = 60;
   std::string figure_dir_ = "figures";
   int resolution_ = 201, eulerian_resolution_ = 81;
+  std::string scene_;
+  std::vector<std::string> sets_;
+  bool dry_run_ = false, no_resume_ = false;
 
   int run_map();
   int run_exact();
   int run_point();
   int run_figure1();
   int run_chain();
+  int run_run();
 };
 
 } // namespace mfstab::cli

@@ -2,15 +2,10 @@
 
 #include "version.hpp"
 
-#include <cerrno>
 #include <chrono>
 #include <cstdio>
-#include <cstring>
 #include <ctime>
-#include <fstream>
 #include <sstream>
-#include <stdexcept>
-#include <unistd.h>
 
 namespace mfstab::cli {
 
@@ -18,27 +13,6 @@ std::string fmt(double v) {
   char buf[40];
   std::snprintf(buf, sizeof buf, "%.12g", v);
   return buf;
-}
-
-void write_file_atomically(const std::string& path, const std::string& content) {
-  const std::string tmp = path + ".tmp." + std::to_string(::getpid());
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out)
-      throw std::runtime_error("cannot write '" + tmp + "': " + std::strerror(errno) +
-                               " (does the folder exist and is it writable?)");
-    out << content;
-    out.flush();
-    if (!out) {
-      std::remove(tmp.c_str());
-      throw std::runtime_error("writing '" + tmp + "' failed: " + std::strerror(errno));
-    }
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    const std::string why = std::strerror(errno);
-    std::remove(tmp.c_str());
-    throw std::runtime_error("cannot move '" + tmp + "' to '" + path + "': " + why);
-  }
 }
 
 std::string map_csv(const StabilityMap& map) {

@@ -1,6 +1,7 @@
 // Writing results: atomic files, CSV tables of map states, JSON sidecars with every parameter.
 #pragma once
 
+#include "mfstab/atomic_file.hpp"
 #include "mfstab/stability_map.hpp"
 
 #include <nlohmann/json.hpp>
@@ -9,9 +10,7 @@
 
 namespace mfstab::cli {
 
-/// Writes `content` to `path` through a temporary file in the same folder and a rename, so that a
-/// reader never sees a half-written file. Throws std::runtime_error naming the path on failure.
-void write_file_atomically(const std::string& path, const std::string& content);
+using mfstab::write_file_atomically;
 
 /// CSV of a map: header row, then one row per state (lambda1 fastest).
 std::string map_csv(const StabilityMap& map);

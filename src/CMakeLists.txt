@@ -1,5 +1,6 @@
 # Core library: weights, kernels, materials, arrangements, finite-element mapping, internal force.
 add_library(mfstab_core
+  mfstab/atomic_file.cpp
   mfstab/weight_function.cpp
   mfstab/material.cpp
   mfstab/material_stability.cpp

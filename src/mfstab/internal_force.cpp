@@ -98,6 +98,14 @@ NeighbourSearch<dim> InternalForce<dim>::current_search(const Configuration<dim>
 
 template <int dim>
 std::vector<Vec<dim>> InternalForce<dim>::assemble(const Configuration<dim>& c) const {
+  std::vector<Vec<dim>> f;
+  assemble(c, f);
+  return f;
+}
+
+template <int dim>
+void InternalForce<dim>::assemble(const Configuration<dim>& c, std::vector<Vec<dim>>& f,
+                                  std::vector<Mat<dim>>* F_q, std::vector<Mat<dim>>* P_q) const {
   if (c.x.size() != model_.X.size())
     throw InvalidInput("configuration has " + std::to_string(c.x.size()) +
                        " positions but the model has " + std::to_string(model_.X.size()) +
@@ -105,14 +113,17 @@ std::vector<Vec<dim>> InternalForce<dim>::assemble(const Configuration<dim>& c) 
   std::optional<NeighbourSearch<dim>> search;
   if (settings_.frame == KernelFrame::eulerian) search.emplace(current_search(c));
   auto pos = [&](int J) -> const Vec<dim>& { return c.x[J]; };
-  std::vector<Vec<dim>> f(model_.X.size(), Vec<dim>::Zero());
+  f.assign(model_.X.size(), Vec<dim>::Zero());
+  if (F_q) F_q->resize(model_.quadrature.size());
+  if (P_q) P_q->resize(model_.quadrature.size());
+  QuadratureContribution<dim, double> qc;
   for (std::size_t q = 0; q < model_.quadrature.size(); ++q) {
-    const QuadratureContribution<dim, double> qc =
-        contribution<double>(q, pos, c, search ? &*search : nullptr);
+    contribution<double>(q, pos, c, search ? &*search : nullptr, qc);
     for (std::size_t k = 0; k < qc.particle.size(); ++k)
       f[qc.particle[k]] += qc.force[k];
+    if (F_q) (*F_q)[q] = qc.F;
+    if (P_q) (*P_q)[q] = qc.P;
   }
-  return f;
 }
 
 template <int dim>

@@ -116,10 +116,22 @@ public:
   template <class S, class Positions>
   QuadratureContribution<dim, S> contribution(std::size_t q, const Positions& pos,
                                               const Configuration<dim>& cfg,
-                                              const NeighbourSearch<dim>* search) const;
+                                              const NeighbourSearch<dim>* search) const {
+    QuadratureContribution<dim, S> out;
+    contribution<S>(q, pos, cfg, search, out);
+    return out;
+  }
+  /// The same, into `out`, reusing its storage (no allocation on the solver's hot path).
+  template <class S, class Positions>
+  void contribution(std::size_t q, const Positions& pos, const Configuration<dim>& cfg,
+                    const NeighbourSearch<dim>* search, QuadratureContribution<dim, S>& out) const;
 
   /// All internal forces f_int (eq. 8), one per particle.
   std::vector<Vec<dim>> assemble(const Configuration<dim>& c) const;
+  /// The same into `f` (resized); with F_q / P_q non-null also the deformation gradient and first
+  /// Piola-Kirchhoff stress at every quadrature point.
+  void assemble(const Configuration<dim>& c, std::vector<Vec<dim>>& f,
+                std::vector<Mat<dim>>* F_q = nullptr, std::vector<Mat<dim>>* P_q = nullptr) const;
 
 private:
   ParticleModel<dim> model_;
@@ -156,13 +168,13 @@ Vec<dim, S> InternalForce<dim>::quadrature_position(std::size_t q, const Positio
 
 template <int dim>
 template <class S, class Positions>
-QuadratureContribution<dim, S>
-InternalForce<dim>::contribution(std::size_t q, const Positions& pos, const Configuration<dim>& cfg,
-                                 const NeighbourSearch<dim>* search) const {
+void InternalForce<dim>::contribution(std::size_t q, const Positions& pos,
+                                      const Configuration<dim>& cfg,
+                                      const NeighbourSearch<dim>* search,
+                                      QuadratureContribution<dim, S>& out) const {
   const QuadraturePoint<dim>& qp = model_.quadrature[q];
   const Mat<dim>& Fbox = cfg.cell_deformation;
   const Mat<dim> cell_now = Fbox * model_.box.cell;
-  QuadratureContribution<dim, S> out;
   if (settings_.frame == KernelFrame::lagrangian) {
     const ReferenceStencil<dim>& st = stencil_[q];
     // F = sum_J (x_J + image - c) (x) g_J; c (any constant, here the first neighbour) drops out
@@ -179,11 +191,12 @@ InternalForce<dim>::contribution(std::size_t q, const Positions& pos, const Conf
                                      describe(q) + ": must be positive");
     const Mat<3, S> P3 = first_piola(material_, embed_in_3d<dim, S>(out.F));
     out.P = P3.template topLeftCorner<dim, dim>();
-    out.particle = st.particle;
+    out.particle.assign(st.particle.begin(), st.particle.end());
     out.force.resize(st.particle.size());
+    const Mat<dim, S> G = out.P * S(qp.volume);
     for (std::size_t k = 0; k < st.particle.size(); ++k)
-      out.force[k] = (out.P * st.grad[k].template cast<S>()) * S(qp.volume);
-    return out;
+      out.force[k] = G * st.grad[k].template cast<S>();
+    return;
   }
 
   // Eulerian kernel.
@@ -229,7 +242,6 @@ InternalForce<dim>::contribution(std::size_t q, const Positions& pos, const Conf
   out.force.resize(nb.size());
   for (std::size_t k = 0; k < nb.size(); ++k)
     out.force[k] = G * kern.grad[k];
-  return out;
 }
 
 extern template class InternalForce<1>;

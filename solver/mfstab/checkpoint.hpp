@@ -1,0 +1,27 @@
+// Checkpoints of a run: everything needed to continue bit for bit (integrator state, accumulated
+// work, recorded series), in a small binary file written atomically. A checkpoint carries a
+// fingerprint of the scene; a checkpoint of another scene is refused.
+#pragma once
+
+#include <Eigen/Dense>
+
+#include <string>
+#include <vector>
+
+namespace mfstab {
+
+struct Checkpoint {
+  std::string fingerprint;
+  long step = 0;
+  double t = 0.0, dt = 0.0;
+  Eigen::VectorXd x, v, a;
+  std::vector<double> scalars;             // run-specific accumulators
+  std::vector<std::vector<double>> series; // run-specific recorded series
+  std::vector<std::string> texts;          // run-specific text (CSV rows, file lists)
+};
+
+void save_checkpoint(const std::string& path, const Checkpoint& c);
+/// Throws std::runtime_error if the file is not a checkpoint of this format.
+Checkpoint load_checkpoint(const std::string& path);
+
+} // namespace mfstab

@@ -1,0 +1,149 @@
+#include "mfstab/scene.hpp"
+
+#include "mfstab/types.hpp"
+
+#include <sstream>
+
+namespace mfstab {
+
+namespace {
+
+std::string describe(const toml::parse_error& e, const std::string& name) {
+  std::ostringstream s;
+  s << name << ":" << e.source().begin.line << ":" << e.source().begin.column << ": "
+    << e.description();
+  return s.str();
+}
+
+void collect_keys(const toml::table& t, const std::string& prefix, std::vector<std::string>& out) {
+  for (const auto& [k, v] : t) {
+    const std::string key =
+        prefix.empty() ? std::string(k.str()) : prefix + "." + std::string(k.str());
+    if (const toml::table* sub = v.as_table())
+      collect_keys(*sub, key, out);
+    else
+      out.push_back(key);
+  }
+}
+
+} // namespace
+
+Scene Scene::from_file(const std::string& path) {
+  Scene s;
+  s.name_ = path;
+  try {
+    s.table_ = toml::parse_file(path);
+  } catch (const toml::parse_error& e) {
+    throw InvalidInput("scene " + describe(e, path));
+  }
+  return s;
+}
+
+Scene Scene::from_string(const std::string& text, const std::string& name) {
+  Scene s;
+  s.name_ = name;
+  try {
+    s.table_ = toml::parse(text, name);
+  } catch (const toml::parse_error& e) {
+    throw InvalidInput("scene " + describe(e, name));
+  }
+  return s;
+}
+
+void Scene::set(const std::string& assignment) {
+  const auto eq = assignment.find('=');
+  if (eq == std::string::npos || eq == 0)
+    throw InvalidInput("--set '" + assignment + "': expected section.key=value");
+  const std::string key = assignment.substr(0, eq), value = assignment.substr(eq + 1);
+  const auto dot = key.find('.');
+  if (dot == std::string::npos || dot == 0 || dot + 1 == key.size() ||
+      key.find('.', dot + 1) != std::string::npos)
+    throw InvalidInput("--set key '" + key +
+                       "': expected section.key (one dot), e.g. state.lambda1");
+  toml::table parsed;
+  try {
+    parsed = toml::parse("v = " + value);
+  } catch (const toml::parse_error&) {
+    try { // a bare word is taken as a string
+      parsed = toml::parse("v = \"" + value + "\"");
+    } catch (const toml::parse_error& e) {
+      throw InvalidInput("--set " + key + ": value '" + value + "' is not a TOML value");
+    }
+  }
+  const std::string section = key.substr(0, dot), leaf = key.substr(dot + 1);
+  if (!table_.contains(section)) table_.insert(section, toml::table{});
+  toml::table* sec = table_[section].as_table();
+  if (!sec) throw InvalidInput("--set " + key + ": '" + section + "' is not a section");
+  sec->insert_or_assign(leaf, *parsed["v"].node());
+}
+
+const toml::node* Scene::find(const std::string& key) const {
+  return table_.at_path(key).node();
+}
+
+double Scene::number(const std::string& key, double fallback) const {
+  const toml::node* n = find(key);
+  double v = fallback;
+  if (n) {
+    if (auto d = n->value<double>())
+      v = *d;
+    else
+      throw InvalidInput(name_ + ": " + key + " must be a number");
+  }
+  used_[key] = num(v);
+  return v;
+}
+
+long Scene::integer(const std::string& key, long fallback) const {
+  const toml::node* n = find(key);
+  long v = fallback;
+  if (n) {
+    if (n->is_integer())
+      v = static_cast<long>(*n->value<int64_t>());
+    else
+      throw InvalidInput(name_ + ": " + key + " must be an integer");
+  }
+  used_[key] = std::to_string(v);
+  return v;
+}
+
+bool Scene::boolean(const std::string& key, bool fallback) const {
+  const toml::node* n = find(key);
+  bool v = fallback;
+  if (n) {
+    if (auto b = n->value<bool>())
+      v = *b;
+    else
+      throw InvalidInput(name_ + ": " + key + " must be true or false");
+  }
+  used_[key] = v ? "true" : "false";
+  return v;
+}
+
+std::string Scene::text(const std::string& key, const std::string& fallback) const {
+  const toml::node* n = find(key);
+  std::string v = fallback;
+  if (n) {
+    if (auto s = n->value<std::string>())
+      v = *s;
+    else
+      throw InvalidInput(name_ + ": " + key + " must be a string");
+  }
+  used_[key] = v;
+  return v;
+}
+
+void Scene::reject_unused() const {
+  std::vector<std::string> keys;
+  collect_keys(table_, "", keys);
+  std::string unknown;
+  for (const std::string& k : keys)
+    if (!used_.count(k)) unknown += (unknown.empty() ? "" : ", ") + k;
+  if (unknown.empty()) return;
+  std::string known;
+  for (const auto& [k, v] : used_)
+    known += (known.empty() ? "" : ", ") + k;
+  throw InvalidInput(name_ + ": unknown key(s) " + unknown + "; keys for this scene: " + known);
+}
+
+} // namespace mfstab

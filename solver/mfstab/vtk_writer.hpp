@@ -1,0 +1,26 @@
+// VTK XML output for ParaView: one .vtu (unstructured grid of vertices) per output step and point
+// set, and a .pvd collection listing the steps with their times. Files are written atomically
+// (atomic_file.hpp).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <Eigen/Dense>
+
+namespace mfstab {
+
+struct VtkField {
+  std::string name;
+  int components = 1;         // 1 (scalar), 3 (vector) or 9 (tensor, row major)
+  std::vector<double> values; // points x components
+};
+
+/// Writes points (3D coordinates, m) with point data.
+void write_vtu(const std::string& path, const std::vector<Eigen::Vector3d>& points,
+               const std::vector<VtkField>& fields);
+
+/// Writes a .pvd collection: (time in s, file name relative to the .pvd).
+void write_pvd(const std::string& path, const std::vector<std::pair<double, std::string>>& steps);
+
+} // namespace mfstab
