@@ -7,8 +7,9 @@ add_executable(mfstab_tests
   test_neighbour_search.cpp
   test_finite_element_mapping.cpp
   test_internal_force.cpp
-  test_dispersion.cpp)
-target_link_libraries(mfstab_tests PRIVATE mfstab::analysis Catch2::Catch2 mfstab_warnings)
+  test_dispersion.cpp
+  test_solver.cpp)
+target_link_libraries(mfstab_tests PRIVATE mfstab::analysis mfstab::solver Catch2::Catch2 mfstab_warnings)
 catch_discover_tests(mfstab_tests)
 
 add_test(NAME cli_behaviour COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli.sh $<TARGET_FILE:mfstab>)

@@ -277,7 +277,6 @@ void write_vtk_step(const std::string& dir, long frame, const LeapfrogState& s,
     return p;
   };
   const auto& Fq = sys.quadrature_F();
-  const auto& Pq = sys.quadrature_P();
   // per-quadrature-point fields: F (3x3), det F, Cauchy stress (3x3), energy density
   auto qp_fields = [&](const std::vector<std::size_t>& qs) {
     VtkField F{"F", 9, {}}, J{"detF", 1, {}}, S{"cauchy_stress_Pa", 9, {}},
@@ -598,7 +597,7 @@ Setup<dim> setup_patch(const Scene& s, const RunSettings& rs, nlohmann::json& in
         }
       }
   }
-  Mode seeded{};
+  Mode seeded{Vec<dim>::Zero(), 0.0, ComplexVec<dim>::Zero(), 0.0};
   if (mode == "index") {
     Vec<dim> k;
     k(0) = 2.0 * M_PI * m1 / (cells * spec.spacing);

@@ -42,4 +42,21 @@ check "no temporary files left" test -z "$(ls "$work" | grep tmp)"
 "$mfstab" point --kernel eulerian --lambda1 1.1 --lambda2 1.0 > "$work/point.txt"
 check "point reports a verdict" grep -q "^verdict: unstable" "$work/point.txt"
 
+scenes="$(dirname "$0")/../../solver/scenes"
+"$mfstab" run "$scenes/periodic_patch.toml" --dry-run --set state.lambda1=1.3 --output "$work/dry" > "$work/dry.txt"
+check "run --dry-run prints the parsed set-up with overrides" grep -q '"state.lambda1": "1.3"' "$work/dry.txt"
+check "run --dry-run writes nothing" test ! -e "$work/dry"
+"$mfstab" run "$scenes/periodic_patch.toml" --set run.periodz=3 --output "$work/bad_run" 2> "$work/err.txt"
+rc=$?
+check "unknown scene key exits with 2" test "$rc" -eq 2
+check "unknown scene key is named" grep -q "unknown key(s) run.periodz" "$work/err.txt"
+check "no output folder after a bad scene" test ! -e "$work/bad_run"
+for scene in periodic_patch bar_wave plate_pull; do
+  "$mfstab" run "$scenes/$scene.toml" --output "$work/$scene" > "$work/$scene.txt"
+  check "shipped scene $scene runs" test $? -eq 0
+  check "shipped scene $scene writes summary.json and a .pvd series" test -s "$work/$scene/summary.json" -a -s "$work/$scene/particles.pvd"
+done
+check "periodic patch twin check agrees" grep -q "twin check: agree" "$work/periodic_patch.txt"
+check "run prints particle-steps per second" grep -q "particle-steps/s" "$work/periodic_patch.txt"
+
 exit $fail
