@@ -291,3 +291,23 @@ TEST_CASE("the Eulerian kernel with a fixed support degenerates when stretched p
   CHECK(r.verdict == Verdict::degenerate);
   CHECK_THAT(r.reason, Catch::Contains("singular moment matrix"));
 }
+
+TEST_CASE("the quarter zone of a mirror-symmetric state gives the verdicts of the half zone") {
+  const Material mat = PaperHyperelastic{};
+  StabilityOptions half;
+  half.use_symmetry = false;
+  for (KernelFrame frame : {KernelFrame::lagrangian, KernelFrame::eulerian}) {
+    const DiscretisationSpec s = spec2(frame, Integration::stress_points);
+    const StateAnalyser<2> quarter_an(s, mat), half_an(s, mat, half);
+    for (const Mat<2>& F : {stretch(1.0, 1.0), stretch(2.2, 1.4), stretch(0.8, 0.8),
+                            stretch(1.1, 1.0), stretch(0.9, 1.2)}) {
+      const StateResult<2> a = quarter_an.analyse(F), b = half_an.analyse(F);
+      INFO(to_string(frame) << " (" << F(0, 0) << ", " << F(1, 1) << "): " << to_string(a.verdict)
+                            << " vs " << to_string(b.verdict));
+      CHECK(a.verdict == b.verdict);
+      if (a.verdict == Verdict::degenerate) continue;
+      CHECK(a.growth_rate == Approx(b.growth_rate).epsilon(1e-6).margin(1e-9));
+      CHECK(a.min_normalised == Approx(b.min_normalised).epsilon(1e-6).margin(1e-9));
+    }
+  }
+}

@@ -59,6 +59,37 @@ TEST_CASE("patch test: linear displacements give the exact F at every quadrature
     }
 }
 
+TEST_CASE("3D patch test: exact F from a linear field and zero interior force, both kernels") {
+  Mat<3> F;
+  F << 1.1, 0.05, 0.0, -0.03, 0.95, 0.02, 0.01, 0.0, 1.04;
+  for (KernelFrame frame : {KernelFrame::lagrangian, KernelFrame::eulerian}) {
+    const ParticleModel<3> m =
+        make_cubic_lattice(10, 10, 10, 1e-3, Integration::stress_points, false);
+    KernelSettings ks;
+    ks.frame = frame;
+    const InternalForce<3> force(m, ks, NeoHookean{1e6, 2e6});
+    Configuration<3> c;
+    for (const Vec<3>& X : m.X)
+      c.x.push_back(F * X);
+    std::vector<Vec<3>> f;
+    std::vector<Mat<3>> Fq;
+    force.assemble(c, f, &Fq);
+    double worst = 0, interior = 0;
+    int n_interior = 0;
+    for (const Mat<3>& G : Fq)
+      worst = std::max(worst, (G - F).norm());
+    for (std::size_t I = 0; I < m.X.size(); ++I) // two supports (4 h) from every face
+      if ((m.X[I].array() > 4.01e-3).all() && (m.X[I].array() < 5.99e-3).all()) {
+        interior = std::max(interior, f[I].norm());
+        ++n_interior;
+      }
+    CHECK(n_interior == 1);
+    INFO(to_string(frame) << ": max |F_q - F| = " << worst << ", interior |f| = " << interior);
+    CHECK(worst < 1e-10);
+    CHECK(interior < 1e-9 * 1e6 * 1e-6);
+  }
+}
+
 TEST_CASE("patch test: a uniform stress gives zero net force on interior particles") {
   const double h = 1e-3, n = 8;
   const Mat<2> F = affine_map();

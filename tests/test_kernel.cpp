@@ -55,6 +55,18 @@ TEST_CASE("completeness identities hold at particles and stress points of every 
     }
 }
 
+TEST_CASE("completeness identities hold on the 3D cubic lattice with body-centre stress points") {
+  for (WeightKind w : all_weight_kinds) {
+    check_identities<3>(make_cubic_lattice(5, 5, 5, 1e-3, Integration::stress_points, true), w,
+                        2.0);
+    check_identities<3>(make_cubic_lattice(4, 4, 4, 1e-3, Integration::stress_points, false), w,
+                        2.0);
+  }
+  const ParticleModel<3> m = make_cubic_lattice(3, 4, 5, 1e-3, Integration::stress_points, false);
+  CHECK(m.quadrature_volume() == Approx(60e-9).epsilon(1e-12));
+  CHECK(m.total_mass_volume() == Approx(60e-9).epsilon(1e-12));
+}
+
 TEST_CASE("completeness identities hold on an irregular particle set") {
   const double h = 1e-3;
   const SimplexMesh<2> mesh = test::perturbed_mesh(8, h, 0.25, 2024);

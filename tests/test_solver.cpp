@@ -15,7 +15,8 @@ using namespace mfstab;
 namespace {
 
 std::string temp_dir(const std::string& name) {
-  const auto d = std::filesystem::temp_directory_path() / ("mfstab_test_" + name + "_" + std::to_string(::getpid()));
+  const auto d = std::filesystem::temp_directory_path() /
+                 ("mfstab_test_" + name + "_" + std::to_string(::getpid()));
   std::filesystem::remove_all(d);
   return d.string();
 }
@@ -29,14 +30,17 @@ std::string slurp(const std::string& path) {
 
 Scene patch(const std::string& kernel, double l1, double l2, const std::string& extra = "") {
   return Scene::from_string("[scene]\nkind = \"periodic_patch\"\ndimension = 2\n"
-                            "[discretisation]\nkernel = \"" + kernel + "\"\n" + extra +
-                            "[state]\nlambda1 = " + std::to_string(l1) + "\nlambda2 = " + std::to_string(l2) + "\n"
-                            "[run]\nvtk = false\noutput_every = 100\n",
+                            "[discretisation]\nkernel = \"" +
+                                kernel + "\"\n" + extra + "[state]\nlambda1 = " +
+                                std::to_string(l1) + "\nlambda2 = " + std::to_string(l2) +
+                                "\n"
+                                "[run]\nvtk = false\noutput_every = 100\n",
                             "patch");
 }
 
 RunResult run(Scene s, const std::string& name, std::vector<std::string> sets = {}) {
-  for (const auto& a : sets) s.set(a);
+  for (const auto& a : sets)
+    s.set(a);
   RunOptions o;
   o.output_dir = temp_dir(name);
   o.resume = false;
@@ -50,16 +54,19 @@ double periods_run(const RunResult& r) {
 
 } // namespace
 
-TEST_CASE("twin check: measured growth rate equals the predicted Im(omega) within 5 %, both kernels") {
+TEST_CASE(
+    "twin check: measured growth rate equals the predicted Im(omega) within 5 %, both kernels") {
   struct Case {
     std::string kernel;
     double l1, l2;
   };
-  for (const Case& c : {Case{"lagrangian", 2.2, 1.4}, Case{"eulerian", 1.1, 1.0}, Case{"eulerian", 1.0, 0.97}}) {
+  for (const Case& c :
+       {Case{"lagrangian", 2.2, 1.4}, Case{"eulerian", 1.1, 1.0}, Case{"eulerian", 1.0, 0.97}}) {
     const RunResult r = run(patch(c.kernel, c.l1, c.l2), "twin_" + c.kernel);
     const auto& s = r.summary;
-    INFO(c.kernel << " (" << c.l1 << ", " << c.l2 << "): predicted " << s["prediction"]["growth_rate_per_s"]
-                  << " 1/s, measured " << s["measured"]["growth_rate_per_s"] << " 1/s over "
+    INFO(c.kernel << " (" << c.l1 << ", " << c.l2 << "): predicted "
+                  << s["prediction"]["growth_rate_per_s"] << " 1/s, measured "
+                  << s["measured"]["growth_rate_per_s"] << " 1/s over "
                   << s["measured"]["fit_samples"] << " samples");
     REQUIRE(r.status == RunResult::Status::finished);
     CHECK(s["prediction"]["verdict"] == "unstable");
@@ -69,15 +76,17 @@ TEST_CASE("twin check: measured growth rate equals the predicted Im(omega) withi
   }
 }
 
-TEST_CASE("twin check: a stable state stays bounded for 100 periods of its fastest mode, both kernels") {
+TEST_CASE(
+    "twin check: a stable state stays bounded for 100 periods of its fastest mode, both kernels") {
   // Lagrangian: the triangulated arrangement has no zero-energy mode; Eulerian: a compressed state
   // the dispersion analysis calls stable.
-  const RunResult a = run(patch("lagrangian", 1.2, 0.9, "arrangement = \"triangles\"\n"), "stable_lag",
-                          {"perturbation.kind=noise"});
+  const RunResult a = run(patch("lagrangian", 1.2, 0.9, "arrangement = \"triangles\"\n"),
+                          "stable_lag", {"perturbation.kind=noise"});
   const RunResult b = run(patch("eulerian", 0.8, 0.8), "stable_eul", {"perturbation.kind=noise"});
   for (const RunResult* r : {&a, &b}) {
     const auto& s = r->summary;
-    INFO("peak / initial perturbation " << s["measured"]["peak_over_initial"] << " over " << periods_run(*r) << " periods");
+    INFO("peak / initial perturbation " << s["measured"]["peak_over_initial"] << " over "
+                                        << periods_run(*r) << " periods");
     CHECK(s["prediction"]["verdict"] == "stable");
     CHECK(periods_run(*r) >= 100.0);
     CHECK(s["measured"]["behaviour"] == "bounded");
@@ -89,11 +98,13 @@ TEST_CASE("twin check: a stable state stays bounded for 100 periods of its faste
 
 TEST_CASE("twin check: a neutral (zero-energy) mode does not grow, both kernels") {
   // nodal integration on the square lattice: the zero-energy mode is seeded (the softest mode)
-  const RunResult a = run(patch("lagrangian", 1.2, 1.0, "integration = \"nodal\"\n"), "neutral_lag");
+  const RunResult a =
+      run(patch("lagrangian", 1.2, 1.0, "integration = \"nodal\"\n"), "neutral_lag");
   const RunResult b = run(patch("eulerian", 1.0, 1.0, "integration = \"nodal\"\n"), "neutral_eul");
   for (const RunResult* r : {&a, &b}) {
     const auto& s = r->summary;
-    INFO("seeded omega^2 " << s["prediction"]["seeded_omega2_rad2_s2"] << ", peak / initial " << s["measured"]["peak_over_initial"]);
+    INFO("seeded omega^2 " << s["prediction"]["seeded_omega2_rad2_s2"] << ", peak / initial "
+                           << s["measured"]["peak_over_initial"]);
     CHECK(s["prediction"]["verdict"] == "neutral");
     CHECK(std::abs(s["prediction"]["seeded_omega2_rad2_s2"][0].get<double>()) < 1e-3);
     CHECK(s["measured"]["peak_over_initial"].get<double>() < 1.5);
@@ -116,7 +127,9 @@ namespace {
 struct Oscillator : SecondOrderSystem {
   double omega2 = 4.0;
   int size() const override { return 1; }
-  void acceleration(double, const Eigen::VectorXd& x, Eigen::VectorXd& a) override { a = -omega2 * x; }
+  void acceleration(double, const Eigen::VectorXd& x, Eigen::VectorXd& a) override {
+    a = -omega2 * x;
+  }
   void constrain_velocity(double, Eigen::VectorXd&) override {}
 };
 double oscillator_error(double dt) {
@@ -127,13 +140,15 @@ double oscillator_error(double dt) {
   s.v = Eigen::VectorXd::Zero(1);
   lf.start(o, s);
   const long n = std::lround(3.0 / dt);
-  for (long i = 0; i < n; ++i) lf.advance(o, s);
+  for (long i = 0; i < n; ++i)
+    lf.advance(o, s);
   return std::abs(s.x(0) - std::cos(2.0 * s.t));
 }
 } // namespace
 
 TEST_CASE("the leapfrog integrator is second order") {
-  const double e1 = oscillator_error(0.01), e2 = oscillator_error(0.005), e3 = oscillator_error(0.0025);
+  const double e1 = oscillator_error(0.01), e2 = oscillator_error(0.005),
+               e3 = oscillator_error(0.0025);
   INFO("errors " << e1 << ", " << e2 << ", " << e3);
   CHECK(std::log2(e1 / e2) == Approx(2.0).margin(0.05));
   CHECK(std::log2(e2 / e3) == Approx(2.0).margin(0.05));
@@ -142,14 +157,16 @@ TEST_CASE("the leapfrog integrator is second order") {
 
 TEST_CASE("energy balance holds to the integrator's order on a stable elastic bar") {
   auto bar = [](double safety) {
-    Scene s = Scene::from_string("[scene]\nkind = \"bar\"\ndimension = 1\n[material]\nname = \"neo-hookean\"\n"
-                                 "[bar]\ncells = 200\n[pulse]\nwidth = 6.0\n[run]\nvtk = false\noutput_every = 5\n"
-                                 "end_time = 1.5e-3\n",
-                                 "bar");
+    Scene s = Scene::from_string(
+        "[scene]\nkind = \"bar\"\ndimension = 1\n[material]\nname = \"neo-hookean\"\n"
+        "[bar]\ncells = 200\n[pulse]\nwidth = 6.0\n[run]\nvtk = false\noutput_every = 5\n"
+        "end_time = 1.5e-3\n",
+        "bar");
     return run(std::move(s), "bar_energy", {"run.dt_safety=" + std::to_string(safety)});
   };
   const RunResult a = bar(0.4), b = bar(0.2), c = bar(0.1);
-  const double ea = a.summary["energy"]["relative_balance_error"], eb = b.summary["energy"]["relative_balance_error"],
+  const double ea = a.summary["energy"]["relative_balance_error"],
+               eb = b.summary["energy"]["relative_balance_error"],
                ec = c.summary["energy"]["relative_balance_error"];
   INFO("relative energy errors " << ea << ", " << eb << ", " << ec);
   CHECK(ea < 1e-2);
@@ -157,18 +174,21 @@ TEST_CASE("energy balance holds to the integrator's order on a stable elastic ba
   CHECK(std::log2(eb / ec) == Approx(2.0).margin(0.3));
 }
 
-TEST_CASE("a pulse travels at the continuum wave speed, with second-order convergence in its width") {
+TEST_CASE(
+    "a pulse travels at the continuum wave speed, with second-order convergence in its width") {
   auto bar = [](double width) {
-    Scene s = Scene::from_string("[scene]\nkind = \"bar\"\ndimension = 1\n[material]\nname = \"neo-hookean\"\n"
-                                 "[bar]\ncells = 500\n[pulse]\ncentre = 0.15\n[run]\nvtk = false\noutput_every = 50\n"
-                                 "end_time = 3e-3\n",
-                                 "bar");
+    Scene s = Scene::from_string(
+        "[scene]\nkind = \"bar\"\ndimension = 1\n[material]\nname = \"neo-hookean\"\n"
+        "[bar]\ncells = 500\n[pulse]\ncentre = 0.15\n[run]\nvtk = false\noutput_every = 50\n"
+        "end_time = 3e-3\n",
+        "bar");
     return run(std::move(s), "bar_speed", {"pulse.width=" + std::to_string(width)});
   };
   const RunResult a = bar(8.0), b = bar(16.0);
   const double ea = a.summary["relative_error"], eb = b.summary["relative_error"];
-  INFO("speed errors: width 8 h " << ea << ", width 16 h " << eb << " (measured " << b.summary["measured_wave_speed_m_per_s"]
-                                   << " m/s, continuum " << b.summary["continuum_wave_speed_m_per_s"] << " m/s)");
+  INFO("speed errors: width 8 h " << ea << ", width 16 h " << eb << " (measured "
+                                  << b.summary["measured_wave_speed_m_per_s"] << " m/s, continuum "
+                                  << b.summary["continuum_wave_speed_m_per_s"] << " m/s)");
   CHECK(a.summary["fit_samples"].get<int>() > 10);
   CHECK(eb < 0.005);
   CHECK(std::log2(ea / eb) == Approx(2.0).margin(0.4));
@@ -179,18 +199,22 @@ TEST_CASE("a time step above the critical one is refused unless forced") {
   o.dry_run = true;
   Scene s = patch("lagrangian", 1.2, 0.9);
   s.set("run.dt=1e-4");
-  CHECK_THROWS_WITH(run_scene(s, o), Catch::Contains("exceeds the critical step") && Catch::Contains("force_dt"));
+  CHECK_THROWS_WITH(run_scene(s, o),
+                    Catch::Contains("exceeds the critical step") && Catch::Contains("force_dt"));
   s.set("run.force_dt=true");
   CHECK(run_scene(s, o).status == RunResult::Status::dry_run);
 }
 
-TEST_CASE("a growing instability stops with the failing point, step and time, after the last good state") {
-  const RunResult r = run(patch("lagrangian", 2.2, 1.4), "fault",
-                          {"run.stop_amplitude=1e9", "run.end_time=0.01", "run.vtk=true", "run.output_every=100000"});
+TEST_CASE("a growing instability stops with the failing point, step and time, after the last good "
+          "state") {
+  const RunResult r = run(
+      patch("lagrangian", 2.2, 1.4), "fault",
+      {"run.stop_amplitude=1e9", "run.end_time=0.01", "run.vtk=true", "run.output_every=100000"});
   INFO(r.message);
   CHECK(r.status == RunResult::Status::fault);
   CHECK_THAT(r.message, Catch::Contains("fault at step") && Catch::Contains("t = ") &&
-                            (Catch::Contains("det F") || Catch::Contains("non-finite") || Catch::Contains("moment")));
+                            (Catch::Contains("det F") || Catch::Contains("non-finite") ||
+                             Catch::Contains("moment")));
   const std::string dir = r.summary["output_dir"];
   CHECK(std::filesystem::exists(dir + "/summary.json"));
   CHECK(std::filesystem::exists(dir + "/particles_000001.vtu")); // the last good state
@@ -226,7 +250,8 @@ TEST_CASE("an interrupted run resumes to bit-identical results") {
   const RunResult b2 = run_scene(scene(), part);
   REQUIRE(b2.status == RunResult::Status::finished);
   CHECK_FALSE(std::filesystem::exists(part.output_dir + "/checkpoint.bin"));
-  CHECK(slurp(whole.output_dir + "/time_series.csv") == slurp(part.output_dir + "/time_series.csv"));
+  CHECK(slurp(whole.output_dir + "/time_series.csv") ==
+        slurp(part.output_dir + "/time_series.csv"));
   CHECK(slurp(whole.output_dir + "/particles.pvd") == slurp(part.output_dir + "/particles.pvd"));
   const long last = a.summary["steps"].get<long>() / 40;
   char name[64];
@@ -241,7 +266,8 @@ TEST_CASE("scene errors name the key and what is allowed") {
   s.set("run.periodz=3");
   RunOptions o;
   o.dry_run = true;
-  CHECK_THROWS_WITH(run_scene(s, o), Catch::Contains("unknown key(s) run.periodz") && Catch::Contains("run.periods"));
+  CHECK_THROWS_WITH(run_scene(s, o), Catch::Contains("unknown key(s) run.periodz") &&
+                                         Catch::Contains("run.periods"));
   CHECK_THROWS_WITH(s.set("lambda1=2"), Catch::Contains("section.key"));
   CHECK_THROWS_WITH(Scene::from_string("[scene\nkind = 1"), Catch::Contains("<scene>:1"));
   Scene t = patch("lagrangian", -1.0, 0.9);

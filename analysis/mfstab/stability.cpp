@@ -56,6 +56,25 @@ StateAnalyser<dim>::StateAnalyser(DiscretisationSpec spec, Material material,
         k_.push_back(Vec<2>(i * dk, j * dk));
       }
   }
+  for (std::size_t n = 0; n < k_.size(); ++n)
+    if (k_[n](0) >= 0.0) quarter_.push_back(n);
+  if constexpr (dim == 2) {
+    // Mirror test on one cell of the patch: every quadrature point (offset, volume) has its image
+    // under X1 -> -X1, modulo the lattice.
+    const ParticleModel<2> cell = periodic_patch<2>(spec_, 3);
+    mirror_ = true;
+    for (const auto& a : cell.quadrature) {
+      bool found = false;
+      for (const auto& b : cell.quadrature) {
+        Vec<2> d = Vec<2>(-a.X(0), a.X(1)) - b.X;
+        d(0) -= spec_.spacing * std::round(d(0) / spec_.spacing);
+        d(1) -= spec_.spacing * std::round(d(1) / spec_.spacing);
+        if (d.norm() < 1e-9 * spec_.spacing && std::abs(a.volume - b.volume) <= 1e-12 * a.volume)
+          found = true;
+      }
+      mirror_ = mirror_ && found;
+    }
+  }
   if (use_fast_path()) {
     symbol_.emplace(spec_);
     moment_.reserve(k_.size());
@@ -146,7 +165,11 @@ StateResult<dim> StateAnalyser<dim>::analyse(const Mat<dim>& F) const {
   double best_r = 1e300, best_g = -1.0;
   std::size_t arg_r = 0, arg_g = 0;
   res.min_omega2 = 1e300;
-  for (std::size_t n = 0; n < k_.size(); ++n) {
+  const bool quarter = options_.use_symmetry && mirror_ && (dim == 1 || F(0, dim - 1) == 0.0) &&
+                       (dim == 1 || F(dim - 1, 0) == 0.0);
+  const std::size_t count = quarter ? quarter_.size() : k_.size();
+  for (std::size_t c = 0; c < count; ++c) {
+    const std::size_t n = quarter ? quarter_[c] : c;
     const Probe<dim> p = probe(k_[n], use_fast_path() ? &moment_[n] : nullptr);
     if (is_unstable(p)) {
       unstable = true;

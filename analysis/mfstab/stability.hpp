@@ -3,9 +3,10 @@
 //
 // Sampling: k_a = (pi/h) i/n on the reference lattice's zone (-pi/h, pi/h]^dim, corners and edges
 // included; only the half k_dim >= 0 is scanned, because K is real and so D(-k) = conj D(k) has the
-// same eigenvalues. Refinement: a compass search from the best sample (steps halved from the grid
-// spacing down to 1e-2 of it) on the quantity that decides the verdict, whenever the sampled
-// minimum of Re(mu)/s is below refine_margin or the state is unstable.
+// same eigenvalues (and only k1 >= 0 when the arrangement and F are mirror-symmetric). Refinement:
+// a compass search from the best sample (steps halved from the grid spacing down to 1e-2 of it) on
+// the quantity that decides the verdict, whenever the sampled minimum of Re(mu)/s is below
+// refine_margin or the state is unstable.
 //
 // Tolerances are physical: eigenvalues mu of D(k) are measured against the material's small-strain
 // shear stiffness at that wave number, s(k) = mu0 V0 |k|^2 (mu0 = small-strain shear modulus), so a
@@ -44,6 +45,9 @@ struct StabilityOptions {
   /// unstable): far from a threshold the verdict cannot change between samples.
   double refine_margin = 0.25;
   bool fast_path = true; // Lagrangian closed form and closed-form 2 x 2 eigenvalues
+  /// Scan only k1 >= 0 when the arrangement is mirror-symmetric (X1 -> -X1) and F is diagonal:
+  /// then D(-k1, k2) = R D(k1, k2) R with R = diag(-1, 1), the same eigenvalues.
+  bool use_symmetry = true;
   void validate() const;
 };
 
@@ -78,6 +82,8 @@ private:
   StabilityOptions options_;
   double mass_, mu0_, V0_;
   std::vector<Vec<dim>> k_;
+  bool mirror_ = false;              // the arrangement is symmetric under X1 -> -X1
+  std::vector<std::size_t> quarter_; // samples with k1 >= 0
   std::optional<LagrangianSymbol<dim>> symbol_;
   std::vector<ComplexMat<dim>> moment_; // B(k) of the Lagrangian symbol at the samples
   bool use_fast_path() const;

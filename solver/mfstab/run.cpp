@@ -10,6 +10,7 @@
 #include "mfstab/time_step.hpp"
 #include "mfstab/vtk_writer.hpp"
 
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -234,19 +235,19 @@ struct BarObserver : Observer<1> {
   }
 };
 
-struct PlateObserver : Observer<2> {
-  std::vector<int> pulled, fixed_x;
+template <int dim>
+struct PlateObserver : Observer<dim> {
+  std::vector<int> pulled;
   std::vector<double> X;
-  double reaction = 0.0, displacement = 0.0;
-  void record(const LeapfrogState& s, const ParticleSystem<2>& sys) override {
-    (void)sys;
+  double displacement = 0.0;
+  void record(const LeapfrogState& s, const ParticleSystem<dim>&) override {
     double u = 0.0;
     for (int I : pulled)
-      u += s.x(2 * I) - X[I];
+      u += s.x(dim * I) - X[I];
     displacement = pulled.empty() ? 0.0 : u / pulled.size();
   }
   std::string csv_header() const override { return ",pull_displacement_m"; }
-  std::string csv_row(const LeapfrogState&, const ParticleSystem<2>&) const override {
+  std::string csv_row(const LeapfrogState&, const ParticleSystem<dim>&) const override {
     return "," + fmt(displacement);
   }
   nlohmann::json summary() const override { return {{"final_pull_displacement_m", displacement}}; }
@@ -706,49 +707,57 @@ Setup<1> setup_bar(const Scene& s, const RunSettings& rs, nlohmann::json& info) 
   return st;
 }
 
-Setup<2> setup_plate(const Scene& s, const RunSettings& rs, nlohmann::json& info) {
-  const DiscretisationSpec spec = read_discretisation(s, 2);
+// A plate (2D) or block (3D) with symmetry planes X_a = 0 for a >= 1 and on the left face, pulled
+// or loaded on the right face X_1 = L.
+template <int dim>
+Setup<dim> setup_plate(const Scene& s, const RunSettings& rs, nlohmann::json& info) {
+  const DiscretisationSpec spec = read_discretisation(s, dim);
   const Material mat = read_material(s);
   const long n1 = s.integer("plate.cells1", 20), n2 = s.integer("plate.cells2", 10);
+  const long n3 = dim == 3 ? s.integer("plate.cells3", 4) : 1;
   const double pull = s.number("plate.pull_velocity", 0.05);
   const double traction = s.number("plate.traction", 0.0) * 1e6;
   const double ramp = s.number("plate.ramp_time", 2e-4);
-  if (n1 < 2 || n2 < 2) throw InvalidInput("plate.cells1, plate.cells2 must be >= 2");
-  Setup<2> st;
-  InternalForce<2> force(
-      make_lattice(spec.arrangement, int(n1), int(n2), spec.spacing, spec.integration, false),
-      spec.kernel, mat);
-  st.system =
-      std::make_unique<ParticleSystem<2>>(std::move(force), spec.density, Mat<2>::Identity());
-  const ParticleModel<2>& m = st.system->force().model();
-  const double h = spec.spacing, L = n1 * h, H = n2 * h;
-  VelocityCondition left, bottom, right;
-  left.component = 0;   // symmetry plane x = 0
-  bottom.component = 1; // symmetry plane y = 0
+  if (n1 < 2 || n2 < 2 || n3 < 1)
+    throw InvalidInput("plate.cells1, plate.cells2 must be >= 2 (plate.cells3 >= 1)");
+  Setup<dim> st;
+  ParticleModel<dim> model;
+  if constexpr (dim == 2)
+    model = make_lattice(spec.arrangement, int(n1), int(n2), spec.spacing, spec.integration, false);
+  else
+    model = make_cubic_lattice(int(n1), int(n2), int(n3), spec.spacing, spec.integration, false);
+  st.system = std::make_unique<ParticleSystem<dim>>(
+      InternalForce<dim>(std::move(model), spec.kernel, mat), spec.density, Mat<dim>::Identity());
+  const ParticleModel<dim>& m = st.system->force().model();
+  const double h = spec.spacing, L = n1 * h;
+  std::array<VelocityCondition, dim> planes; // symmetry plane X_a = 0 holds component a
+  VelocityCondition right;
   right.component = 0;
   right.value = pull;
   right.ramp_time = ramp;
-  NodalLoad load;
-  load.component = 0;
-  auto obs = std::make_unique<PlateObserver>();
+  auto obs = std::make_unique<PlateObserver<dim>>();
+  for (int a = 0; a < dim; ++a)
+    planes[a].component = a;
   for (std::size_t I = 0; I < m.num_particles(); ++I) {
-    const Vec<2>& X = m.X[I];
+    const Vec<dim>& X = m.X[I];
     obs->X.push_back(X(0));
-    if (X(0) < 1e-9 * h) left.particles.push_back(int(I));
-    if (X(1) < 1e-9 * h) bottom.particles.push_back(int(I));
-    if (X(0) > L - 1e-9 * h) {
-      right.particles.push_back(int(I));
-      obs->pulled.push_back(int(I));
-    }
+    for (int a = 0; a < dim; ++a)
+      if (X(a) < 1e-9 * h) planes[a].particles.push_back(int(I));
+    if (X(0) > L - 1e-9 * h) right.particles.push_back(int(I)), obs->pulled.push_back(int(I));
   }
-  st.system->add_velocity_condition(left);
-  st.system->add_velocity_condition(bottom);
-  if (traction != 0.0) { // traction times tributary length: h, h/2 at the corners
+  for (auto& p : planes)
+    st.system->add_velocity_condition(p);
+  if (traction != 0.0) { // traction times each particle's tributary face area (length in 2D)
     for (int I : right.particles) {
-      NodalLoad l = load;
+      double area = 1.0;
+      for (int a = 1; a < dim; ++a) {
+        const double ext = (a == 1 ? n2 : n3) * h, y = m.X[I](a);
+        area *= (y < 1e-9 * h || y > ext - 1e-9 * h) ? 0.5 * h : h;
+      }
+      NodalLoad l;
+      l.component = 0;
       l.particles = {I};
-      const double y = m.X[I](1);
-      l.value = traction * ((y < 1e-9 * h || y > H - 1e-9 * h) ? 0.5 * h : h);
+      l.value = traction * area;
       l.ramp_time = ramp;
       st.system->add_load(l);
     }
@@ -757,11 +766,10 @@ Setup<2> setup_plate(const Scene& s, const RunSettings& rs, nlohmann::json& info
   }
   st.initial.x = st.system->homogeneous_positions();
   st.initial.v = Eigen::VectorXd::Zero(st.initial.x.size());
-  st.dt = choose_dt<2>(*st.system, st.initial.x, spec, rs, 0.0, 0.0, info);
+  st.dt = choose_dt<dim>(*st.system, st.initial.x, spec, rs, 0.0, 0.0, info);
   st.end_time = rs.end_time > 0.0 ? rs.end_time : 4.0 * ramp;
-  info["plate"] = {{"cells", {n1, n2}},
+  info["plate"] = {{"cells", dim == 2 ? std::vector<long>{n1, n2} : std::vector<long>{n1, n2, n3}},
                    {"particles", m.num_particles()},
-                   {"size_m", {L, H}},
                    {"loading", traction != 0.0 ? "traction" : "prescribed velocity"}};
   st.observer = std::move(obs);
   return st;
@@ -818,10 +826,16 @@ RunResult run_scene(Scene scene, const RunOptions& opt) {
     return finish<1>(std::move(st), scene, rs, opt, info);
   }
   if (kind == "plate") {
-    if (dim != 2)
-      throw InvalidInput("scene.dimension = " + std::to_string(dim) + " for plate: allowed 2");
-    Setup<2> st = setup_plate(scene, rs, info);
-    return finish<2>(std::move(st), scene, rs, opt, info);
+    if (dim == 2) {
+      Setup<2> st = setup_plate<2>(scene, rs, info);
+      return finish<2>(std::move(st), scene, rs, opt, info);
+    }
+    if (dim == 3) {
+      Setup<3> st = setup_plate<3>(scene, rs, info);
+      return finish<3>(std::move(st), scene, rs, opt, info);
+    }
+    throw InvalidInput("scene.dimension = " + std::to_string(dim) +
+                       " for plate: allowed 2, 3 (a block)");
   }
   throw InvalidInput("scene.kind = '" + kind + "': allowed are periodic_patch, bar, plate");
 }

@@ -80,9 +80,53 @@ ParticleModel<2> make_square_lattice(int n1, int n2, double h, Integration integ
   return m;
 }
 
+ParticleModel<3> make_cubic_lattice(int n1, int n2, int n3, double h, Integration integration,
+                                    bool periodic) {
+  check_lattice_size(n1, h, "number of cells n1");
+  check_lattice_size(n2, h, "number of cells n2");
+  check_lattice_size(n3, h, "number of cells n3");
+  ParticleModel<3> m;
+  m.spacing = h;
+  m.integration = integration;
+  m.box.cell = Mat<3>::Identity();
+  const int n[3] = {n1, n2, n3};
+  for (int a = 0; a < 3; ++a) {
+    m.box.cell(a, a) = n[a] * h;
+    m.box.periodic[a] = periodic;
+  }
+  const int p1 = periodic ? n1 : n1 + 1, p2 = periodic ? n2 : n2 + 1, p3 = periodic ? n3 : n3 + 1;
+  const bool sp = integration == Integration::stress_points;
+  for (int k = 0; k < p3; ++k)
+    for (int j = 0; j < p2; ++j)
+      for (int i = 0; i < p1; ++i) {
+        double share = 1.0;
+        if (!periodic) {
+          if (i == 0 || i == n1) share *= 0.5;
+          if (j == 0 || j == n2) share *= 0.5;
+          if (k == 0 || k == n3) share *= 0.5;
+        }
+        const Vec<3> X(i * h, j * h, k * h);
+        m.X.push_back(X);
+        m.mass_volume.push_back(share * h * h * h);
+        m.quadrature.push_back(
+            {X, share * (sp ? 0.5 : 1.0) * h * h * h, static_cast<int>(m.X.size() - 1)});
+      }
+  if (sp)
+    for (int k = 0; k < n3; ++k)
+      for (int j = 0; j < n2; ++j)
+        for (int i = 0; i < n1; ++i)
+          m.quadrature.push_back(
+              {Vec<3>((i + 0.5) * h, (j + 0.5) * h, (k + 0.5) * h), 0.5 * h * h * h, -1});
+  return m;
+}
+
 SimplexMesh<2> make_triangulated_lattice_mesh(int n1, int n2, double h, bool periodic) {
   check_lattice_size(n1, h, "number of cells n1");
   check_lattice_size(n2, h, "number of cells n2");
+  if (periodic &&
+      (n1 < 3 || n2 < 3)) // element vertices are minimal images: unique only from 3 cells
+    throw InvalidInput("periodic triangulated lattice of " + std::to_string(n1) + " x " +
+                       std::to_string(n2) + " cells: at least 3 x 3 needed");
   SimplexMesh<2> mesh;
   mesh.box.cell = Mat<2>::Identity();
   mesh.box.cell(0, 0) = n1 * h;

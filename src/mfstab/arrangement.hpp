@@ -31,6 +31,12 @@ ParticleModel<1> make_chain(int n, double h, Integration integration, bool perio
 ParticleModel<2> make_square_lattice(int n1, int n2, double h, Integration integration,
                                      bool periodic);
 
+/// 3D simple cubic lattice of n1 x n2 x n3 cells with stress points at the cube centres: the
+/// combined set is a body-centred cubic lattice whose Voronoi cells (truncated octahedra) all hold
+/// h^3/2, so V^M = V^S = h^3/2, V^0 = h^3 (shares of 1/2, 1/4, 1/8 on free faces, edges, corners).
+ParticleModel<3> make_cubic_lattice(int n1, int n2, int n3, double h, Integration integration,
+                                    bool periodic);
+
 /// The triangle mesh of an n1 x n2 square lattice (two triangles per cell).
 SimplexMesh<2> make_triangulated_lattice_mesh(int n1, int n2, double h, bool periodic);
 

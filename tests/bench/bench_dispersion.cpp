@@ -62,6 +62,11 @@ int main(int argc, char** argv) {
 
   std::printf("one state, full-zone analysis (single thread):\n");
   const double lag_fast = per_state(lag, 2000);
+  StabilityOptions no_symmetry;
+  no_symmetry.use_symmetry = false;
+  const StateAnalyser<2> lag_half(spec(KernelFrame::lagrangian, Integration::stress_points), mat,
+                                  no_symmetry);
+  const double lag_half_t = per_state(lag_half, 2000);
   StabilityOptions general;
   general.fast_path = false;
   const StateAnalyser<2> lag_gen(spec(KernelFrame::lagrangian, Integration::stress_points), mat,
@@ -71,7 +76,10 @@ int main(int argc, char** argv) {
   const double eul_sp = per_state(eul, 200);
   const StateAnalyser<2> eul_nodal(spec(KernelFrame::eulerian, Integration::nodal), mat);
   const double eul_nd = per_state(eul_nodal, 200);
-  std::printf("  Lagrangian, closed form      : %9.1f us\n", 1e6 * lag_fast);
+  std::printf("  Lagrangian, closed form      : %9.1f us (quarter zone by mirror symmetry)\n",
+              1e6 * lag_fast);
+  std::printf("  Lagrangian, half zone        : %9.1f us (%.2fx the quarter zone)\n",
+              1e6 * lag_half_t, lag_half_t / lag_fast);
   std::printf("  Lagrangian, AD + LAPACK      : %9.1f us  (%.0fx the closed form)\n",
               1e6 * lag_general, lag_general / lag_fast);
   std::printf("  Eulerian stress points (AD)  : %9.1f us  (target < 2000 us)\n", 1e6 * eul_sp);

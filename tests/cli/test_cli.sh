@@ -59,4 +59,22 @@ done
 check "periodic patch twin check agrees" grep -q "twin check: agree" "$work/periodic_patch.txt"
 check "run prints particle-steps per second" grep -q "particle-steps/s" "$work/periodic_patch.txt"
 
+# SIGINT: checkpoint and exit 130; the rerun resumes and ends bit-identical to an uninterrupted run
+long=(--set state.lambda1=1.2 --set state.lambda2=0.9 --set discretisation.arrangement=triangles
+      --set perturbation.kind=noise --set run.periods=20000 --set run.output_every=2000
+      --set run.checkpoint_every=1000000)
+"$mfstab" run "$scenes/periodic_patch.toml" "${long[@]}" --output "$work/whole" > /dev/null
+"$mfstab" run "$scenes/periodic_patch.toml" "${long[@]}" --output "$work/parts" > /dev/null 2> "$work/sig.txt" &
+pid=$!
+sleep 1
+kill -INT "$pid"
+wait "$pid"
+rc=$?
+check "SIGINT exits with 130 after writing a checkpoint" test "$rc" -eq 130 -a -s "$work/parts/checkpoint.bin"
+check "SIGINT message says how to resume" grep -q "run again to resume" "$work/sig.txt"
+"$mfstab" run "$scenes/periodic_patch.toml" "${long[@]}" --output "$work/parts" > /dev/null 2>&1
+check "resumed run removes its checkpoint" test ! -e "$work/parts/checkpoint.bin"
+check "resumed time series is bit-identical" cmp -s "$work/whole/time_series.csv" "$work/parts/time_series.csv"
+check "resumed final state is bit-identical" cmp -s "$(ls "$work"/whole/particles_*.vtu | tail -1)" "$(ls "$work"/parts/particles_*.vtu | tail -1)"
+
 exit $fail
