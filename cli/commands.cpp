@@ -247,9 +247,7 @@ int Commands::run_point() {
   if (path_points_ < 2 || path_points_ > 100000)
     throw InvalidInput("--points-per-leg = " + std::to_string(path_points_) +
                        ": allowed 2 to 100000");
-  Mat<2> F = Mat<2>::Zero();
-  F(0, 0) = l1_;
-  F(1, 1) = l2_;
+  const Mat<2> F = plane_stretch(l1_, l2_);
   const StateAnalyser<2> analyser(spec, material, options);
   const StateResult<2> res = analyser.analyse(F);
   const StateResult<2> ex = exact_state<2>(material, spec.density, F, options.zero_tolerance);

@@ -14,13 +14,6 @@ using namespace mfstab;
 
 namespace {
 
-Mat<2> stretch(double a, double b) {
-  Mat<2> F = Mat<2>::Zero();
-  F(0, 0) = a;
-  F(1, 1) = b;
-  return F;
-}
-
 DiscretisationSpec spec2(KernelFrame frame, Integration integ,
                          Arrangement arr = Arrangement::centre) {
   DiscretisationSpec s;
@@ -48,7 +41,7 @@ TEST_CASE(
     for (Integration integ : {Integration::nodal, Integration::stress_points})
       for (Arrangement arr : {Arrangement::centre, Arrangement::triangles}) {
         const DiscretisationSpec s = spec2(frame, integ, arr);
-        const Mat<2> F = stretch(1.15, 0.9);
+        const Mat<2> F = plane_stretch(1.15, 0.9);
         const std::vector<StiffnessBlock<2>> blocks = stiffness_blocks<2>(s, mat, F);
         const InternalForce<2> force(periodic_patch<2>(s, patch_cells_needed<2>(s, F)), s.kernel,
                                      mat);
@@ -85,7 +78,7 @@ TEST_CASE("the homogeneous base state is in equilibrium") {
   for (KernelFrame frame : {KernelFrame::lagrangian, KernelFrame::eulerian})
     for (Arrangement arr : {Arrangement::centre, Arrangement::triangles}) {
       const DiscretisationSpec s = spec2(frame, Integration::stress_points, arr);
-      const Mat<2> F = stretch(1.3, 0.85);
+      const Mat<2> F = plane_stretch(1.3, 0.85);
       const double P = first_piola(mat, embed_in_3d<2, double>(F)).norm();
       CHECK(base_state_residual<2>(s, mat, F).norm() < 1e-9 * P * s.spacing);
     }
@@ -96,7 +89,7 @@ TEST_CASE("long-wave limit: D(k)/|k|^2 tends to V0 Q(N) for both kernels") {
   for (KernelFrame frame : {KernelFrame::lagrangian, KernelFrame::eulerian})
     for (Arrangement arr : {Arrangement::centre, Arrangement::triangles}) {
       const DiscretisationSpec s = spec2(frame, Integration::stress_points, arr);
-      const Mat<2> F = stretch(1.1, 0.95);
+      const Mat<2> F = plane_stretch(1.1, 0.95);
       const auto blocks = stiffness_blocks<2>(s, mat, F);
       const Tensor4<3> A = tangent_moduli(mat, embed_in_3d<2, double>(F), 2);
       const double V0 = s.spacing * s.spacing;
@@ -127,7 +120,7 @@ TEST_CASE(
     for (Arrangement arr : {Arrangement::centre, Arrangement::triangles}) {
       const DiscretisationSpec s = spec2(KernelFrame::lagrangian, integ, arr);
       const LagrangianSymbol<2> symbol(s);
-      const Mat<2> F = stretch(1.4, 0.8);
+      const Mat<2> F = plane_stretch(1.4, 0.8);
       const auto blocks = stiffness_blocks<2>(s, mat, F);
       const Tensor4<3> A = tangent_moduli(mat, embed_in_3d<2, double>(F), 2);
       for (int t = 0; t < 10; ++t) {
@@ -161,8 +154,8 @@ TEST_CASE(
     int compared = 0;
     for (double l1 = 0.6; l1 <= 3.01; l1 += 0.3)
       for (double l2 = 0.6; l2 <= 3.01; l2 += 0.3) {
-        const bool method = in_stable_domain(an.analyse(stretch(l1, l2)).verdict);
-        const bool exact = in_stable_domain(exact_state<2>(mat, 1000.0, stretch(l1, l2)).verdict);
+        const bool method = in_stable_domain(an.analyse(plane_stretch(l1, l2)).verdict);
+        const bool exact = in_stable_domain(exact_state<2>(mat, 1000.0, plane_stretch(l1, l2)).verdict);
         INFO(to_string(arr) << " (" << l1 << ", " << l2 << ")");
         CHECK(method == exact);
         ++compared;
@@ -171,7 +164,7 @@ TEST_CASE(
       // bisect the exact boundary along the ray, then test 0.2 % either side
       double lo = 1.0, hi = 3.5;
       auto at = [&](double t) {
-        return stretch(1 + (t - 1) * std::cos(angle), 1 + (t - 1) * std::sin(angle));
+        return plane_stretch(1 + (t - 1) * std::cos(angle), 1 + (t - 1) * std::sin(angle));
       };
       for (int it = 0; it < 50; ++it) {
         const double m = 0.5 * (lo + hi);
@@ -211,13 +204,13 @@ TEST_CASE("1D nodal integration with nearest neighbours: D(k) = A sin^2(kh)/h, z
 TEST_CASE("rank deficiency: nodal integration on the square lattice has zero-energy modes") {
   const Material mat = PaperHyperelastic{};
   const StateAnalyser<2> nodal(spec2(KernelFrame::lagrangian, Integration::nodal), mat);
-  const StateResult<2> r = nodal.analyse(stretch(1.1, 0.9));
+  const StateResult<2> r = nodal.analyse(plane_stretch(1.1, 0.9));
   CHECK(r.verdict == Verdict::neutral);
   CHECK(std::abs(r.min_normalised) < 1e-12);
   // the finite-element-mapped stress points of the triangulated lattice leave none
   const StateAnalyser<2> tri(
       spec2(KernelFrame::lagrangian, Integration::stress_points, Arrangement::triangles), mat);
-  const StateResult<2> t = tri.analyse(stretch(1.1, 0.9));
+  const StateResult<2> t = tri.analyse(plane_stretch(1.1, 0.9));
   INFO("triangles: min Re(mu)/s = " << t.min_normalised);
   CHECK(t.verdict == Verdict::stable);
 }
@@ -276,7 +269,7 @@ TEST_CASE("fast and general paths give the same verdicts and growth rates") {
   const DiscretisationSpec s =
       spec2(KernelFrame::lagrangian, Integration::stress_points, Arrangement::triangles);
   const StateAnalyser<2> fast(s, mat), slow(s, mat, general);
-  for (const Mat<2>& F : {stretch(1.0, 1.0), stretch(2.2, 1.6), stretch(0.7, 1.3)}) {
+  for (const Mat<2>& F : {plane_stretch(1.0, 1.0), plane_stretch(2.2, 1.6), plane_stretch(0.7, 1.3)}) {
     const StateResult<2> a = fast.analyse(F), b = slow.analyse(F);
     CHECK(a.verdict == b.verdict);
     CHECK(a.growth_rate == Approx(b.growth_rate).epsilon(1e-6).margin(1e-6));
@@ -287,7 +280,7 @@ TEST_CASE("fast and general paths give the same verdicts and growth rates") {
 TEST_CASE("the Eulerian kernel with a fixed support degenerates when stretched past its support") {
   const StateAnalyser<2> an(spec2(KernelFrame::eulerian, Integration::stress_points),
                             PaperHyperelastic{});
-  const StateResult<2> r = an.analyse(stretch(2.1, 1.0));
+  const StateResult<2> r = an.analyse(plane_stretch(2.1, 1.0));
   CHECK(r.verdict == Verdict::degenerate);
   CHECK_THAT(r.reason, Catch::Contains("singular moment matrix"));
 }
@@ -299,8 +292,8 @@ TEST_CASE("the quarter zone of a mirror-symmetric state gives the verdicts of th
   for (KernelFrame frame : {KernelFrame::lagrangian, KernelFrame::eulerian}) {
     const DiscretisationSpec s = spec2(frame, Integration::stress_points);
     const StateAnalyser<2> quarter_an(s, mat), half_an(s, mat, half);
-    for (const Mat<2>& F : {stretch(1.0, 1.0), stretch(2.2, 1.4), stretch(0.8, 0.8),
-                            stretch(1.1, 1.0), stretch(0.9, 1.2)}) {
+    for (const Mat<2>& F : {plane_stretch(1.0, 1.0), plane_stretch(2.2, 1.4), plane_stretch(0.8, 0.8),
+                            plane_stretch(1.1, 1.0), plane_stretch(0.9, 1.2)}) {
       const StateResult<2> a = quarter_an.analyse(F), b = half_an.analyse(F);
       INFO(to_string(frame) << " (" << F(0, 0) << ", " << F(1, 1) << "): " << to_string(a.verdict)
                             << " vs " << to_string(b.verdict));

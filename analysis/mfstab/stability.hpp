@@ -36,6 +36,14 @@ inline bool in_stable_domain(Verdict v) {
   return v == Verdict::stable || v == Verdict::neutral;
 }
 
+/// The plane-strain state of the maps: F = diag(lambda1, lambda2) (lambda3 = 1 implied).
+inline Mat<2> plane_stretch(double lambda1, double lambda2) {
+  Mat<2> F = Mat<2>::Zero();
+  F(0, 0) = lambda1;
+  F(1, 1) = lambda2;
+  return F;
+}
+
 struct StabilityOptions {
   int k_samples = 16;           // samples per half axis of the zone (n above)
   double zero_tolerance = 1e-6; // on Re(mu)/s(k)

@@ -79,17 +79,6 @@ void parallel_for(int n, int threads, const std::function<void(int)>& f) {
   if (error) std::rethrow_exception(error);
 }
 
-namespace {
-
-Mat<2> stretch(double l1, double l2) {
-  Mat<2> F = Mat<2>::Zero();
-  F(0, 0) = l1;
-  F(1, 1) = l2;
-  return F;
-}
-
-} // namespace
-
 StabilityMap compute_map(const MapRequest& request, const StateFunction& state) {
   request.validate();
   StabilityMap map;
@@ -98,7 +87,7 @@ StabilityMap compute_map(const MapRequest& request, const StateFunction& state) 
   map.states.resize(static_cast<std::size_t>(n1) * n2);
   parallel_for(n1 * n2, request.threads, [&](int idx) {
     map.states[idx] =
-        state(stretch(request.lambda1.value(idx % n1), request.lambda2.value(idx / n1)));
+        state(plane_stretch(request.lambda1.value(idx % n1), request.lambda2.value(idx / n1)));
   });
   if (!request.locate_boundary) return map;
 
@@ -121,7 +110,7 @@ StabilityMap compute_map(const MapRequest& request, const StateFunction& state) 
     const bool in_a = inside(i1, i2);
     while ((b - a).norm() > request.boundary_tolerance) {
       const Vec<2> m = 0.5 * (a + b);
-      if (in_stable_domain(state(stretch(m(0), m(1))).verdict) == in_a)
+      if (in_stable_domain(state(plane_stretch(m(0), m(1))).verdict) == in_a)
         a = m;
       else
         b = m;

@@ -14,6 +14,9 @@ Arrangement arrangement_from_string(const std::string& name) {
 
 namespace {
 
+// Share of a lattice particle's Voronoi cell inside a free block, per direction: 1/2 on a face.
+double free_share(int i, int n, bool periodic) { return (!periodic && (i == 0 || i == n)) ? 0.5 : 1.0; }
+
 void check_lattice_size(int n, double h, const char* name) {
   if (n < 1) throw InvalidInput(std::string(name) + " = " + std::to_string(n) + ": must be >= 1");
   if (!(h > 0.0) || !std::isfinite(h))
@@ -32,11 +35,11 @@ ParticleModel<1> make_chain(int n, double h, Integration integration, bool perio
   const int np = periodic ? n : n + 1;
   const bool sp = integration == Integration::stress_points;
   for (int i = 0; i < np; ++i) {
-    const bool end = !periodic && (i == 0 || i == n);
+    const double share = free_share(i, n, periodic);
     Vec<1> X(i * h);
     m.X.push_back(X);
-    m.mass_volume.push_back(end ? 0.5 * h : h);
-    m.quadrature.push_back({X, (sp ? 0.5 : 1.0) * (end ? 0.5 * h : h), i});
+    m.mass_volume.push_back(share * h);
+    m.quadrature.push_back({X, (sp ? 0.5 : 1.0) * share * h, i});
   }
   if (sp)
     for (int i = 0; i < n; ++i)
@@ -59,12 +62,7 @@ ParticleModel<2> make_square_lattice(int n1, int n2, double h, Integration integ
   const bool sp = integration == Integration::stress_points;
   for (int j = 0; j < p2; ++j)
     for (int i = 0; i < p1; ++i) {
-      // Share of the h x h Voronoi cell inside a free block: 1/2 on edges, 1/4 at corners.
-      double share = 1.0;
-      if (!periodic) {
-        if (i == 0 || i == n1) share *= 0.5;
-        if (j == 0 || j == n2) share *= 0.5;
-      }
+      const double share = free_share(i, n1, periodic) * free_share(j, n2, periodic);
       const Vec<2> X(i * h, j * h);
       m.X.push_back(X);
       m.mass_volume.push_back(share * h * h);
@@ -99,12 +97,8 @@ ParticleModel<3> make_cubic_lattice(int n1, int n2, int n3, double h, Integratio
   for (int k = 0; k < p3; ++k)
     for (int j = 0; j < p2; ++j)
       for (int i = 0; i < p1; ++i) {
-        double share = 1.0;
-        if (!periodic) {
-          if (i == 0 || i == n1) share *= 0.5;
-          if (j == 0 || j == n2) share *= 0.5;
-          if (k == 0 || k == n3) share *= 0.5;
-        }
+        const double share =
+            free_share(i, n1, periodic) * free_share(j, n2, periodic) * free_share(k, n3, periodic);
         const Vec<3> X(i * h, j * h, k * h);
         m.X.push_back(X);
         m.mass_volume.push_back(share * h * h * h);
