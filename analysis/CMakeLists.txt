@@ -1,6 +1,7 @@
 # Dispersion and stability analysis: D(k), verdicts, stable-domain maps.
 add_library(mfstab_analysis
   mfstab/dispersion.cpp
+  mfstab/tangent.cpp
   mfstab/eigenvalues.cpp
   mfstab/stability.cpp
   mfstab/stability_map.cpp

@@ -1,6 +1,6 @@
 #include "mfstab/dispersion.hpp"
 
-#include <unsupported/Eigen/AutoDiff>
+#include "mfstab/tangent.hpp"
 
 #include <algorithm>
 #include <array>
@@ -54,10 +54,6 @@ int patch_cells_needed(const DiscretisationSpec& spec, const Mat<dim>& F) {
 
 namespace {
 
-using Derivatives = Eigen::Matrix<double, 8, 1>; // chunk of forward-mode directions
-using AD = Eigen::AutoDiffScalar<Derivatives>;
-constexpr int chunk = 8;
-
 // Minimal-image reference offset of particle J from particle 0.
 template <int dim>
 Vec<dim> reference_offset(const ParticleModel<dim>& m, int J) {
@@ -94,55 +90,23 @@ std::vector<StiffnessBlock<dim>> stiffness_blocks(const DiscretisationSpec& spec
 
   const std::size_t np = m.num_particles();
   std::vector<Mat<dim>> K(np, Mat<dim>::Zero());
-  std::vector<int> slot(np, -1);
-  std::vector<int> dofs; // local particles of one quadrature point
-
+  TangentScratch scratch;
   auto value_pos = [&](int J) -> const Vec<dim>& { return cfg.x[J]; };
   for (std::size_t q = 0; q < m.quadrature.size(); ++q) {
-    const ReferenceStencil<dim>& st = force.stencil(q);
-    dofs.clear();
+    // only quadrature points that push on particle 0
     if (!eulerian) {
+      const ReferenceStencil<dim>& st = force.stencil(q);
       if (std::find(st.particle.begin(), st.particle.end(), 0) == st.particle.end()) continue;
-      dofs = st.particle;
     } else {
       const Vec<dim> xq = force.template quadrature_position<double>(q, value_pos, cell_now);
       if (!(periodic_distance<dim>(cell_now, xq - cfg.x[0]) < Rc)) continue;
-      if (m.quadrature[q].is_stress_point())
-        dofs = st.particle;
-      else
-        dofs.push_back(m.quadrature[q].particle);
-      search->for_each_within(xq, [&](int j, const Vec<dim>&, const Eigen::Matrix<int, dim, 1>&) {
-        if (std::find(dofs.begin(), dofs.end(), j) == dofs.end()) dofs.push_back(j);
-      });
     }
-    const int ndof = static_cast<int>(dofs.size()) * dim;
-    for (int first = 0; first < ndof; first += chunk) {
-      // Seed directions first .. first+7: derivative slot s <-> (particle dofs[(first+s)/dim],
-      // comp)
-      for (std::size_t k = 0; k < dofs.size(); ++k)
-        slot[dofs[k]] = static_cast<int>(k);
-      auto pos = [&](int J) {
-        Vec<dim, AD> x;
-        for (int a = 0; a < dim; ++a) {
-          x(a) = AD(cfg.x[J](a), Derivatives::Zero());
-          const int s = slot[J] * dim + a - first;
-          if (slot[J] >= 0 && s >= 0 && s < chunk) x(a).derivatives()(s) = 1.0;
-        }
-        return x;
-      };
-      const QuadratureContribution<dim, AD> qc =
-          force.template contribution<AD>(q, pos, cfg, eulerian ? &*search : nullptr);
-      for (std::size_t k = 0; k < qc.particle.size(); ++k) {
-        if (qc.particle[k] != 0) continue;
-        for (int s = 0; s < chunk && first + s < ndof; ++s) {
-          const int J = dofs[(first + s) / dim], b = (first + s) % dim;
-          for (int a = 0; a < dim; ++a)
-            K[J](a, b) += qc.force[k](a).derivatives()(s);
-        }
-      }
-      for (int J : dofs)
-        slot[J] = -1;
-    }
+    const LocalTangent<dim> t =
+        quadrature_tangent<dim>(force, q, cfg, eulerian ? &*search : nullptr, scratch, 0);
+    for (std::size_t r = 0; r < t.receivers.size(); ++r)
+      if (t.receivers[r] == 0)
+        for (std::size_t s = 0; s < t.sources.size(); ++s)
+          K[t.sources[s]] += t.blocks[r * t.sources.size() + s];
   }
   std::vector<StiffnessBlock<dim>> blocks;
   for (std::size_t J = 0; J < np; ++J)
