@@ -2,6 +2,8 @@
 add_library(mfstab_analysis
   mfstab/dispersion.cpp
   mfstab/tangent.cpp
+  mfstab/arpack_eigen.cpp
+  mfstab/finite_body.cpp
   mfstab/eigenvalues.cpp
   mfstab/stability.cpp
   mfstab/stability_map.cpp
@@ -9,4 +11,4 @@ add_library(mfstab_analysis
 add_library(mfstab::analysis ALIAS mfstab_analysis)
 target_include_directories(mfstab_analysis PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(mfstab_analysis PUBLIC mfstab::core
-                      PRIVATE PkgConfig::LAPACKE LAPACK::LAPACK Threads::Threads mfstab_warnings)
+                      PRIVATE PkgConfig::LAPACKE PkgConfig::ARPACK LAPACK::LAPACK Threads::Threads mfstab_warnings)

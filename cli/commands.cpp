@@ -5,9 +5,12 @@
 #include "version.hpp"
 
 #include "mfstab/eigenvalues.hpp"
+#include "mfstab/finite_body.hpp"
+#include "mfstab/gmsh_reader.hpp"
 #include "mfstab/run.hpp"
 #include "mfstab/stability_map.hpp"
 #include "mfstab/swegle.hpp"
+#include "mfstab/vtk_writer.hpp"
 
 #include <algorithm>
 #include <atomic>
@@ -165,6 +168,28 @@ Commands::Commands(CLI::App& app, int argc, char** argv) : argc_(argc), argv_(ar
                  "print the parsed set-up (every key with its value) and stop");
   run_->add_option("--output", output_, "output folder (default: the scene's run.output)");
   run_->add_flag("--no-resume", no_resume_, "ignore an existing checkpoint and start afresh");
+
+  modes_ =
+      app.add_subcommand("modes", "lowest eigenmodes K phi = omega^2 M phi of a finite particle "
+                                  "model (ARPACK, shift-invert): free surfaces, irregular meshes");
+  add_discretisation_options(*modes_, disc_);
+  spacing_option_ = modes_->get_option("--spacing");
+  add_material_options(*modes_, material_);
+  modes_->add_option("--mesh", mesh_,
+                     "Gmsh mesh (.msh, ASCII 2.2 or 4.1) of triangles: particles at the "
+                     "nodes, stress points by the finite-element mapping");
+  modes_->add_option("--lattice", lattice_,
+                     "instead of a mesh: a periodic lattice of n x n cells "
+                     "(--arrangement) under the stretch --lambda1, --lambda2");
+  modes_->add_option("--lambda1", l1_, "stretch lambda1 (lattice, or a mesh with --fix boundary)")
+      ->capture_default_str();
+  modes_->add_option("--lambda2", l2_, "stretch lambda2")->capture_default_str();
+  modes_->add_option("--fix", fix_, "none (free body) | boundary (mesh boundary nodes held)")
+      ->capture_default_str();
+  modes_->add_option("--modes", modes_count_, "number of modes")->capture_default_str();
+  modes_->add_option("--solver", solver_, "auto | dense | arpack")->capture_default_str();
+  modes_->add_option("--output", output_, "output folder: modes.csv, modes.json, mode_*.vtu")
+      ->required();
 }
 
 int Commands::run() {
@@ -174,6 +199,7 @@ int Commands::run() {
   if (*figure1_) return run_figure1();
   if (*chain_) return run_chain();
   if (*run_) return run_run();
+  if (*modes_) return run_modes();
   return 2;
 }
 
@@ -429,6 +455,109 @@ int Commands::run_chain() {
             << "\nSwegle: sigma = " << fmt(sigma) << " Pa, W''(r/R0 = " << fmt(sw.q)
             << ") = " << fmt(sw.curvature) << ": stress term "
             << (sw.destabilising ? "destabilising" : "stabilising") << "\n";
+  return 0;
+}
+
+int Commands::run_modes() {
+  if (mesh_.empty() == (lattice_ == 0))
+    throw InvalidInput("give either --mesh FILE or --lattice N (not both)");
+  if (fix_ != "none" && fix_ != "boundary")
+    throw InvalidInput("--fix = '" + fix_ + "': allowed are none, boundary");
+  ModesOptions o;
+  o.modes = modes_count_;
+  if (solver_ == "auto")
+    o.solver = ModesOptions::Solver::automatic;
+  else if (solver_ == "dense")
+    o.solver = ModesOptions::Solver::dense;
+  else if (solver_ == "arpack")
+    o.solver = ModesOptions::Solver::arpack;
+  else
+    throw InvalidInput("--solver = '" + solver_ + "': allowed are auto, dense, arpack");
+  o.validate();
+  if (!(l1_ > 0.0) || !(l2_ > 0.0))
+    throw InvalidInput("stretches (" + num(l1_) + ", " + num(l2_) + "): must be positive");
+  const Material material = material_.to_material();
+  DiscretisationSpec spec = disc_.to_spec(2);
+  ParticleModel<2> model;
+  std::vector<char> fixed;
+  const Mat<2> F = plane_stretch(l1_, l2_);
+  nlohmann::json j = provenance(argc_, argv_);
+  if (!mesh_.empty()) {
+    const SimplexMesh<2> mesh = read_gmsh<2>(mesh_);
+    if (spacing_option_->count() == 0) spec.spacing = mean_edge_length<2>(mesh);
+    model = model_from_mesh(mesh, spec.integration, spec.spacing);
+    if (fix_ == "boundary") {
+      fixed.assign(model.num_particles() * 2, 0);
+      for (int n : boundary_nodes<2>(mesh))
+        fixed[2 * n] = fixed[2 * n + 1] = 1;
+    } else if (l1_ != 1.0 || l2_ != 1.0) {
+      throw InvalidInput("a stretched free mesh is not in equilibrium: use --fix boundary with "
+                         "--lambda1/--lambda2");
+    }
+    j["mesh"] = {
+        {"file", mesh_}, {"nodes", mesh.nodes.size()}, {"triangles", mesh.elements.size()}};
+  } else {
+    if (lattice_ < 3 || lattice_ > 2000)
+      throw InvalidInput("--lattice = " + std::to_string(lattice_) + ": allowed 3 to 2000");
+    model =
+        make_lattice(spec.arrangement, lattice_, lattice_, spec.spacing, spec.integration, true);
+    j["lattice"] = {{"cells", lattice_}, {"arrangement", to_string(spec.arrangement)}};
+  }
+  const InternalForce<2> force(std::move(model), spec.kernel, material);
+  const Configuration<2> c = homogeneous_configuration(force.model(), F);
+  const auto t0 = std::chrono::steady_clock::now();
+  const ModesResult<2> r = lowest_modes<2>(force, c, spec.density, fixed, o);
+  const double seconds = seconds_since(t0);
+  std::filesystem::create_directories(output_);
+  std::ostringstream csv;
+  csv << "mode,omega2_re,omega2_im,omega2_over_omega0sq,kind\n";
+  for (std::size_t m = 0; m < r.modes.size(); ++m) {
+    const Mode& md = r.modes[m];
+    csv << m << ',' << fmt(md.omega2.real()) << ',' << fmt(md.omega2.imag()) << ','
+        << fmt(md.omega2.real() / r.omega0_sq) << ',' << md.kind << '\n';
+    std::vector<Eigen::Vector3d> pts;
+    VtkField re{"mode_real", 3, {}}, im{"mode_imag", 3, {}};
+    for (std::size_t I = 0; I < force.model().num_particles(); ++I) {
+      pts.emplace_back(c.x[I](0), c.x[I](1), 0.0);
+      for (int a = 0; a < 3; ++a) {
+        re.values.push_back(a < 2 ? md.shape(2 * I + a).real() : 0.0);
+        im.values.push_back(a < 2 ? md.shape(2 * I + a).imag() : 0.0);
+      }
+    }
+    char name[64];
+    std::snprintf(name, sizeof name, "/mode_%03zu.vtu", m);
+    write_vtu(output_ + name, pts, {re, im});
+  }
+  write_file_atomically(output_ + "/modes.csv", csv.str());
+  j["what"] = "lowest modes of a finite particle model";
+  j["discretisation"] = to_json(spec);
+  j["material"] = to_json(material);
+  j["state"] = {{"lambda1", l1_}, {"lambda2", l2_}, {"fix", fix_}};
+  j["unknowns"] = r.unknowns;
+  j["omega0_sq_rad2_s2"] = r.omega0_sq;
+  j["expected_rigid_modes"] = r.expected_rigid;
+  j["zero_modes"] = r.zero;
+  j["spurious_zero_modes"] = r.spurious_zero;
+  j["unstable_modes"] = r.unstable;
+  j["verdict"] = to_string(r.verdict);
+  j["seconds"] = {{"total", seconds},
+                  {"assembly", r.assembly_seconds},
+                  {"factorisation", r.factor_seconds},
+                  {"eigensolver", r.eigen_seconds}};
+  write_file_atomically(output_ + "/modes.json", j.dump(2) + "\n");
+  std::cout << "modes: " << r.unknowns << " free unknowns, " << r.modes.size() << " modes in "
+            << fmt(seconds) << " s (assembly " << fmt(r.assembly_seconds) << " s, factorisation "
+            << fmt(r.factor_seconds) << " s, eigensolver " << fmt(r.eigen_seconds)
+            << " s)\nverdict: " << to_string(r.verdict) << " (" << r.zero
+            << " zero modes: " << r.expected_rigid << " rigid expected, " << r.spurious_zero
+            << " spurious; " << r.unstable << " unstable)\n";
+  for (std::size_t m = 0; m < r.modes.size(); ++m)
+    std::cout << "  " << m << ": omega^2 = " << fmt(r.modes[m].omega2.real())
+              << (r.modes[m].omega2.imag() != 0.0 ? " + " + fmt(r.modes[m].omega2.imag()) + "i"
+                                                  : std::string())
+              << " rad^2/s^2 (" << fmt(r.modes[m].omega2.real() / r.omega0_sq) << " omega0^2) "
+              << r.modes[m].kind << "\n";
+  std::cout << "wrote " << output_ << "/modes.csv, modes.json, mode_*.vtu\n";
   return 0;
 }
 

@@ -26,6 +26,7 @@ private:
   CLI::App* figure1_;
   CLI::App* chain_;
   CLI::App* run_;
+  CLI::App* modes_;
 
   DiscretisationOptions disc_;
   MaterialOptions material_;
@@ -43,6 +44,9 @@ private:
   std::string scene_;
   std::vector<std::string> sets_;
   bool dry_run_ = false, no_resume_ = false;
+  std::string mesh_, fix_ = "none", solver_ = "auto";
+  int lattice_ = 0, modes_count_ = 10;
+  CLI::Option* spacing_option_ = nullptr;
 
   int run_map();
   int run_exact();
@@ -50,6 +54,7 @@ private:
   int run_figure1();
   int run_chain();
   int run_run();
+  int run_modes();
 };
 
 } // namespace mfstab::cli

@@ -7,6 +7,7 @@ add_library(mfstab_core
   mfstab/particle_model.cpp
   mfstab/neighbour_search.cpp
   mfstab/finite_element_mapping.cpp
+  mfstab/gmsh_reader.cpp
   mfstab/arrangement.cpp
   mfstab/internal_force.cpp)
 add_library(mfstab::core ALIAS mfstab_core)

@@ -8,8 +8,11 @@ add_executable(mfstab_tests
   test_finite_element_mapping.cpp
   test_internal_force.cpp
   test_dispersion.cpp
-  test_solver.cpp)
+  test_solver.cpp
+  test_finite_body.cpp
+  test_gmsh_reader.cpp)
 target_link_libraries(mfstab_tests PRIVATE mfstab::analysis mfstab::solver Catch2::Catch2 mfstab_warnings)
+target_compile_definitions(mfstab_tests PRIVATE MFSTAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 catch_discover_tests(mfstab_tests)
 
 add_test(NAME cli_behaviour COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli.sh $<TARGET_FILE:mfstab>)

@@ -155,7 +155,8 @@ TEST_CASE(
     for (double l1 = 0.6; l1 <= 3.01; l1 += 0.3)
       for (double l2 = 0.6; l2 <= 3.01; l2 += 0.3) {
         const bool method = in_stable_domain(an.analyse(plane_stretch(l1, l2)).verdict);
-        const bool exact = in_stable_domain(exact_state<2>(mat, 1000.0, plane_stretch(l1, l2)).verdict);
+        const bool exact =
+            in_stable_domain(exact_state<2>(mat, 1000.0, plane_stretch(l1, l2)).verdict);
         INFO(to_string(arr) << " (" << l1 << ", " << l2 << ")");
         CHECK(method == exact);
         ++compared;
@@ -269,7 +270,8 @@ TEST_CASE("fast and general paths give the same verdicts and growth rates") {
   const DiscretisationSpec s =
       spec2(KernelFrame::lagrangian, Integration::stress_points, Arrangement::triangles);
   const StateAnalyser<2> fast(s, mat), slow(s, mat, general);
-  for (const Mat<2>& F : {plane_stretch(1.0, 1.0), plane_stretch(2.2, 1.6), plane_stretch(0.7, 1.3)}) {
+  for (const Mat<2>& F :
+       {plane_stretch(1.0, 1.0), plane_stretch(2.2, 1.6), plane_stretch(0.7, 1.3)}) {
     const StateResult<2> a = fast.analyse(F), b = slow.analyse(F);
     CHECK(a.verdict == b.verdict);
     CHECK(a.growth_rate == Approx(b.growth_rate).epsilon(1e-6).margin(1e-6));
@@ -292,8 +294,9 @@ TEST_CASE("the quarter zone of a mirror-symmetric state gives the verdicts of th
   for (KernelFrame frame : {KernelFrame::lagrangian, KernelFrame::eulerian}) {
     const DiscretisationSpec s = spec2(frame, Integration::stress_points);
     const StateAnalyser<2> quarter_an(s, mat), half_an(s, mat, half);
-    for (const Mat<2>& F : {plane_stretch(1.0, 1.0), plane_stretch(2.2, 1.4), plane_stretch(0.8, 0.8),
-                            plane_stretch(1.1, 1.0), plane_stretch(0.9, 1.2)}) {
+    for (const Mat<2>& F :
+         {plane_stretch(1.0, 1.0), plane_stretch(2.2, 1.4), plane_stretch(0.8, 0.8),
+          plane_stretch(1.1, 1.0), plane_stretch(0.9, 1.2)}) {
       const StateResult<2> a = quarter_an.analyse(F), b = half_an.analyse(F);
       INFO(to_string(frame) << " (" << F(0, 0) << ", " << F(1, 1) << "): " << to_string(a.verdict)
                             << " vs " << to_string(b.verdict));

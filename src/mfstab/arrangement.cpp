@@ -15,7 +15,9 @@ Arrangement arrangement_from_string(const std::string& name) {
 namespace {
 
 // Share of a lattice particle's Voronoi cell inside a free block, per direction: 1/2 on a face.
-double free_share(int i, int n, bool periodic) { return (!periodic && (i == 0 || i == n)) ? 0.5 : 1.0; }
+double free_share(int i, int n, bool periodic) {
+  return (!periodic && (i == 0 || i == n)) ? 0.5 : 1.0;
+}
 
 void check_lattice_size(int n, double h, const char* name) {
   if (n < 1) throw InvalidInput(std::string(name) + " = " + std::to_string(n) + ": must be >= 1");

@@ -48,6 +48,26 @@ Configuration<dim> homogeneous_configuration(const ParticleModel<dim>& model, co
   return c;
 }
 
+namespace {
+
+// Whether the segment p -> p + d crosses the crack segment a-b (proper intersection, 2D).
+template <int dim>
+bool crosses(const Vec<dim>& p, const Vec<dim>& d, const CrackSegment<dim>& c) {
+  if constexpr (dim != 2) {
+    return false;
+  } else {
+    auto cross = [](const Vec<2>& u, const Vec<2>& v) { return u(0) * v(1) - u(1) * v(0); };
+    const Vec<2> e = c.b - c.a;
+    const double den = cross(d, e);
+    if (den == 0.0) return false; // parallel
+    const Vec<2> w = c.a - p;
+    const double t = cross(w, e) / den, u = cross(w, d) / den;
+    return t > 0.0 && t < 1.0 && u >= 0.0 && u <= 1.0;
+  }
+}
+
+} // namespace
+
 template <int dim>
 InternalForce<dim>::InternalForce(ParticleModel<dim> model, KernelSettings settings,
                                   Material material)
@@ -57,6 +77,9 @@ InternalForce<dim>::InternalForce(ParticleModel<dim> model, KernelSettings setti
     throw InvalidInput("particle spacing h = " + num(model_.spacing) + " m: must be > 0");
   if (model_.X.empty()) throw InvalidInput("particle model has no particles");
   cell_inverse_ = model_.box.cell.inverse();
+  if (!model_.cracks.empty() && (dim != 2 || settings_.frame != KernelFrame::lagrangian))
+    throw InvalidInput(
+        "cracks (visibility criterion) are supported for the 2D Lagrangian kernel only");
   const double R0 = support_radius();
   const NeighbourSearch<dim> search(model_.X, model_.box, R0);
   stencil_.resize(model_.quadrature.size());
@@ -64,6 +87,9 @@ InternalForce<dim>::InternalForce(ParticleModel<dim> model, KernelSettings setti
     ReferenceStencil<dim>& st = stencil_[q];
     search.for_each_within(model_.quadrature[q].X,
                            [&](int j, const Vec<dim>& d, const Eigen::Matrix<int, dim, 1>& n) {
+                             for (const CrackSegment<dim>& c : model_.cracks)
+                               if (crosses<dim>(model_.quadrature[q].X, d, c))
+                                 return; // not visible
                              st.particle.push_back(j);
                              st.image.push_back(n);
                              st.offset.push_back(d);

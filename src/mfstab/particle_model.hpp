@@ -42,6 +42,13 @@ struct QuadraturePoint {
   bool is_stress_point() const { return particle < 0; }
 };
 
+/// A crack as a segment in the reference configuration (2D): the visibility criterion drops every
+/// kernel neighbour whose line of sight to the evaluation point crosses it.
+template <int dim>
+struct CrackSegment {
+  Vec<dim> a, b;
+};
+
 template <int dim>
 struct ParticleModel {
   std::vector<Vec<dim>> X;         // reference positions of the master particles (m)
@@ -50,6 +57,7 @@ struct ParticleModel {
   PeriodicBox<dim> box; // reference cell, for periodic models
   double spacing = 0.0; // characteristic particle spacing h (m); support R0 = ratio * h
   Integration integration = Integration::nodal;
+  std::vector<CrackSegment<dim>> cracks; // 2D, Lagrangian kernel
 
   std::size_t num_particles() const { return X.size(); }
   /// Sum of the quadrature volumes (m^dim); equals the body's volume for a consistent model.

@@ -59,6 +59,16 @@ done
 check "periodic patch twin check agrees" grep -q "twin check: agree" "$work/periodic_patch.txt"
 check "run prints particle-steps per second" grep -q "particle-steps/s" "$work/periodic_patch.txt"
 
+mesh="$(dirname "$0")/../../analysis/meshes/plate_with_hole.msh"
+"$mfstab" modes --mesh "$mesh" --output "$work/modes" > "$work/modes.txt"
+check "modes runs on the shipped mesh" test $? -eq 0
+check "modes finds the three rigid-body modes and calls the mesh stable" grep -q "verdict: stable (3 zero modes: 3 rigid expected, 0 spurious; 0 unstable)" "$work/modes.txt"
+check "modes writes the table, the sidecar and the mode shapes" test -s "$work/modes/modes.csv" -a -s "$work/modes/modes.json" -a -s "$work/modes/mode_003.vtu"
+"$mfstab" modes --mesh "$mesh" --fix boundary --lambda1 2.2 --lambda2 1.4 --output "$work/modes2" > "$work/modes2.txt"
+check "a clamped plate stretched past the material's limit is unstable" grep -q "^verdict: unstable" "$work/modes2.txt"
+"$mfstab" modes --mesh "$mesh" --lambda1 1.5 --output "$work/modes3" 2> "$work/err.txt"
+check "a stretched free mesh is refused with the reason" grep -q "not in equilibrium" "$work/err.txt"
+
 # SIGINT: checkpoint and exit 130; the rerun resumes and ends bit-identical to an uninterrupted run
 long=(--set state.lambda1=1.2 --set state.lambda2=0.9 --set discretisation.arrangement=triangles
       --set perturbation.kind=noise --set run.periods=20000 --set run.output_every=2000
