@@ -11,4 +11,4 @@ add_library(mfstab_analysis
 add_library(mfstab::analysis ALIAS mfstab_analysis)
 target_include_directories(mfstab_analysis PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(mfstab_analysis PUBLIC mfstab::core
-                      PRIVATE PkgConfig::LAPACKE PkgConfig::ARPACK LAPACK::LAPACK Threads::Threads mfstab_warnings)
+                      PRIVATE PkgConfig::LAPACKE PkgConfig::ARPACK mfstab_cholmod LAPACK::LAPACK Threads::Threads mfstab_warnings)

@@ -4,6 +4,7 @@
 #include "mfstab/eigenvalues.hpp"
 #include "mfstab/tangent.hpp"
 
+#include <Eigen/CholmodSupport>
 #include <Eigen/SparseLU>
 
 #include <algorithm>
@@ -140,11 +141,21 @@ ModesResult<dim> lowest_modes(const InternalForce<dim>& force, const Configurati
     for (int f = 0; f < nf; ++f)
       shifted.coeffRef(f, f) -= sigma;
     shifted.makeCompressed();
+    // symmetric and positive definite (a stable Lagrangian model, sigma < 0): CHOLMOD's supernodal
+    // Cholesky; otherwise (indefinite, or the non-symmetric Eulerian tangent) sparse LU with COLAMD
+    Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double>, Eigen::Lower> llt;
     Eigen::SparseLU<Eigen::SparseMatrix<double>, Eigen::COLAMDOrdering<int>> lu;
-    lu.compute(shifted);
-    if (lu.info() != Eigen::Success)
-      throw DegenerateDiscretisation("the shifted tangent K - sigma M is singular (sigma = " +
-                                     num(sigma) + " rad^2/s^2): " + lu.lastErrorMessage());
+    bool cholesky = false;
+    if (symmetric) {
+      llt.compute(shifted);
+      cholesky = llt.info() == Eigen::Success;
+    }
+    if (!cholesky) {
+      lu.compute(shifted);
+      if (lu.info() != Eigen::Success)
+        throw DegenerateDiscretisation("the shifted tangent K - sigma M is singular (sigma = " +
+                                       num(sigma) + " rad^2/s^2): " + lu.lastErrorMessage());
+    }
     res.factor_seconds = seconds_since(t0);
     t0 = std::chrono::steady_clock::now();
     Eigen::VectorXd rhs(nf), sol(nf);
@@ -152,7 +163,7 @@ ModesResult<dim> lowest_modes(const InternalForce<dim>& force, const Configurati
         nf, std::min(options.modes, nf - 2), sigma,
         [&](const double* x, double* y) {
           rhs = Eigen::Map<const Eigen::VectorXd>(x, nf);
-          sol = lu.solve(rhs);
+          sol = cholesky ? Eigen::VectorXd(llt.solve(rhs)) : Eigen::VectorXd(lu.solve(rhs));
           Eigen::Map<Eigen::VectorXd>(y, nf) = sol;
         },
         symmetric);

@@ -9,7 +9,8 @@
 // scale of the particle spacing.
 //
 // Eigenvalues: ARPACK in shift-invert mode on M^-1/2 K M^-1/2 (Lanczos for the symmetric Lagrangian
-// kernel, Arnoldi for the Eulerian), the shifted matrix factorised once by Eigen's SparseLU; the
+// kernel, Arnoldi for the Eulerian), the shifted matrix factorised once (CHOLMOD's supernodal
+// Cholesky when it is positive definite, Eigen's SparseLU otherwise); the
 // `modes` eigenvalues nearest the shift sigma = -shift_fraction * omega0^2 are returned.
 #pragma once
 
