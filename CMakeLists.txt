@@ -27,6 +27,7 @@ find_package(CLI11 CONFIG REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(Boost REQUIRED COMPONENTS iostreams filesystem)
 find_package(Threads REQUIRED)
+find_package(OpenMP REQUIRED)
 
 # Per-target warnings, no global flags.
 add_library(mfstab_warnings INTERFACE)

@@ -12,4 +12,4 @@ add_library(mfstab_core
   mfstab/internal_force.cpp)
 add_library(mfstab::core ALIAS mfstab_core)
 target_include_directories(mfstab_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(mfstab_core PUBLIC Eigen3::Eigen PRIVATE mfstab_warnings)
+target_link_libraries(mfstab_core PUBLIC Eigen3::Eigen PRIVATE OpenMP::OpenMP_CXX mfstab_warnings)

@@ -4,6 +4,7 @@
 // LAPACK.
 #include "mfstab/eigenvalues.hpp"
 #include "mfstab/stability.hpp"
+#include "mfstab/stability_map.hpp"
 #include "mfstab/swegle.hpp"
 
 #include <catch2/catch.hpp>
@@ -306,4 +307,27 @@ TEST_CASE("the quarter zone of a mirror-symmetric state gives the verdicts of th
       CHECK(a.min_normalised == Approx(b.min_normalised).epsilon(1e-6).margin(1e-9));
     }
   }
+}
+
+TEST_CASE("stability maps are identical for any thread count") {
+  const StateAnalyser<2> an(spec2(KernelFrame::eulerian, Integration::stress_points),
+                            PaperHyperelastic{});
+  MapRequest r;
+  r.lambda1 = {0.7, 1.3, 7};
+  r.lambda2 = {0.7, 1.3, 7};
+  r.boundary_tolerance = 1e-2;
+  auto run_with = [&](int threads) {
+    r.threads = threads;
+    return compute_map(r, [&](const Mat<2>& F) { return an.analyse(F); });
+  };
+  const StabilityMap a = run_with(1), b = run_with(2);
+  REQUIRE(a.states.size() == b.states.size());
+  for (std::size_t i = 0; i < a.states.size(); ++i) {
+    CHECK(a.states[i].verdict == b.states[i].verdict);
+    CHECK(a.states[i].growth_rate == b.states[i].growth_rate); // bitwise
+    CHECK(a.states[i].min_normalised == b.states[i].min_normalised);
+  }
+  REQUIRE(a.boundary.size() == b.boundary.size());
+  for (std::size_t i = 0; i < a.boundary.size(); ++i)
+    CHECK((a.boundary[i].a - b.boundary[i].a).norm() == 0.0);
 }

@@ -275,3 +275,16 @@ TEST_CASE("scene errors name the key and what is allowed") {
   Scene u = patch("quadratic", 1.0, 1.0);
   CHECK_THROWS_WITH(run_scene(u, o), Catch::Contains("allowed are lagrangian, eulerian"));
 }
+
+TEST_CASE("solver results are bit-identical for any thread count") {
+  auto go = [](int threads) {
+    Scene s = patch("eulerian", 1.1, 1.0);
+    s.set("run.threads=" + std::to_string(threads));
+    s.set("patch.cells=12");
+    return run(std::move(s), "threads" + std::to_string(threads));
+  };
+  const RunResult a = go(1), b = go(2);
+  CHECK(slurp(a.summary["output_dir"].get<std::string>() + "/time_series.csv") ==
+        slurp(b.summary["output_dir"].get<std::string>() + "/time_series.csv"));
+  CHECK(a.summary["measured"] == b.summary["measured"]);
+}

@@ -43,6 +43,13 @@ ParticleSystem<dim>::ParticleSystem(InternalForce<dim> force, double density,
 }
 
 template <int dim>
+void ParticleSystem<dim>::set_threads(int threads) {
+  if (threads < 1 || threads > 256)
+    throw InvalidInput("threads = " + std::to_string(threads) + ": allowed 1 to 256");
+  threads_ = threads;
+}
+
+template <int dim>
 void ParticleSystem<dim>::add_velocity_condition(VelocityCondition c) {
   const int n = static_cast<int>(force_.model().num_particles());
   if (c.component < 0 || c.component >= dim)
@@ -88,7 +95,7 @@ template <int dim>
 void ParticleSystem<dim>::acceleration(double t, const Eigen::VectorXd& x, Eigen::VectorXd& a) {
   for (std::size_t I = 0; I < cfg_.x.size(); ++I)
     cfg_.x[I] = x.template segment<dim>(I * dim);
-  force_.assemble(cfg_, f_int_, &F_q_, &P_q_);
+  force_.assemble(cfg_, f_int_, &F_q_, &P_q_, &workspace_, threads_);
   f_ext_.setZero();
   for (const NodalLoad& l : loads_) {
     const double f = l.force(t);

@@ -41,6 +41,10 @@ class ParticleSystem : public SecondOrderSystem {
 public:
   ParticleSystem(InternalForce<dim> force, double density, Mat<dim> cell_deformation);
 
+  /// Threads for the force assembly (results are bit-identical for any number).
+  void set_threads(int threads);
+  int threads() const { return threads_; }
+
   void add_velocity_condition(VelocityCondition c);
   void add_load(NodalLoad l);
 
@@ -77,6 +81,8 @@ private:
   Configuration<dim> cfg_;
   std::vector<Vec<dim>> f_int_;
   std::vector<Mat<dim>> F_q_, P_q_;
+  AssemblyWorkspace<dim> workspace_;
+  int threads_ = 1;
   Eigen::VectorXd f_ext_, reaction_;
 };
 

@@ -64,7 +64,7 @@ Material read_material(const Scene& s) {
 struct RunSettings {
   double end_time = 0.0, periods = 100.0, dt = 0.0, dt_safety = 0.5;
   bool force_dt = false, vtk = true;
-  long output_every = 50, checkpoint_every = 5000, max_steps = 5000000;
+  long output_every = 50, checkpoint_every = 5000, max_steps = 5000000, threads = 1;
   std::string output;
 };
 
@@ -79,6 +79,9 @@ RunSettings read_run(const Scene& s, const std::string& default_output) {
   r.output_every = s.integer("run.output_every", 50);
   r.checkpoint_every = s.integer("run.checkpoint_every", 5000);
   r.max_steps = s.integer("run.max_steps", 5000000);
+  r.threads = s.integer("run.threads", 1);
+  if (r.threads < 1 || r.threads > 256)
+    throw InvalidInput("run.threads = " + std::to_string(r.threads) + ": allowed 1 to 256");
   r.output = s.text("run.output", default_output);
   if (r.end_time < 0.0)
     throw InvalidInput("run.end_time = " + num(r.end_time) + " s: must be >= 0");

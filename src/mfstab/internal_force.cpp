@@ -1,6 +1,7 @@
 #include "mfstab/internal_force.hpp"
 
 #include <cmath>
+#include <exception>
 
 namespace mfstab {
 
@@ -131,25 +132,51 @@ std::vector<Vec<dim>> InternalForce<dim>::assemble(const Configuration<dim>& c) 
 
 template <int dim>
 void InternalForce<dim>::assemble(const Configuration<dim>& c, std::vector<Vec<dim>>& f,
-                                  std::vector<Mat<dim>>* F_q, std::vector<Mat<dim>>* P_q) const {
+                                  std::vector<Mat<dim>>* F_q, std::vector<Mat<dim>>* P_q,
+                                  AssemblyWorkspace<dim>* workspace, int threads) const {
   if (c.x.size() != model_.X.size())
     throw InvalidInput("configuration has " + std::to_string(c.x.size()) +
                        " positions but the model has " + std::to_string(model_.X.size()) +
                        " particles");
   std::optional<NeighbourSearch<dim>> search;
   if (settings_.frame == KernelFrame::eulerian) search.emplace(current_search(c));
+  const NeighbourSearch<dim>* s = search ? &*search : nullptr;
   auto pos = [&](int J) -> const Vec<dim>& { return c.x[J]; };
+  const long nq = static_cast<long>(model_.quadrature.size());
   f.assign(model_.X.size(), Vec<dim>::Zero());
-  if (F_q) F_q->resize(model_.quadrature.size());
-  if (P_q) P_q->resize(model_.quadrature.size());
-  QuadratureContribution<dim, double> qc;
-  for (std::size_t q = 0; q < model_.quadrature.size(); ++q) {
-    contribution<double>(q, pos, c, search ? &*search : nullptr, qc);
+  if (F_q) F_q->resize(nq);
+  if (P_q) P_q->resize(nq);
+  auto add = [&](long q, const QuadratureContribution<dim, double>& qc) {
     for (std::size_t k = 0; k < qc.particle.size(); ++k)
       f[qc.particle[k]] += qc.force[k];
     if (F_q) (*F_q)[q] = qc.F;
     if (P_q) (*P_q)[q] = qc.P;
+  };
+  if (workspace == nullptr || threads <= 1) {
+    QuadratureContribution<dim, double> qc;
+    for (long q = 0; q < nq; ++q) {
+      contribution<double>(q, pos, c, s, qc);
+      add(q, qc);
+    }
+    return;
   }
+  // Phase 1 in parallel, each point into its own buffer; phase 2 adds them in serial order.
+  auto& buffers = workspace->contributions;
+  buffers.resize(nq);
+  long failed_at = nq;
+  std::exception_ptr failure;
+#pragma omp parallel for schedule(static) num_threads(threads)
+  for (long q = 0; q < nq; ++q) {
+    try {
+      contribution<double>(q, pos, c, s, buffers[q]);
+    } catch (...) {
+#pragma omp critical(mfstab_assemble_failure)
+      if (q < failed_at) failed_at = q, failure = std::current_exception(); // the first point fails
+    }
+  }
+  if (failure) std::rethrow_exception(failure);
+  for (long q = 0; q < nq; ++q)
+    add(q, buffers[q]);
 }
 
 template <int dim>

@@ -87,6 +87,12 @@ struct ReferenceStencil {
   std::vector<Vec<dim>> grad;
 };
 
+/// Per-quadrature-point buffers for a parallel assembly, owned by the caller and reused.
+template <int dim>
+struct AssemblyWorkspace {
+  std::vector<QuadratureContribution<dim, double>> contributions;
+};
+
 template <int dim>
 class InternalForce {
 public:
@@ -129,9 +135,12 @@ public:
   /// All internal forces f_int (eq. 8), one per particle.
   std::vector<Vec<dim>> assemble(const Configuration<dim>& c) const;
   /// The same into `f` (resized); with F_q / P_q non-null also the deformation gradient and first
-  /// Piola-Kirchhoff stress at every quadrature point.
+  /// Piola-Kirchhoff stress at every quadrature point. With a workspace and threads > 1 the
+  /// quadrature points are evaluated in parallel (OpenMP) and then added in their serial order, so
+  /// the forces are bit-identical for any thread count.
   void assemble(const Configuration<dim>& c, std::vector<Vec<dim>>& f,
-                std::vector<Mat<dim>>* F_q = nullptr, std::vector<Mat<dim>>* P_q = nullptr) const;
+                std::vector<Mat<dim>>* F_q = nullptr, std::vector<Mat<dim>>* P_q = nullptr,
+                AssemblyWorkspace<dim>* workspace = nullptr, int threads = 1) const;
 
 private:
   ParticleModel<dim> model_;

@@ -15,7 +15,8 @@ using namespace mfstab;
 
 namespace {
 
-double particle_steps_per_second(KernelFrame frame, Integration integ, int cells, int steps) {
+double particle_steps_per_second(KernelFrame frame, Integration integ, int cells, int steps,
+                                 int threads = 1) {
   DiscretisationSpec spec;
   spec.kernel.frame = frame;
   spec.integration = integ;
@@ -24,6 +25,7 @@ double particle_steps_per_second(KernelFrame frame, Integration integ, int cells
   ParticleSystem<2> sys(
       InternalForce<2>(periodic_patch<2>(spec, cells), spec.kernel, PaperHyperelastic{}),
       spec.density, F);
+  sys.set_threads(threads);
   LeapfrogState s;
   s.x = sys.homogeneous_positions();
   std::mt19937 rng(1);
@@ -44,12 +46,18 @@ double particle_steps_per_second(KernelFrame frame, Integration integ, int cells
 
 int main(int argc, char** argv) {
   const int cells = argc > 1 ? std::atoi(argv[1]) : 64;
-  std::printf("periodic patch %d x %d particles, single thread, integration only (no output)\n",
-              cells, cells);
+  std::printf(
+      "periodic patch %d x %d particles, integration only (no output), one thread unless stated\n",
+      cells, cells);
   const double ref =
       particle_steps_per_second(KernelFrame::lagrangian, Integration::stress_points, cells, 200);
   std::printf("  Lagrangian, stress points : %10.3g particle-steps/s (target >= 1e6 per core)\n",
               ref);
+  const double two =
+      particle_steps_per_second(KernelFrame::lagrangian, Integration::stress_points, cells, 200, 2);
+  std::printf(
+      "  the same on 2 threads     : %10.3g particle-steps/s (%.2fx, bit-identical forces)\n", two,
+      two / ref);
   const double ln =
       particle_steps_per_second(KernelFrame::lagrangian, Integration::nodal, cells, 200);
   std::printf("  Lagrangian, nodal         : %10.3g particle-steps/s (%.2fx)\n", ln, ln / ref);
