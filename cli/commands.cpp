@@ -18,6 +18,7 @@
 #include <cmath>
 #include <csignal>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <sstream>
 #include <unistd.h>
@@ -65,6 +66,7 @@ MapRun run_method_map(const DiscretisationSpec& spec, const Material& material,
   const StateAnalyser<2> analyser(spec, material, options);
   r.map = compute_map(request, [&](const Mat<2>& F) { return analyser.analyse(F); });
   r.seconds = seconds_since(t0);
+  if (request.tile_count > 1) return r; // compared with the exact domain once merged
   const auto t1 = std::chrono::steady_clock::now();
   r.exact = compute_map(request, [&](const Mat<2>& F) {
     return exact_state<2>(material, spec.density, F, options.zero_tolerance);
@@ -104,6 +106,19 @@ Commands::Commands(CLI::App& app, int argc, char** argv) : argc_(argc), argv_(ar
       ->capture_default_str();
   map_->add_flag("--no-boundary", no_boundary_, "skip locating the boundary");
   map_->add_option("--threads", threads_, "worker threads, 0 = all cores")->capture_default_str();
+  map_->add_option("--tile", tile_,
+                   "i/n: compute only tile i (0-based) of n, a block of lambda2 rows, "
+                   "for job arrays; join the tiles with mfstab merge");
+
+  merge_ =
+      app.add_subcommand("merge", "join the tiles of a map (mfstab map --tile i/n) into one map, "
+                                  "identical to the untiled one, and locate its boundary");
+  merge_
+      ->add_option("tiles", tiles_,
+                   "the tiles' CSV files (their .json sidecars must sit beside them)")
+      ->required();
+  merge_->add_option("--output", output_, "CSV of the whole map")->required();
+  merge_->add_option("--threads", threads_, "worker threads, 0 = all cores")->capture_default_str();
 
   exact_ = app.add_subcommand("exact", "the material's own (PDE) stable domain: loss of strong "
                                        "ellipticity of the acoustic tensor");
@@ -200,6 +215,7 @@ int Commands::run() {
   if (*chain_) return run_chain();
   if (*run_) return run_run();
   if (*modes_) return run_modes();
+  if (*merge_) return run_merge();
   return 2;
 }
 
@@ -214,16 +230,39 @@ int Commands::run_map() {
   request.boundary_tolerance = boundary_tolerance_;
   request.locate_boundary = !no_boundary_;
   request.threads = threads_;
+  if (!tile_.empty()) {
+    const auto slash = tile_.find('/');
+    try {
+      if (slash == std::string::npos) throw std::invalid_argument("no slash");
+      std::size_t a = 0, b = 0;
+      request.tile_index = std::stoi(tile_.substr(0, slash), &a);
+      request.tile_count = std::stoi(tile_.substr(slash + 1), &b);
+      if (a != slash || b != tile_.size() - slash - 1) throw std::invalid_argument("trailing");
+    } catch (const std::exception&) {
+      throw InvalidInput("--tile = '" + tile_ + "': expected i/n, e.g. 0/4");
+    }
+    request.validate();
+  }
   const MapRun r = run_method_map(spec, material, options, request);
   nlohmann::json j = provenance(argc_, argv_);
+  if (request.tile_count > 1)
+    j["tile"] = {{"index", request.tile_index}, {"count", request.tile_count}};
   j["what"] = "stable-domain map of a meshfree discretisation";
   j["discretisation"] = to_json(spec);
   j["material"] = to_json(material);
   j["analysis"] = to_json(options);
   j["grid"] = to_json(request);
-  j["misclassified_area_vs_exact"] = r.area;
+  if (request.tile_count == 1) j["misclassified_area_vs_exact"] = r.area;
   j["seconds"] = r.seconds;
   write_map(output_, r.map, j);
+  const auto [row0, row1] = request.tile_rows();
+  if (request.tile_count > 1) {
+    std::cout << "map tile " << request.tile_index << "/" << request.tile_count << ": lambda2 rows "
+              << row0 << " to " << row1 - 1 << ", " << (row1 - row0) * request.lambda1.n
+              << " states in " << fmt(r.seconds) << " s; wrote " << output_
+              << " (join the tiles with mfstab merge)\n";
+    return 0;
+  }
   std::cout << "map: " << r.map.states.size() << " states in " << fmt(r.seconds)
             << " s: " << r.map.count(Verdict::stable) << " stable, "
             << r.map.count(Verdict::neutral) << " neutral, " << r.map.count(Verdict::unstable)
@@ -455,6 +494,106 @@ int Commands::run_chain() {
             << "\nSwegle: sigma = " << fmt(sigma) << " Pa, W''(r/R0 = " << fmt(sw.q)
             << ") = " << fmt(sw.curvature) << ": stress term "
             << (sw.destabilising ? "destabilising" : "stabilising") << "\n";
+  return 0;
+}
+
+int Commands::run_merge() {
+  struct Tile {
+    std::string csv;
+    nlohmann::json sidecar;
+  };
+  std::vector<Tile> tiles;
+  for (const std::string& path : tiles_) {
+    std::ifstream in(path + ".json");
+    if (!in) throw InvalidInput("tile '" + path + "' has no sidecar '" + path + ".json'");
+    Tile t{path, nlohmann::json::parse(in, nullptr, false)};
+    if (t.sidecar.is_discarded() || !t.sidecar.contains("tile"))
+      throw InvalidInput("'" + path +
+                         ".json' is not the sidecar of a tile (mfstab map --tile i/n)");
+    tiles.push_back(std::move(t));
+  }
+  std::sort(tiles.begin(), tiles.end(), [](const Tile& a, const Tile& b) {
+    return a.sidecar["tile"]["index"].get<int>() < b.sidecar["tile"]["index"].get<int>();
+  });
+  const nlohmann::json& first = tiles[0].sidecar;
+  const int count = first["tile"]["count"].get<int>();
+  if (static_cast<int>(tiles.size()) != count)
+    throw InvalidInput("got " + std::to_string(tiles.size()) + " tiles of a map split into " +
+                       std::to_string(count));
+  for (int i = 0; i < count; ++i) {
+    const nlohmann::json& s = tiles[i].sidecar;
+    if (s["tile"]["index"].get<int>() != i || s["tile"]["count"].get<int>() != count)
+      throw InvalidInput("tile " + std::to_string(i) + " of " + std::to_string(count) +
+                         " is missing or repeated");
+    for (const char* key : {"discretisation", "material", "analysis", "grid", "version"})
+      if (s[key] != first[key])
+        throw InvalidInput("tile '" + tiles[i].csv + "' differs from tile 0 in '" + key + "'");
+  }
+  const DiscretisationSpec spec = spec_from_json(first["discretisation"]);
+  const Material material = material_from_json(first["material"]);
+  const StabilityOptions options = options_from_json(first["analysis"]);
+  MapRequest request;
+  const auto& g = first["grid"];
+  request.lambda1 = {g["lambda1"]["lo"].get<double>(), g["lambda1"]["hi"].get<double>(),
+                     g["lambda1"]["n"].get<int>()};
+  request.lambda2 = {g["lambda2"]["lo"].get<double>(), g["lambda2"]["hi"].get<double>(),
+                     g["lambda2"]["n"].get<int>()};
+  request.boundary_tolerance = g["boundary_tolerance"].get<double>();
+  request.threads = threads_;
+  request.validate();
+  // Join the rows; the verdicts are all the boundary needs.
+  StabilityMap map;
+  map.request = request;
+  map.states.resize(static_cast<std::size_t>(request.lambda1.n) * request.lambda2.n);
+  std::string csv;
+  std::size_t row = 0;
+  for (const Tile& t : tiles) {
+    std::ifstream in(t.csv);
+    if (!in) throw InvalidInput("cannot read tile '" + t.csv + "'");
+    std::string line;
+    bool header = true;
+    while (std::getline(in, line)) {
+      if (header) {
+        if (csv.empty()) csv = line + "\n";
+        header = false;
+        continue;
+      }
+      if (row >= map.states.size())
+        throw InvalidInput("tiles hold more rows than the grid has states");
+      const auto c1 = line.find(','), c2 = line.find(',', c1 + 1), c3 = line.find(',', c2 + 1);
+      const std::string v = line.substr(c2 + 1, c3 - c2 - 1);
+      Verdict verdict = Verdict::degenerate;
+      for (Verdict w : {Verdict::stable, Verdict::neutral, Verdict::unstable, Verdict::degenerate})
+        if (to_string(w) == v) verdict = w;
+      map.states[row++].verdict = verdict;
+      csv += line + "\n";
+    }
+  }
+  if (row != map.states.size())
+    throw InvalidInput("tiles hold " + std::to_string(row) + " states, the grid " +
+                       std::to_string(map.states.size()));
+  const StateAnalyser<2> analyser(spec, material, options);
+  locate_boundary(map, [&](const Mat<2>& F) { return analyser.analyse(F); });
+  const StabilityMap exact = compute_map(request, [&](const Mat<2>& F) {
+    return exact_state<2>(material, spec.density, F, options.zero_tolerance);
+  });
+  nlohmann::json j = first;
+  j.erase("tile");
+  const nlohmann::json p = provenance(argc_, argv_);
+  j["command_line"] = p["command_line"];
+  j["created_utc"] = p["created_utc"];
+  j["merged_from"] = tiles_;
+  j["grid"]["threads"] = threads_;
+  j["misclassified_area_vs_exact"] = misclassified_area(map, exact);
+  write_file_atomically(output_, csv);
+  write_file_atomically(boundary_path(output_), boundary_csv(map));
+  j["outputs"] = {{"states", output_}, {"boundary", boundary_path(output_)}};
+  j["verdict_counts"] = verdict_counts(map);
+  j["boundary_segments"] = map.boundary.size();
+  write_file_atomically(output_ + ".json", j.dump(2) + "\n");
+  std::cout << "merge: " << count << " tiles, " << map.states.size() << " states, "
+            << map.boundary.size() << " boundary segments; wrote " << output_ << ", "
+            << boundary_path(output_) << "\n";
   return 0;
 }
 

@@ -27,6 +27,7 @@ private:
   CLI::App* chain_;
   CLI::App* run_;
   CLI::App* modes_;
+  CLI::App* merge_;
 
   DiscretisationOptions disc_;
   MaterialOptions material_;
@@ -47,6 +48,8 @@ private:
   std::string mesh_, fix_ = "none", solver_ = "auto";
   int lattice_ = 0, modes_count_ = 10;
   CLI::Option* spacing_option_ = nullptr;
+  std::string tile_;
+  std::vector<std::string> tiles_;
 
   int run_map();
   int run_exact();
@@ -55,6 +58,7 @@ private:
   int run_chain();
   int run_run();
   int run_modes();
+  int run_merge();
 };
 
 } // namespace mfstab::cli

@@ -104,7 +104,56 @@ nlohmann::json to_json(const Material& m) {
 nlohmann::json to_json(const StabilityOptions& o) {
   return {{"k_samples_per_half_axis", o.k_samples}, {"zero_tolerance", o.zero_tolerance},
           {"imag_tolerance", o.imag_tolerance},     {"refine", o.refine},
-          {"refine_margin", o.refine_margin},       {"fast_path", o.fast_path}};
+          {"refine_margin", o.refine_margin},       {"fast_path", o.fast_path},
+          {"use_symmetry", o.use_symmetry}};
+}
+
+DiscretisationSpec spec_from_json(const nlohmann::json& j) {
+  try {
+    DiscretisationSpec s;
+    s.dim = j.at("dim").get<int>();
+    s.kernel.frame = kernel_frame_from_string(j.at("kernel").get<std::string>());
+    s.integration = integration_from_string(j.at("integration").get<std::string>());
+    s.arrangement = arrangement_from_string(j.at("arrangement").get<std::string>());
+    s.kernel.weight = weight_kind_from_string(j.at("weight").get<std::string>());
+    s.kernel.support_ratio = j.at("support_ratio").get<double>();
+    s.kernel.gradient = gradient_kind_from_string(j.at("gradient").get<std::string>());
+    s.kernel.eulerian_support =
+        eulerian_support_from_string(j.at("eulerian_support").get<std::string>());
+    s.spacing = j.at("spacing_m").get<double>();
+    s.density = j.at("density_kg_m3").get<double>();
+    s.validate();
+    return s;
+  } catch (const nlohmann::json::exception& e) {
+    throw InvalidInput(std::string("sidecar 'discretisation' record: ") + e.what());
+  }
+}
+
+Material material_from_json(const nlohmann::json& j) {
+  try {
+    return make_material(j.at("name").get<std::string>(),
+                         j.at("small_strain_shear_modulus_Pa").get<double>(),
+                         j.at("small_strain_lame_lambda_Pa").get<double>());
+  } catch (const nlohmann::json::exception& e) {
+    throw InvalidInput(std::string("sidecar 'material' record: ") + e.what());
+  }
+}
+
+StabilityOptions options_from_json(const nlohmann::json& j) {
+  try {
+    StabilityOptions o;
+    o.k_samples = j.at("k_samples_per_half_axis").get<int>();
+    o.zero_tolerance = j.at("zero_tolerance").get<double>();
+    o.imag_tolerance = j.at("imag_tolerance").get<double>();
+    o.refine = j.at("refine").get<bool>();
+    o.refine_margin = j.at("refine_margin").get<double>();
+    o.fast_path = j.at("fast_path").get<bool>();
+    o.use_symmetry = j.at("use_symmetry").get<bool>();
+    o.validate();
+    return o;
+  } catch (const nlohmann::json::exception& e) {
+    throw InvalidInput(std::string("sidecar 'analysis' record: ") + e.what());
+  }
 }
 
 } // namespace mfstab::cli

@@ -49,4 +49,9 @@ nlohmann::json to_json(const DiscretisationSpec& s);
 nlohmann::json to_json(const Material& m);
 nlohmann::json to_json(const StabilityOptions& o);
 
+/// The inverses, for reading a sidecar back (mfstab merge). Throw InvalidInput on a bad record.
+DiscretisationSpec spec_from_json(const nlohmann::json& j);
+Material material_from_json(const nlohmann::json& j);
+StabilityOptions options_from_json(const nlohmann::json& j);
+
 } // namespace mfstab::cli

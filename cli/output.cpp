@@ -19,8 +19,9 @@ std::string map_csv(const StabilityMap& map) {
   std::ostringstream s;
   s << "lambda1,lambda2,verdict,min_omega2,growth_rate,k1,k2,min_normalised,max_omega,"
        "pol1_re,pol1_im,pol2_re,pol2_im\n";
-  const int n1 = map.request.lambda1.n, n2 = map.request.lambda2.n;
-  for (int i2 = 0; i2 < n2; ++i2)
+  const int n1 = map.request.lambda1.n;
+  const auto [row0, row1] = map.request.tile_rows();
+  for (int i2 = row0; i2 < row1; ++i2)
     for (int i1 = 0; i1 < n1; ++i1) {
       const StateResult<2>& r = map.at(i1, i2);
       s << fmt(map.request.lambda1.value(i1)) << ',' << fmt(map.request.lambda2.value(i2)) << ','

@@ -12,7 +12,7 @@ namespace mfstab::cli {
 
 using mfstab::write_file_atomically;
 
-/// CSV of a map: header row, then one row per state (lambda1 fastest).
+/// CSV of a map: header row, then one row per state of its tile (lambda1 fastest).
 std::string map_csv(const StabilityMap& map);
 /// CSV of boundary segments: lambda1_a,lambda2_a,lambda1_b,lambda2_b.
 std::string boundary_csv(const StabilityMap& map);

@@ -45,10 +45,21 @@ void MapRequest::validate() const {
     throw InvalidInput("boundary tolerance = " + num(boundary_tolerance) + ": must be > 0");
   if (threads < 0 || threads > 1024)
     throw InvalidInput("threads = " + std::to_string(threads) + ": allowed 0 (all) to 1024");
+  if (tile_count < 1 || tile_count > lambda2.n || tile_index < 0 || tile_index >= tile_count)
+    throw InvalidInput("tile " + std::to_string(tile_index) + "/" + std::to_string(tile_count) +
+                       ": need 0 <= i < n <= " + std::to_string(lambda2.n) + " (the lambda2 rows)");
+}
+
+std::pair<int, int> MapRequest::tile_rows() const {
+  const int n2 = lambda2.n;
+  return {static_cast<int>(static_cast<long>(n2) * tile_index / tile_count),
+          static_cast<int>(static_cast<long>(n2) * (tile_index + 1) / tile_count)};
 }
 
 int StabilityMap::count(Verdict v) const {
-  return static_cast<int>(std::count_if(states.begin(), states.end(),
+  const auto [row0, row1] = request.tile_rows();
+  const long n1 = request.lambda1.n;
+  return static_cast<int>(std::count_if(states.begin() + row0 * n1, states.begin() + row1 * n1,
                                         [&](const StateResult<2>& s) { return s.verdict == v; }));
 }
 
@@ -84,12 +95,21 @@ StabilityMap compute_map(const MapRequest& request, const StateFunction& state) 
   StabilityMap map;
   map.request = request;
   const int n1 = request.lambda1.n, n2 = request.lambda2.n;
+  const auto [row0, row1] = request.tile_rows();
   map.states.resize(static_cast<std::size_t>(n1) * n2);
-  parallel_for(n1 * n2, request.threads, [&](int idx) {
+  parallel_for(n1 * (row1 - row0), request.threads, [&](int k) {
+    const int idx = row0 * n1 + k;
     map.states[idx] =
         state(plane_stretch(request.lambda1.value(idx % n1), request.lambda2.value(idx / n1)));
   });
-  if (!request.locate_boundary) return map;
+  if (request.locate_boundary && request.tile_count == 1) locate_boundary(map, state);
+  return map;
+}
+
+void locate_boundary(StabilityMap& map, const StateFunction& state) {
+  const MapRequest& request = map.request;
+  const int n1 = request.lambda1.n, n2 = request.lambda2.n;
+  map.boundary.clear();
 
   // Grid edges with a crossing: horizontal (i1, i2)-(i1+1, i2) id 2*(i2*n1+i1), vertical id +1.
   auto inside = [&](int i1, int i2) { return in_stable_domain(map.at(i1, i2).verdict); };
@@ -144,7 +164,6 @@ StabilityMap compute_map(const MapRequest& request, const StateFunction& state) 
         }
       }
     }
-  return map;
 }
 
 double misclassified_area(const StabilityMap& a, const StabilityMap& b) {

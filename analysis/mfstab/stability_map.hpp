@@ -32,8 +32,11 @@ struct MapRequest {
   GridRange lambda1{0.5, 3.0, 51}, lambda2{0.5, 3.0, 51};
   double boundary_tolerance = 1e-3; // on lambda
   bool locate_boundary = true;
-  int threads = 0; // 0: all hardware threads
+  int threads = 0;                    // 0: all hardware threads
+  int tile_index = 0, tile_count = 1; // compute only the lambda2 rows of tile i of n (no boundary)
   void validate() const;
+  /// The lambda2 rows [first, second) of this request's tile.
+  std::pair<int, int> tile_rows() const;
 };
 
 struct BoundarySegment {
@@ -45,13 +48,18 @@ struct StabilityMap {
   std::vector<StateResult<2>> states; // index i2 * n1 + i1
   std::vector<BoundarySegment> boundary;
   const StateResult<2>& at(int i1, int i2) const { return states[i2 * request.lambda1.n + i1]; }
-  int count(Verdict v) const;
+  int count(Verdict v) const; // over the rows of the map's tile
 };
 
 using StateFunction = std::function<StateResult<2>(const Mat<2>&)>;
 
-/// Runs the map. `state` must be safe to call from several threads at once.
+/// Runs the map (the states of its tile; the boundary too for a whole map). `state` must be safe to
+/// call from several threads at once.
 StabilityMap compute_map(const MapRequest& request, const StateFunction& state);
+
+/// Bisects and joins the boundary of a map whose states are all known (compute_map does this for a
+/// whole map; a merge of tiles calls it once the tiles are joined).
+void locate_boundary(StabilityMap& map, const StateFunction& state);
 
 /// Area of the (lambda1, lambda2) plane where the two maps disagree on in_stable_domain, integrated
 /// with trapezoidal node weights over the grid (the maps must share the grid).

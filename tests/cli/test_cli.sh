@@ -59,6 +59,18 @@ done
 check "periodic patch twin check agrees" grep -q "twin check: agree" "$work/periodic_patch.txt"
 check "run prints particle-steps per second" grep -q "particle-steps/s" "$work/periodic_patch.txt"
 
+# tiles for job arrays: three tiles merged give the untiled map byte for byte
+targs=(--kernel eulerian --lambda1 0.7:1.5:9 --lambda2 0.7:1.5:9 --boundary-tolerance 1e-2)
+"$mfstab" map "${targs[@]}" --output "$work/whole.csv" > /dev/null
+for i in 0 1 2; do "$mfstab" map "${targs[@]}" --tile "$i/3" --output "$work/tile$i.csv" > /dev/null; done
+"$mfstab" merge "$work/tile2.csv" "$work/tile0.csv" "$work/tile1.csv" --output "$work/merged.csv" > /dev/null
+check "merged tiles equal the untiled map" cmp -s "$work/whole.csv" "$work/merged.csv"
+check "merged boundary equals the untiled boundary" cmp -s "$work/whole_boundary.csv" "$work/merged_boundary.csv"
+"$mfstab" merge "$work/tile0.csv" "$work/tile1.csv" --output "$work/bad.csv" 2> "$work/err.txt"
+check "a missing tile is refused" grep -q "got 2 tiles of a map split into 3" "$work/err.txt"
+"$mfstab" map --tile 3/3 --output "$work/bad.csv" 2> "$work/err.txt"
+check "a bad tile index is refused with the rule" grep -q "need 0 <= i < n" "$work/err.txt"
+
 mesh="$(dirname "$0")/../../analysis/meshes/plate_with_hole.msh"
 "$mfstab" modes --mesh "$mesh" --output "$work/modes" > "$work/modes.txt"
 check "modes runs on the shipped mesh" test $? -eq 0
