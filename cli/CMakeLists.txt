@@ -8,7 +8,7 @@ add_custom_target(mfstab_version
   BYPRODUCTS ${CMAKE_CURRENT_BINARY_DIR}/version.hpp
   COMMENT "Recording the git revision")
 
-add_library(mfstab_cli STATIC options.cpp output.cpp commands.cpp)
+add_library(mfstab_cli STATIC options.cpp output.cpp map_job.cpp commands.cpp charts.cpp)
 add_dependencies(mfstab_cli mfstab_version)
 target_include_directories(mfstab_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
 target_link_libraries(mfstab_cli PUBLIC mfstab::analysis mfstab::solver mfstab::figures CLI11::CLI11
@@ -16,3 +16,8 @@ target_link_libraries(mfstab_cli PUBLIC mfstab::analysis mfstab::solver mfstab::
 
 add_executable(mfstab mfstab_main.cpp)
 target_link_libraries(mfstab PRIVATE mfstab_cli mfstab_warnings)
+
+# The map across MPI processes (Debian's OpenMPI).
+find_package(MPI REQUIRED COMPONENTS CXX)
+add_executable(mfstab-mpi mfstab_mpi_main.cpp)
+target_link_libraries(mfstab-mpi PRIVATE mfstab_cli MPI::MPI_CXX mfstab_warnings)

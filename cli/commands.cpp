@@ -1,5 +1,8 @@
 #include "commands.hpp"
 
+#include "charts.hpp"
+#include "map_job.hpp"
+
 #include "output.hpp"
 #include "plots.hpp"
 #include "version.hpp"
@@ -35,55 +38,8 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
-nlohmann::json to_json(const MapRequest& r) {
-  return {{"lambda1", {{"lo", r.lambda1.lo}, {"hi", r.lambda1.hi}, {"n", r.lambda1.n}}},
-          {"lambda2", {{"lo", r.lambda2.lo}, {"hi", r.lambda2.hi}, {"n", r.lambda2.n}}},
-          {"lambda3", 1.0},
-          {"boundary_tolerance", r.boundary_tolerance},
-          {"threads", r.threads}};
-}
-
-nlohmann::json verdict_counts(const StabilityMap& m) {
-  return {{"stable", m.count(Verdict::stable)},
-          {"neutral", m.count(Verdict::neutral)},
-          {"unstable", m.count(Verdict::unstable)},
-          {"degenerate", m.count(Verdict::degenerate)}};
-}
-
 void require_output(const std::string& output) {
   if (output.empty()) throw InvalidInput("--output is required (a .csv file)");
-}
-
-struct MapRun {
-  StabilityMap map, exact;
-  double seconds = 0.0, exact_seconds = 0.0, area = 0.0;
-};
-
-MapRun run_method_map(const DiscretisationSpec& spec, const Material& material,
-                      const StabilityOptions& options, const MapRequest& request) {
-  MapRun r;
-  const auto t0 = std::chrono::steady_clock::now();
-  const StateAnalyser<2> analyser(spec, material, options);
-  r.map = compute_map(request, [&](const Mat<2>& F) { return analyser.analyse(F); });
-  r.seconds = seconds_since(t0);
-  if (request.tile_count > 1) return r; // compared with the exact domain once merged
-  const auto t1 = std::chrono::steady_clock::now();
-  r.exact = compute_map(request, [&](const Mat<2>& F) {
-    return exact_state<2>(material, spec.density, F, options.zero_tolerance);
-  });
-  r.exact_seconds = seconds_since(t1);
-  r.area = misclassified_area(r.map, r.exact);
-  return r;
-}
-
-// Writes <csv>, <csv stem>_boundary.csv and <csv>.json.
-void write_map(const std::string& csv, const StabilityMap& map, nlohmann::json sidecar) {
-  write_file_atomically(csv, map_csv(map));
-  write_file_atomically(boundary_path(csv), boundary_csv(map));
-  sidecar["outputs"] = {{"states", csv}, {"boundary", boundary_path(csv)}};
-  sidecar["verdict_counts"] = verdict_counts(map);
-  sidecar["boundary_segments"] = map.boundary.size();
-  write_file_atomically(csv + ".json", sidecar.dump(2) + "\n");
 }
 
 } // namespace
@@ -119,6 +75,15 @@ Commands::Commands(CLI::App& app, int argc, char** argv) : argc_(argc), argv_(ar
       ->required();
   merge_->add_option("--output", output_, "CSV of the whole map")->required();
   merge_->add_option("--threads", threads_, "worker threads, 0 = all cores")->capture_default_str();
+
+  charts_ = app.add_subcommand("charts",
+                               "speed against accuracy: boundary error and solver error against "
+                               "CPU time, with Pareto fronts (figures/pareto_*.png|svg)");
+  charts_->add_option("--output-dir", figure_dir_, "folder for charts and data")
+      ->capture_default_str();
+  charts_->add_option("--threads", threads_, "worker threads, 0 = all cores")
+      ->capture_default_str();
+  charts_->add_flag("--quick", quick_, "fewer and smaller configurations");
 
   exact_ = app.add_subcommand("exact", "the material's own (PDE) stable domain: loss of strong "
                                        "ellipticity of the acoustic tensor");
@@ -216,6 +181,7 @@ int Commands::run() {
   if (*run_) return run_run();
   if (*modes_) return run_modes();
   if (*merge_) return run_merge();
+  if (*charts_) return run_charts(figure_dir_, quick_, threads_, argc_, argv_);
   return 2;
 }
 
@@ -550,33 +516,17 @@ int Commands::run_merge() {
   for (const Tile& t : tiles) {
     std::ifstream in(t.csv);
     if (!in) throw InvalidInput("cannot read tile '" + t.csv + "'");
-    std::string line;
-    bool header = true;
-    while (std::getline(in, line)) {
-      if (header) {
-        if (csv.empty()) csv = line + "\n";
-        header = false;
-        continue;
-      }
-      if (row >= map.states.size())
-        throw InvalidInput("tiles hold more rows than the grid has states");
-      const auto c1 = line.find(','), c2 = line.find(',', c1 + 1), c3 = line.find(',', c2 + 1);
-      const std::string v = line.substr(c2 + 1, c3 - c2 - 1);
-      Verdict verdict = Verdict::degenerate;
-      for (Verdict w : {Verdict::stable, Verdict::neutral, Verdict::unstable, Verdict::degenerate})
-        if (to_string(w) == v) verdict = w;
-      map.states[row++].verdict = verdict;
-      csv += line + "\n";
-    }
+    std::string header, rows, line;
+    std::getline(in, header);
+    if (csv.empty()) csv = header + "\n";
+    while (std::getline(in, line))
+      rows += line + "\n";
+    row = read_verdicts(rows, map, row);
+    csv += rows;
   }
   if (row != map.states.size())
     throw InvalidInput("tiles hold " + std::to_string(row) + " states, the grid " +
                        std::to_string(map.states.size()));
-  const StateAnalyser<2> analyser(spec, material, options);
-  locate_boundary(map, [&](const Mat<2>& F) { return analyser.analyse(F); });
-  const StabilityMap exact = compute_map(request, [&](const Mat<2>& F) {
-    return exact_state<2>(material, spec.density, F, options.zero_tolerance);
-  });
   nlohmann::json j = first;
   j.erase("tile");
   const nlohmann::json p = provenance(argc_, argv_);
@@ -584,13 +534,7 @@ int Commands::run_merge() {
   j["created_utc"] = p["created_utc"];
   j["merged_from"] = tiles_;
   j["grid"]["threads"] = threads_;
-  j["misclassified_area_vs_exact"] = misclassified_area(map, exact);
-  write_file_atomically(output_, csv);
-  write_file_atomically(boundary_path(output_), boundary_csv(map));
-  j["outputs"] = {{"states", output_}, {"boundary", boundary_path(output_)}};
-  j["verdict_counts"] = verdict_counts(map);
-  j["boundary_segments"] = map.boundary.size();
-  write_file_atomically(output_ + ".json", j.dump(2) + "\n");
+  finish_joined_map(map, csv, spec, material, options, j, output_);
   std::cout << "merge: " << count << " tiles, " << map.states.size() << " states, "
             << map.boundary.size() << " boundary segments; wrote " << output_ << ", "
             << boundary_path(output_) << "\n";

@@ -28,6 +28,8 @@ private:
   CLI::App* run_;
   CLI::App* modes_;
   CLI::App* merge_;
+  CLI::App* charts_;
+  bool quick_ = false;
 
   DiscretisationOptions disc_;
   MaterialOptions material_;

@@ -100,4 +100,31 @@ void plot_dispersion_branches(const std::string& csv, const std::string& title,
   render(output_stem, s.str());
 }
 
+void plot_pareto(const std::string& csv, int x_column, int y_column, int group_column,
+                 const std::vector<std::string>& groups, const std::string& front_csv,
+                 const std::string& title, const std::string& xlabel, const std::string& ylabel,
+                 const std::string& output_stem) {
+  std::ostringstream s;
+  s << "set datafile separator ','\n"
+       "set title \""
+    << title
+    << "\"\n"
+       "set xlabel '"
+    << xlabel << "'\nset ylabel '" << ylabel
+    << "'\n"
+       "set logscale xy\nset grid\nset key outside bottom center horizontal\nplot ";
+  const char* colours[] = {"#1b9e77", "#d95f02", "#7570b3", "#e7298a", "#66a61e"};
+  for (std::size_t g = 0; g < groups.size(); ++g) {
+    const char* c = colours[g % 5];
+    s << (g ? ", \\\n     " : "") << "'" << csv << "' every ::1 using " << x_column << ":(strcol("
+      << group_column << ") eq '" << groups[g] << "' ? $" << y_column
+      << " : 1/0) with points pt 7 ps 0.8 lc rgb '" << c << "' title '" << groups[g] << "', '"
+      << front_csv << "' every ::1 using " << x_column << ":(strcol(" << group_column << ") eq '"
+      << groups[g] << "' ? $" << y_column << " : 1/0) with lines lw 2 lc rgb '" << c << "' title '"
+      << groups[g] << " Pareto front'";
+  }
+  s << "\n";
+  render(output_stem, s.str());
+}
+
 } // namespace mfstab::figures

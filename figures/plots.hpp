@@ -25,4 +25,12 @@ void plot_dispersion_branches(const std::string& csv, const std::string& title,
                               const std::vector<std::pair<double, std::string>>& ticks,
                               const std::string& output_stem);
 
+/// A speed-accuracy chart: columns `x_column` (CPU seconds) against `y_column` (error) of a CSV,
+/// log-log, one point series per value of `group_column` (a text column) and its Pareto front.
+/// Writes <stem>.png, <stem>.svg and <stem>.gp.
+void plot_pareto(const std::string& csv, int x_column, int y_column, int group_column,
+                 const std::vector<std::string>& groups, const std::string& front_csv,
+                 const std::string& title, const std::string& xlabel, const std::string& ylabel,
+                 const std::string& output_stem);
+
 } // namespace mfstab::figures

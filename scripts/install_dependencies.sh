@@ -6,7 +6,7 @@ packages=(
   libeigen3-dev liblapack-dev liblapacke-dev libarpack2-dev libgsl-dev
   libgnuplot-iostream-dev libboost-iostreams-dev libboost-filesystem-dev gnuplot-nox
   catch2 libcli11-dev nlohmann-json3-dev libtomlplusplus-dev
-  libsuitesparse-dev libopenblas0-pthread
+  libsuitesparse-dev libopenblas0-pthread libopenmpi-dev openmpi-bin
 )
 missing=()
 for p in "${packages[@]}"; do

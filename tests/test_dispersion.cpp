@@ -331,3 +331,22 @@ TEST_CASE("stability maps are identical for any thread count") {
   for (std::size_t i = 0; i < a.boundary.size(); ++i)
     CHECK((a.boundary[i].a - b.boundary[i].a).norm() == 0.0);
 }
+
+TEST_CASE("boundary distance of a circle against a shifted circle") {
+  auto circle = [](double cx, double r, int n) {
+    std::vector<BoundarySegment> s;
+    for (int i = 0; i < n; ++i) {
+      const double a = 2 * M_PI * i / n, b = 2 * M_PI * (i + 1) / n;
+      s.push_back({Vec<2>(cx + r * std::cos(a), r * std::sin(a)),
+                   Vec<2>(cx + r * std::cos(b), r * std::sin(b))});
+    }
+    return s;
+  };
+  // concentric circles of radii 1 and 1.1: every point is 0.1 from the other curve
+  const auto [mean, worst] = boundary_distance(circle(0, 1.0, 400), circle(0, 1.1, 400));
+  CHECK(mean == Approx(0.1).epsilon(1e-3));
+  CHECK(worst == Approx(0.1).epsilon(1e-3));
+  CHECK(boundary_distance(circle(0, 1.0, 50), circle(0, 1.0, 50)).first ==
+        Approx(0.0).margin(1e-14));
+  CHECK(std::isinf(boundary_distance({}, circle(0, 1.0, 5)).first));
+}

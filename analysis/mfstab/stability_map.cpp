@@ -166,6 +166,33 @@ void locate_boundary(StabilityMap& map, const StateFunction& state) {
     }
 }
 
+std::pair<double, double> boundary_distance(const std::vector<BoundarySegment>& a,
+                                            const std::vector<BoundarySegment>& b) {
+  if (a.empty() || b.empty()) return {INFINITY, INFINITY};
+  auto to_set = [](const Vec<2>& p, const std::vector<BoundarySegment>& set) {
+    double best = INFINITY;
+    for (const BoundarySegment& s : set) {
+      const Vec<2> d = s.b - s.a;
+      const double len2 = d.squaredNorm();
+      const double t = len2 > 0.0 ? std::clamp((p - s.a).dot(d) / len2, 0.0, 1.0) : 0.0;
+      best = std::min(best, (s.a + t * d - p).norm());
+    }
+    return best;
+  };
+  double sum_ab = 0.0, sum_ba = 0.0, worst = 0.0;
+  for (const BoundarySegment& s : a)
+    for (const Vec<2>& p : {s.a, s.b}) {
+      const double d = to_set(p, b);
+      sum_ab += d, worst = std::max(worst, d);
+    }
+  for (const BoundarySegment& s : b)
+    for (const Vec<2>& p : {s.a, s.b}) {
+      const double d = to_set(p, a);
+      sum_ba += d, worst = std::max(worst, d);
+    }
+  return {0.5 * (sum_ab / (2.0 * a.size()) + sum_ba / (2.0 * b.size())), worst};
+}
+
 double misclassified_area(const StabilityMap& a, const StabilityMap& b) {
   const MapRequest& r = a.request;
   if (r.lambda1.n != b.request.lambda1.n || r.lambda2.n != b.request.lambda2.n ||

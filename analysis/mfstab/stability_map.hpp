@@ -65,6 +65,13 @@ void locate_boundary(StabilityMap& map, const StateFunction& state);
 /// with trapezoidal node weights over the grid (the maps must share the grid).
 double misclassified_area(const StabilityMap& a, const StabilityMap& b);
 
+/// Distance between two boundaries (sets of segments) in the (lambda1, lambda2) plane: the mean
+/// over the segment end points of each set of the distance to the other set, averaged over both
+/// ways (first), and the largest such distance (second, a Hausdorff distance). Empty sets:
+/// infinity.
+std::pair<double, double> boundary_distance(const std::vector<BoundarySegment>& a,
+                                            const std::vector<BoundarySegment>& b);
+
 /// Runs f(i) for i in [0, n) on `threads` threads (0: hardware), indices interleaved.
 void parallel_for(int n, int threads, const std::function<void(int)>& f);
 

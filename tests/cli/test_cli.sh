@@ -71,6 +71,13 @@ check "a missing tile is refused" grep -q "got 2 tiles of a map split into 3" "$
 "$mfstab" map --tile 3/3 --output "$work/bad.csv" 2> "$work/err.txt"
 check "a bad tile index is refused with the rule" grep -q "need 0 <= i < n" "$work/err.txt"
 
+# MPI: two processes give the serial map byte for byte
+mpi="$(dirname "$mfstab")/mfstab-mpi"
+mpirun --allow-run-as-root --oversubscribe -np 2 "$mpi" map "${targs[@]}" --threads 1 --output "$work/mpi.csv" > "$work/mpi.txt" 2>&1
+check "mfstab-mpi on 2 processes exits 0" test $? -eq 0
+check "the MPI map equals the serial map" cmp -s "$work/whole.csv" "$work/mpi.csv"
+check "the MPI boundary equals the serial boundary" cmp -s "$work/whole_boundary.csv" "$work/mpi_boundary.csv"
+
 mesh="$(dirname "$0")/../../analysis/meshes/plate_with_hole.msh"
 "$mfstab" modes --mesh "$mesh" --output "$work/modes" > "$work/modes.txt"
 check "modes runs on the shipped mesh" test $? -eq 0

@@ -1,0 +1,42 @@
+// A stable-domain map as a job: compute (a tile of) the states, compare with the exact domain,
+// write the CSV, boundary and JSON sidecar. Shared by mfstab map, mfstab merge and mfstab-mpi.
+#pragma once
+
+#include "output.hpp"
+
+#include "mfstab/stability_map.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <string>
+
+namespace mfstab::cli {
+
+nlohmann::json to_json(const MapRequest& r);
+nlohmann::json verdict_counts(const StabilityMap& m);
+
+struct MapRun {
+  StabilityMap map, exact;
+  double seconds = 0.0, exact_seconds = 0.0, area = 0.0;
+};
+
+/// The states of the request's tile; for a whole map also the exact map and the misclassified area.
+MapRun run_method_map(const DiscretisationSpec& spec, const Material& material,
+                      const StabilityOptions& options, const MapRequest& request);
+
+/// Writes <csv>, <csv stem>_boundary.csv and <csv>.json.
+void write_map(const std::string& csv, const StabilityMap& map, nlohmann::json sidecar);
+
+/// Reads the verdicts of CSV state rows (no header) into map.states from index `row` on; returns
+/// the index after the last. Throws InvalidInput if there are more rows than states.
+std::size_t read_verdicts(const std::string& rows, StabilityMap& map, std::size_t row);
+
+/// A map joined from tiles (their CSV rows in order, header included, and their verdicts in `map`):
+/// locates its boundary, compares with the exact domain, writes the CSV, boundary and sidecar,
+/// which is `sidecar` with the counts, the area and the outputs added. Returns the misclassified
+/// area.
+double finish_joined_map(StabilityMap& map, const std::string& csv, const DiscretisationSpec& spec,
+                         const Material& material, const StabilityOptions& options,
+                         nlohmann::json sidecar, const std::string& output);
+
+} // namespace mfstab::cli
