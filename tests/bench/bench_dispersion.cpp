@@ -1,6 +1,7 @@
 // Speed of the dispersion module (a benchmark, not a test: it prints, it asserts nothing).
 // Run: ./build/tests/bench/mfstab_bench_dispersion [threads]
 // Prints absolute times and ratios between configurations measured in the same run.
+#include "mfstab/finite_body.hpp"
 #include "mfstab/stability_map.hpp"
 
 #include <chrono>
@@ -85,5 +86,21 @@ int main(int argc, char** argv) {
   std::printf("  Eulerian stress points (AD)  : %9.1f us  (target < 2000 us)\n", 1e6 * eul_sp);
   std::printf("  Eulerian nodal (AD)          : %9.1f us  (%.2fx stress points)\n", 1e6 * eul_nd,
               eul_nd / eul_sp);
+  // No more model than the question needs: the unit cell (Bloch analysis) against the finite
+  // periodic patch whose dense spectrum holds the same eigenvalues at its commensurate k.
+  std::printf("unit cell against a finite periodic patch (Lagrangian, stress points, one state):\n");
+  for (int cells : {8, 16}) {
+    DiscretisationSpec s = spec(KernelFrame::lagrangian, Integration::stress_points);
+    const InternalForce<2> force(periodic_patch<2>(s, cells), s.kernel, mat);
+    ModesOptions o;
+    o.modes = 10;
+    o.solver = ModesOptions::Solver::dense;
+    const double t0 = now();
+    const ModesResult<2> r = lowest_modes<2>(force, homogeneous_configuration(force.model(), plane_stretch(1.1, 0.9)),
+                                             s.density, {}, o);
+    const double patch = now() - t0;
+    std::printf("  %2d x %2d patch, dense LAPACK : %9.1f ms (%.0fx the unit cell's %0.1f us; %s)\n", cells, cells,
+                1e3 * patch, patch / lag_fast, 1e6 * lag_fast, to_string(r.verdict).c_str());
+  }
   return 0;
 }
