@@ -1,6 +1,7 @@
 // Speed of the dispersion module (a benchmark, not a test: it prints, it asserts nothing).
 // Run: ./build/tests/bench/mfstab_bench_dispersion [threads]
 // Prints absolute times and ratios between configurations measured in the same run.
+#include "mfstab/eigenvalues.hpp"
 #include "mfstab/finite_body.hpp"
 #include "mfstab/stability_map.hpp"
 
@@ -86,9 +87,33 @@ int main(int argc, char** argv) {
   std::printf("  Eulerian stress points (AD)  : %9.1f us  (target < 2000 us)\n", 1e6 * eul_sp);
   std::printf("  Eulerian nodal (AD)          : %9.1f us  (%.2fx stress points)\n", 1e6 * eul_nd,
               eul_nd / eul_sp);
+  // Per wave vector: D(k) and its eigenvalues.
+  {
+    const Mat<2> F = plane_stretch(1.1, 0.9);
+    const DiscretisationSpec sl = spec(KernelFrame::lagrangian, Integration::stress_points);
+    const LagrangianSymbol<2> sym(sl);
+    const Tensor4<3> A = tangent_moduli(mat, embed_in_3d<2, double>(F), 2);
+    const DiscretisationSpec se = spec(KernelFrame::eulerian, Integration::stress_points);
+    const auto blocks = stiffness_blocks<2>(se, mat, F);
+    const int n = 20000;
+    double sink = 0.0, t0 = now();
+    for (int i = 0; i < n; ++i)
+      sink += small_eigenvalues<2>(sym.matrix(A, Vec<2>(100.0 + i, 700.0)), true)[0].real();
+    const double t_lag = (now() - t0) / n;
+    t0 = now();
+    for (int i = 0; i < n; ++i)
+      sink += small_eigenvalues<2>(dispersion_matrix<2>(blocks, Vec<2>(100.0 + i, 700.0)), false)[0]
+                  .real();
+    const double t_eul = (now() - t0) / n;
+    std::printf("per wave vector (D(k) and its eigenvalues):\n  Lagrangian closed form (beta on "
+                "the fly): %6.2f us\n"
+                "  Eulerian, %zu blocks: %6.2f us%s\n",
+                1e6 * t_lag, blocks.size(), 1e6 * t_eul, sink == 1.2345 ? " " : "");
+  }
   // No more model than the question needs: the unit cell (Bloch analysis) against the finite
   // periodic patch whose dense spectrum holds the same eigenvalues at its commensurate k.
-  std::printf("unit cell against a finite periodic patch (Lagrangian, stress points, one state):\n");
+  std::printf(
+      "unit cell against a finite periodic patch (Lagrangian, stress points, one state):\n");
   for (int cells : {8, 16}) {
     DiscretisationSpec s = spec(KernelFrame::lagrangian, Integration::stress_points);
     const InternalForce<2> force(periodic_patch<2>(s, cells), s.kernel, mat);
@@ -96,11 +121,12 @@ int main(int argc, char** argv) {
     o.modes = 10;
     o.solver = ModesOptions::Solver::dense;
     const double t0 = now();
-    const ModesResult<2> r = lowest_modes<2>(force, homogeneous_configuration(force.model(), plane_stretch(1.1, 0.9)),
-                                             s.density, {}, o);
+    const ModesResult<2> r = lowest_modes<2>(
+        force, homogeneous_configuration(force.model(), plane_stretch(1.1, 0.9)), s.density, {}, o);
     const double patch = now() - t0;
-    std::printf("  %2d x %2d patch, dense LAPACK : %9.1f ms (%.0fx the unit cell's %0.1f us; %s)\n", cells, cells,
-                1e3 * patch, patch / lag_fast, 1e6 * lag_fast, to_string(r.verdict).c_str());
+    std::printf("  %2d x %2d patch, dense LAPACK : %9.1f ms (%.0fx the unit cell's %0.1f us; %s)\n",
+                cells, cells, 1e3 * patch, patch / lag_fast, 1e6 * lag_fast,
+                to_string(r.verdict).c_str());
   }
   return 0;
 }
