@@ -111,12 +111,7 @@ void boundary_chart(const std::string& dir, bool quick, int threads, nlohmann::j
     DiscretisationSpec spec;
     spec.kernel.frame = kernel_frame_from_string(c.kernel);
     auto make_request = [&](int n, double tol) {
-      MapRequest r;
-      r.lambda1 = {c.lo, c.hi, n};
-      r.lambda2 = {c.lo, c.hi, n};
-      r.boundary_tolerance = tol;
-      r.threads = threads;
-      return r;
+      return square_request(c.lo, c.hi, n, tol, threads);
     };
     StabilityOptions ref_opt;
     ref_opt.k_samples = c.ref_k;

@@ -50,18 +50,12 @@ Commands::Commands(CLI::App& app, int argc, char** argv) : argc_(argc), argv_(ar
   add_discretisation_options(*map_, disc_);
   add_material_options(*map_, material_);
   add_analysis_options(*map_, analysis_);
-  for (CLI::App* c : {map_}) {
-    c->add_option("--lambda1", lambda1_, "stretch range lo:hi:n")->capture_default_str();
-    c->add_option("--lambda2", lambda2_, "stretch range lo:hi:n")->capture_default_str();
-  }
+  add_map_grid_options(*map_, map_grid_);
   map_->add_option("--output", output_,
                    "CSV file of states (also writes <stem>_boundary.csv and "
                    "<file>.json)")
       ->required();
-  map_->add_option("--boundary-tolerance", boundary_tolerance_, "bisection tolerance on lambda")
-      ->capture_default_str();
   map_->add_flag("--no-boundary", no_boundary_, "skip locating the boundary");
-  map_->add_option("--threads", threads_, "worker threads, 0 = all cores")->capture_default_str();
   map_->add_option("--tile", tile_,
                    "i/n: compute only tile i (0-based) of n, a block of lambda2 rows, "
                    "for job arrays; join the tiles with mfstab merge");
@@ -88,14 +82,10 @@ Commands::Commands(CLI::App& app, int argc, char** argv) : argc_(argc), argv_(ar
   exact_ = app.add_subcommand("exact", "the material's own (PDE) stable domain: loss of strong "
                                        "ellipticity of the acoustic tensor");
   add_material_options(*exact_, material_);
-  exact_->add_option("--lambda1", lambda1_, "stretch range lo:hi:n")->capture_default_str();
-  exact_->add_option("--lambda2", lambda2_, "stretch range lo:hi:n")->capture_default_str();
+  add_map_grid_options(*exact_, map_grid_);
   exact_->add_option("--density", disc_.density, "reference density rho0 in kg/m^3")
       ->capture_default_str();
   exact_->add_option("--output", output_, "CSV file of states")->required();
-  exact_->add_option("--boundary-tolerance", boundary_tolerance_, "bisection tolerance on lambda")
-      ->capture_default_str();
-  exact_->add_option("--threads", threads_, "worker threads, 0 = all cores")->capture_default_str();
 
   point_ = app.add_subcommand("point", "dispersion branches of one state along G-X-M-Y-G, its "
                                        "verdict and critical mode");
@@ -190,12 +180,8 @@ int Commands::run_map() {
   const DiscretisationSpec spec = disc_.to_spec(2);
   const Material material = material_.to_material();
   const StabilityOptions options = analysis_.to_options();
-  MapRequest request;
-  request.lambda1 = GridRange::parse(lambda1_, "--lambda1");
-  request.lambda2 = GridRange::parse(lambda2_, "--lambda2");
-  request.boundary_tolerance = boundary_tolerance_;
+  MapRequest request = map_grid_.to_request();
   request.locate_boundary = !no_boundary_;
-  request.threads = threads_;
   if (!tile_.empty()) {
     const auto slash = tile_.find('/');
     try {
@@ -245,11 +231,7 @@ int Commands::run_exact() {
   const Material material = material_.to_material();
   if (!(disc_.density > 0.0))
     throw InvalidInput("density = " + num(disc_.density) + ": must be > 0");
-  MapRequest request;
-  request.lambda1 = GridRange::parse(lambda1_, "--lambda1");
-  request.lambda2 = GridRange::parse(lambda2_, "--lambda2");
-  request.boundary_tolerance = boundary_tolerance_;
-  request.threads = threads_;
+  const MapRequest request = map_grid_.to_request();
   const auto t0 = std::chrono::steady_clock::now();
   const StabilityMap map = compute_map(
       request, [&](const Mat<2>& F) { return exact_state<2>(material, disc_.density, F); });
@@ -373,12 +355,7 @@ int Commands::run_figure1() {
   std::filesystem::create_directories(figure_dir_ + "/data");
   const std::string data = figure_dir_ + "/data/";
   auto request = [&](int n) {
-    MapRequest r;
-    r.lambda1 = {range.lo, range.hi, n};
-    r.lambda2 = {range.lo, range.hi, n};
-    r.boundary_tolerance = boundary_tolerance_;
-    r.threads = threads_;
-    return r;
+    return square_request(range.lo, range.hi, n, boundary_tolerance_, threads_);
   };
   const auto t_all = std::chrono::steady_clock::now();
   nlohmann::json summary = provenance(argc_, argv_);

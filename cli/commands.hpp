@@ -34,7 +34,8 @@ private:
   DiscretisationOptions disc_;
   MaterialOptions material_;
   AnalysisOptions analysis_;
-  std::string lambda1_ = "0.5:3:51", lambda2_ = "0.5:3:51";
+  MapGridOptions map_grid_;
+  std::string lambda1_ = "0.5:3:51"; // figure1: its lo:hi (n from --resolution)
   double l1_ = 1.0, l2_ = 1.0, stretch_ = 1.0;
   std::string output_;
   std::string plot_;

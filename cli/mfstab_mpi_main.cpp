@@ -28,19 +28,15 @@ int run(int argc, char** argv, int rank, int size) {
   DiscretisationOptions disc;
   MaterialOptions mat;
   AnalysisOptions an;
-  std::string lambda1 = "0.5:3:51", lambda2 = "0.5:3:51", output;
-  double tolerance = 1e-3;
-  int threads = 1;
+  MapGridOptions grid;
+  grid.threads = 1;
+  std::string output;
   CLI::App* map = app.add_subcommand("map", "stable-domain map (the options of mfstab map)");
   add_discretisation_options(*map, disc);
   add_material_options(*map, mat);
   add_analysis_options(*map, an);
-  map->add_option("--lambda1", lambda1, "stretch range lo:hi:n")->capture_default_str();
-  map->add_option("--lambda2", lambda2, "stretch range lo:hi:n")->capture_default_str();
+  add_map_grid_options(*map, grid);
   map->add_option("--output", output, "CSV file of states (written by rank 0)")->required();
-  map->add_option("--boundary-tolerance", tolerance, "bisection tolerance on lambda")
-      ->capture_default_str();
-  map->add_option("--threads", threads, "threads per process")->capture_default_str();
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -50,11 +46,7 @@ int run(int argc, char** argv, int rank, int size) {
     const DiscretisationSpec spec = disc.to_spec(2);
     const Material material = mat.to_material();
     const StabilityOptions options = an.to_options();
-    MapRequest request;
-    request.lambda1 = GridRange::parse(lambda1, "--lambda1");
-    request.lambda2 = GridRange::parse(lambda2, "--lambda2");
-    request.boundary_tolerance = tolerance;
-    request.threads = threads;
+    MapRequest request = grid.to_request();
     request.tile_index = rank;
     request.tile_count = size;
     request.validate();

@@ -55,6 +55,24 @@ void add_discretisation_options(CLI::App& app, DiscretisationOptions& o) {
   app.add_option("--density", o.density, "reference density rho0 in kg/m^3")->capture_default_str();
 }
 
+MapRequest MapGridOptions::to_request() const {
+  MapRequest r;
+  r.lambda1 = GridRange::parse(lambda1, "--lambda1");
+  r.lambda2 = GridRange::parse(lambda2, "--lambda2");
+  r.boundary_tolerance = boundary_tolerance;
+  r.threads = threads;
+  r.validate();
+  return r;
+}
+
+void add_map_grid_options(CLI::App& app, MapGridOptions& o) {
+  app.add_option("--lambda1", o.lambda1, "stretch range lo:hi:n")->capture_default_str();
+  app.add_option("--lambda2", o.lambda2, "stretch range lo:hi:n")->capture_default_str();
+  app.add_option("--boundary-tolerance", o.boundary_tolerance, "bisection tolerance on lambda")
+      ->capture_default_str();
+  app.add_option("--threads", o.threads, "worker threads, 0 = all cores")->capture_default_str();
+}
+
 void add_material_options(CLI::App& app, MaterialOptions& o) {
   app.add_option(
          "--material", o.name,

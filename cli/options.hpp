@@ -3,6 +3,7 @@
 
 #include "mfstab/dispersion.hpp"
 #include "mfstab/stability.hpp"
+#include "mfstab/stability_map.hpp"
 
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
@@ -41,7 +42,16 @@ struct AnalysisOptions {
   StabilityOptions to_options() const;
 };
 
+/// The grid of a map: --lambda1, --lambda2 (lo:hi:n), --boundary-tolerance, --threads.
+struct MapGridOptions {
+  std::string lambda1 = "0.5:3:51", lambda2 = "0.5:3:51";
+  double boundary_tolerance = 1e-3;
+  int threads = 0;
+  MapRequest to_request() const;
+};
+
 void add_discretisation_options(CLI::App& app, DiscretisationOptions& o);
+void add_map_grid_options(CLI::App& app, MapGridOptions& o);
 void add_material_options(CLI::App& app, MaterialOptions& o);
 void add_analysis_options(CLI::App& app, AnalysisOptions& o);
 

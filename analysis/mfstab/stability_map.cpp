@@ -50,6 +50,15 @@ void MapRequest::validate() const {
                        ": need 0 <= i < n <= " + std::to_string(lambda2.n) + " (the lambda2 rows)");
 }
 
+MapRequest square_request(double lo, double hi, int n, double boundary_tolerance, int threads) {
+  MapRequest r;
+  r.lambda1 = {lo, hi, n};
+  r.lambda2 = {lo, hi, n};
+  r.boundary_tolerance = boundary_tolerance;
+  r.threads = threads;
+  return r;
+}
+
 std::pair<int, int> MapRequest::tile_rows() const {
   const int n2 = lambda2.n;
   return {static_cast<int>(static_cast<long>(n2) * tile_index / tile_count),

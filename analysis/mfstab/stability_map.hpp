@@ -39,6 +39,9 @@ struct MapRequest {
   std::pair<int, int> tile_rows() const;
 };
 
+/// The same lo:hi:n range on both axes.
+MapRequest square_request(double lo, double hi, int n, double boundary_tolerance, int threads);
+
 struct BoundarySegment {
   Vec<2> a, b; // (lambda1, lambda2) end points
 };
