@@ -148,6 +148,10 @@ Commands::Commands(CLI::App& app, int argc, char** argv) : argc_(argc), argv_(ar
   modes_->add_option("--mesh", mesh_,
                      "Gmsh mesh (.msh, ASCII 2.2 or 4.1) of triangles: particles at the "
                      "nodes, stress points by the finite-element mapping");
+  modes_->add_option("--scene", scene_,
+                     "instead of a mesh: a 2D scene file (periodic_patch or plate); "
+                     "its prescribed unknowns are held; --set overrides its keys");
+  modes_->add_option("--set", sets_, "override a scene key: section.key=value (repeatable)");
   modes_->add_option("--lattice", lattice_,
                      "instead of a mesh: a periodic lattice of n x n cells "
                      "(--arrangement) under the stretch --lambda1, --lambda2");
@@ -519,8 +523,8 @@ int Commands::run_merge() {
 }
 
 int Commands::run_modes() {
-  if (mesh_.empty() == (lattice_ == 0))
-    throw InvalidInput("give either --mesh FILE or --lattice N (not both)");
+  if (int(!mesh_.empty()) + int(lattice_ != 0) + int(!scene_.empty()) != 1)
+    throw InvalidInput("give one of --mesh FILE, --lattice N, --scene FILE");
   if (fix_ != "none" && fix_ != "boundary")
     throw InvalidInput("--fix = '" + fix_ + "': allowed are none, boundary");
   ModesOptions o;
@@ -556,17 +560,35 @@ int Commands::run_modes() {
     }
     j["mesh"] = {
         {"file", mesh_}, {"nodes", mesh.nodes.size()}, {"triangles", mesh.elements.size()}};
-  } else {
+  } else if (lattice_ != 0) {
     if (lattice_ < 3 || lattice_ > 2000)
       throw InvalidInput("--lattice = " + std::to_string(lattice_) + ": allowed 3 to 2000");
     model =
         make_lattice(spec.arrangement, lattice_, lattice_, spec.spacing, spec.integration, true);
     j["lattice"] = {{"cells", lattice_}, {"arrangement", to_string(spec.arrangement)}};
   }
-  const InternalForce<2> force(std::move(model), spec.kernel, material);
-  const Configuration<2> c = homogeneous_configuration(force.model(), F);
+  std::unique_ptr<InternalForce<2>> owned;
+  std::unique_ptr<ParticleSystem<2>> scene_system;
+  Configuration<2> c;
+  double density = spec.density;
+  if (!scene_.empty()) {
+    Scene scene = Scene::from_file(scene_);
+    for (const std::string& a : sets_)
+      scene.set(a);
+    SceneSystem2D ss = scene_system_2d(std::move(scene));
+    scene_system = std::move(ss.system);
+    c = scene_system->configuration(ss.x);
+    fixed = scene_system->prescribed();
+    density = ss.density;
+    j["scene"] = scene_;
+  } else {
+    owned = std::make_unique<InternalForce<2>>(std::move(model), spec.kernel, material);
+    c = homogeneous_configuration(owned->model(), F);
+  }
+  const InternalForce<2>& force = scene_system ? scene_system->force() : *owned;
+  if (std::find(fixed.begin(), fixed.end(), 1) == fixed.end()) fixed.clear();
   const auto t0 = std::chrono::steady_clock::now();
-  const ModesResult<2> r = lowest_modes<2>(force, c, spec.density, fixed, o);
+  const ModesResult<2> r = lowest_modes<2>(force, c, density, fixed, o);
   const double seconds = seconds_since(t0);
   std::filesystem::create_directories(output_);
   std::ostringstream csv;
@@ -590,9 +612,11 @@ int Commands::run_modes() {
   }
   write_file_atomically(output_ + "/modes.csv", csv.str());
   j["what"] = "lowest modes of a finite particle model";
-  j["discretisation"] = to_json(spec);
-  j["material"] = to_json(material);
-  j["state"] = {{"lambda1", l1_}, {"lambda2", l2_}, {"fix", fix_}};
+  if (scene_.empty()) {
+    j["discretisation"] = to_json(spec);
+    j["material"] = to_json(material);
+    j["state"] = {{"lambda1", l1_}, {"lambda2", l2_}, {"fix", fix_}};
+  }
   j["unknowns"] = r.unknowns;
   j["omega0_sq_rad2_s2"] = r.omega0_sq;
   j["expected_rigid_modes"] = r.expected_rigid;

@@ -801,6 +801,23 @@ RunResult finish(Setup<dim> setup, const Scene& scene, const RunSettings& rs, co
 
 } // namespace
 
+SceneSystem2D scene_system_2d(Scene scene) {
+  const std::string kind = scene.text("scene.kind", "");
+  const long dim = scene.integer("scene.dimension", 2);
+  if (dim != 2 || (kind != "periodic_patch" && kind != "plate"))
+    throw InvalidInput("scene " + scene.name() + " (kind '" + kind + "', dimension " +
+                       std::to_string(dim) + "): modes take 2D periodic_patch or plate scenes");
+  const RunSettings rs = read_run(scene, "out");
+  nlohmann::json info;
+  Setup<2> st = kind == "plate" ? setup_plate<2>(scene, rs, info) : setup_patch<2>(scene, rs, info);
+  scene.reject_unused();
+  SceneSystem2D out;
+  out.density = scene.number("material.density", 1000.0);
+  out.x = st.system->homogeneous_positions(); // the unperturbed state
+  out.system = std::move(st.system);
+  return out;
+}
+
 RunResult run_scene(Scene scene, const RunOptions& opt) {
   const std::string kind = scene.text("scene.kind", "");
   const long dim = scene.integer("scene.dimension", kind == "bar" ? 1 : 2);

@@ -14,12 +14,14 @@
 // `interrupted`; the same scene run again resumes from it and reaches bit-identical results.
 #pragma once
 
+#include "mfstab/particle_system.hpp"
 #include "mfstab/scene.hpp"
 
 #include <nlohmann/json.hpp>
 
 #include <atomic>
 #include <functional>
+#include <memory>
 #include <string>
 
 namespace mfstab {
@@ -41,5 +43,15 @@ struct RunResult {
 
 /// Runs the scene. Throws InvalidInput for bad scene values (before any output is written).
 RunResult run_scene(Scene scene, const RunOptions& options);
+
+/// The particle system a 2D scene (periodic_patch or plate) sets up, at its unperturbed initial
+/// state, without running it: for `mfstab modes --scene`. Its prescribed unknowns are the fixed
+/// ones.
+struct SceneSystem2D {
+  std::unique_ptr<ParticleSystem<2>> system;
+  Eigen::VectorXd x; // positions of the state analysed (m)
+  double density = 0.0;
+};
+SceneSystem2D scene_system_2d(Scene scene);
 
 } // namespace mfstab

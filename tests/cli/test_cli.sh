@@ -88,6 +88,9 @@ check "a clamped plate stretched past the material's limit is unstable" grep -q 
 "$mfstab" modes --mesh "$mesh" --lambda1 1.5 --output "$work/modes3" 2> "$work/err.txt"
 check "a stretched free mesh is refused with the reason" grep -q "not in equilibrium" "$work/err.txt"
 
+"$mfstab" modes --scene "$scenes/periodic_patch.toml" --set state.lambda1=1.2 --set state.lambda2=0.9 --set discretisation.integration=nodal --output "$work/modes4" > "$work/modes4.txt"
+check "modes on a scene: nodal integration's six spurious zero modes on the periodic patch" grep -q "verdict: neutral (8 zero modes: 2 rigid expected, 6 spurious" "$work/modes4.txt"
+
 # SIGINT: checkpoint and exit 130; the rerun resumes and ends bit-identical to an uninterrupted run
 long=(--set state.lambda1=1.2 --set state.lambda2=0.9 --set discretisation.arrangement=triangles
       --set perturbation.kind=noise --set run.periods=20000 --set run.output_every=2000
