@@ -2,7 +2,7 @@
 # Installs every build and run dependency of mfstab from Debian 12 packages (needs root).
 set -euo pipefail
 packages=(
-  cmake g++ make pkg-config git
+  cmake g++ make pkg-config git clang-format
   libeigen3-dev liblapack-dev liblapacke-dev libarpack2-dev libgsl-dev
   libgnuplot-iostream-dev libboost-iostreams-dev libboost-filesystem-dev gnuplot-nox
   catch2 libcli11-dev nlohmann-json3-dev libtomlplusplus-dev
