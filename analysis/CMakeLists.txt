@@ -1,7 +1,6 @@
 # Dispersion and stability analysis: D(k), verdicts, stable-domain maps.
 add_library(mfstab_analysis
   mfstab/dispersion.cpp
-  mfstab/tangent.cpp
   mfstab/arpack_eigen.cpp
   mfstab/finite_body.cpp
   mfstab/eigenvalues.cpp
