@@ -85,6 +85,20 @@ RawMesh read_raw(const std::string& path) {
       return -1;
     }
   };
+  // the node tags of one element of `type` from the rest of its line; keeps triangles and
+  // tetrahedra
+  auto read_element = [&](std::istringstream& f, int type, long tag) {
+    const int k = nodes_per(type);
+    if (k < 0) r.fail("unsupported element type " + std::to_string(type));
+    std::vector<int> nodes(k);
+    for (int j = 0; j < k; ++j) {
+      long t;
+      if (!(f >> t)) r.fail("element " + std::to_string(tag) + " has too few nodes");
+      nodes[j] = node_of(t);
+    }
+    if (type == 2) m.triangles.push_back(nodes);
+    if (type == 4) m.tetrahedra.push_back(nodes);
+  };
   while (r.next(line)) {
     if (line == "$MeshFormat") {
       std::istringstream f = r.fields();
@@ -103,8 +117,7 @@ RawMesh read_raw(const std::string& path) {
           std::array<double, 3> x{};
           std::istringstream f = r.fields();
           if (!(f >> tag >> x[0] >> x[1] >> x[2])) r.fail("expected: tag x y z");
-          index[tag] = static_cast<int>(m.nodes.size());
-          m.nodes.push_back(x);
+          add_node(tag, x);
         }
       } else {
         long blocks = 0, total = 0, lo = 0, hi = 0;
@@ -122,8 +135,7 @@ RawMesh read_raw(const std::string& path) {
             std::array<double, 3> x{};
             std::istringstream g = r.fields();
             if (!(g >> x[0] >> x[1] >> x[2])) r.fail("expected: x y z");
-            index[tags[i]] = static_cast<int>(m.nodes.size());
-            m.nodes.push_back(x);
+            add_node(tags[i], x);
           }
         }
       }
@@ -140,12 +152,7 @@ RawMesh read_raw(const std::string& path) {
             long skip;
             f >> skip;
           }
-          const int k = nodes_per(type);
-          if (k < 0) r.fail("unsupported element type " + std::to_string(type));
-          std::vector<long> tags(k);
-          for (int j = 0; j < k; ++j)
-            if (!(f >> tags[j])) r.fail("element " + std::to_string(tag) + " has too few nodes");
-          add_element(type, tags);
+          read_element(f, type, tag);
         }
       } else {
         long blocks = 0, total = 0, lo = 0, hi = 0;
@@ -155,16 +162,11 @@ RawMesh read_raw(const std::string& path) {
           long count;
           std::istringstream f = r.fields();
           if (!(f >> edim >> etag >> type >> count)) r.fail("expected an element block header");
-          const int k = nodes_per(type);
-          if (k < 0) r.fail("unsupported element type " + std::to_string(type));
           for (long i = 0; i < count; ++i) {
             std::istringstream g = r.fields();
             long tag;
             g >> tag;
-            std::vector<long> tags(k);
-            for (int j = 0; j < k; ++j)
-              if (!(g >> tags[j])) r.fail("element " + std::to_string(tag) + " has too few nodes");
-            add_element(type, tags);
+            read_element(g, type, tag);
           }
         }
       }
