@@ -56,12 +56,9 @@ RawMesh read_raw(const std::string& path) {
       r.fail("element names node " + std::to_string(tag) + ", which is not defined");
     return it->second;
   };
-  auto add_element = [&](int type, const std::vector<long>& tags) {
-    std::vector<int> nodes;
-    for (long t : tags)
-      nodes.push_back(node_of(t));
-    if (type == 2) m.triangles.push_back(nodes);
-    if (type == 4) m.tetrahedra.push_back(nodes);
+  auto add_node = [&](long tag, const std::array<double, 3>& x) {
+    index[tag] = static_cast<int>(m.nodes.size());
+    m.nodes.push_back(x);
   };
   auto nodes_per = [](int type) {
     switch (type) {
