@@ -45,15 +45,17 @@ void render(const std::string& stem, const std::string& body) {
   }
 }
 
+// CSV input and the title: the start of every script here.
+std::string preamble(const std::string& title) {
+  return "set datafile separator ','\nset title \"" + title + "\"\n";
+}
+
 } // namespace
 
 void plot_stable_domain(const DomainPanel& p) {
   std::ostringstream s;
-  s << "set datafile separator ','\n"
-       "set title \""
-    << p.title
-    << "\"\n"
-       "set xlabel 'lambda_1'\nset ylabel 'lambda_2'\n"
+  s << preamble(p.title)
+    << "set xlabel 'lambda_1'\nset ylabel 'lambda_2'\n"
        "set size ratio -1\nset autoscale fix\n"
        "set palette defined (0 '#9ed39b', 1 '#cfe8a9', 2 '#f4f4f4', 3 '#b0b0b0')\n"
        "set cbrange [-0.5:3.5]\n"
@@ -78,11 +80,8 @@ void plot_dispersion_branches(const std::string& csv, const std::string& title,
                               const std::vector<std::pair<double, std::string>>& ticks,
                               const std::string& output_stem) {
   std::ostringstream s;
-  s << "set datafile separator ','\n"
-       "set title \""
-    << title
-    << "\"\n"
-       "set xlabel 'path through the Brillouin zone'\n"
+  s << preamble(title)
+    << "set xlabel 'path through the Brillouin zone'\n"
        "set ylabel 'Re(omega^2) (rad^2/s^2)'\nset y2label 'growth rate Im(omega) (1/s)'\n"
        "set y2tics\nset ytics nomirror\nset grid xtics\nset key top left\n"
        "set xtics (";
@@ -105,12 +104,7 @@ void plot_pareto(const std::string& csv, int x_column, int y_column, int group_c
                  const std::string& title, const std::string& xlabel, const std::string& ylabel,
                  const std::string& output_stem) {
   std::ostringstream s;
-  s << "set datafile separator ','\n"
-       "set title \""
-    << title
-    << "\"\n"
-       "set xlabel '"
-    << xlabel << "'\nset ylabel '" << ylabel
+  s << preamble(title) << "set xlabel '" << xlabel << "'\nset ylabel '" << ylabel
     << "'\n"
        "set logscale xy\nset grid\nset key outside bottom center horizontal\nplot ";
   const char* colours[] = {"#1b9e77", "#d95f02", "#7570b3", "#e7298a", "#66a61e"};

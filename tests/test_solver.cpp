@@ -38,6 +38,15 @@ Scene patch(const std::string& kernel, double l1, double l2, const std::string& 
                             "patch");
 }
 
+// A 1D neo-Hookean bar carrying a pulse, no VTK output; `extra` adds or overrides keys.
+Scene bar(int cells, const std::string& extra) {
+  return Scene::from_string(
+      "[scene]\nkind = \"bar\"\ndimension = 1\n[material]\nname = \"neo-hookean\"\n"
+      "[bar]\ncells = " +
+          std::to_string(cells) + "\n[run]\nvtk = false\n" + extra,
+      "bar");
+}
+
 RunResult run(Scene s, const std::string& name, std::vector<std::string> sets = {}) {
   for (const auto& a : sets)
     s.set(a);
@@ -156,15 +165,11 @@ TEST_CASE("the leapfrog integrator is second order") {
 }
 
 TEST_CASE("energy balance holds to the integrator's order on a stable elastic bar") {
-  auto bar = [](double safety) {
-    Scene s = Scene::from_string(
-        "[scene]\nkind = \"bar\"\ndimension = 1\n[material]\nname = \"neo-hookean\"\n"
-        "[bar]\ncells = 200\n[pulse]\nwidth = 6.0\n[run]\nvtk = false\noutput_every = 5\n"
-        "end_time = 1.5e-3\n",
-        "bar");
-    return run(std::move(s), "bar_energy", {"run.dt_safety=" + std::to_string(safety)});
+  auto go = [](double safety) {
+    return run(bar(200, "output_every = 5\nend_time = 1.5e-3\n"), "bar_energy",
+               {"pulse.width=6", "run.dt_safety=" + std::to_string(safety)});
   };
-  const RunResult a = bar(0.4), b = bar(0.2), c = bar(0.1);
+  const RunResult a = go(0.4), b = go(0.2), c = go(0.1);
   const double ea = a.summary["energy"]["relative_balance_error"],
                eb = b.summary["energy"]["relative_balance_error"],
                ec = c.summary["energy"]["relative_balance_error"];
@@ -176,15 +181,11 @@ TEST_CASE("energy balance holds to the integrator's order on a stable elastic ba
 
 TEST_CASE(
     "a pulse travels at the continuum wave speed, with second-order convergence in its width") {
-  auto bar = [](double width) {
-    Scene s = Scene::from_string(
-        "[scene]\nkind = \"bar\"\ndimension = 1\n[material]\nname = \"neo-hookean\"\n"
-        "[bar]\ncells = 500\n[pulse]\ncentre = 0.15\n[run]\nvtk = false\noutput_every = 50\n"
-        "end_time = 3e-3\n",
-        "bar");
-    return run(std::move(s), "bar_speed", {"pulse.width=" + std::to_string(width)});
+  auto go = [](double width) {
+    return run(bar(500, "output_every = 50\nend_time = 3e-3\n"), "bar_speed",
+               {"pulse.centre=0.15", "pulse.width=" + std::to_string(width)});
   };
-  const RunResult a = bar(8.0), b = bar(16.0);
+  const RunResult a = go(8.0), b = go(16.0);
   const double ea = a.summary["relative_error"], eb = b.summary["relative_error"];
   INFO("speed errors: width 8 h " << ea << ", width 16 h " << eb << " (measured "
                                   << b.summary["measured_wave_speed_m_per_s"] << " m/s, continuum "

@@ -103,7 +103,7 @@ struct Probe {
   double i = 0.0;      // max |Im(mu)|/s
   double growth = 0.0; // max Im(omega), 1/s
   double omega2 = 0.0; // min Re(mu)/m
-  double max_abs_omega = 0.0;
+  double max_abs_omega2 = 0.0;
   std::complex<double> critical_mu;
 };
 
@@ -154,7 +154,7 @@ StateResult<dim> StateAnalyser<dim>::analyse(const Mat<dim>& F) const {
     }
     p.omega2 = p.critical_mu.real() / mass_;
     p.growth = growth_sq > 0.0 ? std::sqrt(growth_sq / mass_) : 0.0;
-    p.max_abs_omega = max_abs / mass_; // omega^2 here; square root taken for the result
+    p.max_abs_omega2 = max_abs / mass_; // the square root is taken once, for the result
     return p;
   };
   auto is_unstable = [&](const Probe<dim>& p) {
@@ -177,7 +177,7 @@ StateResult<dim> StateAnalyser<dim>::analyse(const Mat<dim>& F) const {
     }
     if (p.r < best_r) best_r = p.r, arg_r = n;
     res.min_omega2 = std::min(res.min_omega2, p.omega2);
-    res.max_omega = std::max(res.max_omega, p.max_abs_omega);
+    res.max_omega = std::max(res.max_omega, p.max_abs_omega2);
   }
   res.max_omega = std::sqrt(res.max_omega);
 

@@ -95,7 +95,7 @@ template <int dim>
 void ParticleSystem<dim>::acceleration(double t, const Eigen::VectorXd& x, Eigen::VectorXd& a) {
   for (std::size_t I = 0; I < cfg_.x.size(); ++I)
     cfg_.x[I] = x.template segment<dim>(I * dim);
-  force_.assemble(cfg_, f_int_, &F_q_, &P_q_, &workspace_, threads_);
+  force_.assemble(cfg_, f_int_, &F_q_, nullptr, &workspace_, threads_);
   f_ext_.setZero();
   for (const NodalLoad& l : loads_) {
     const double f = l.force(t);

@@ -63,9 +63,8 @@ public:
   /// Power of the external loads and of the reactions at prescribed velocities, (f_ext + R) . v,
   /// for the forces of the last acceleration() call.
   double external_power(const Eigen::VectorXd& v) const;
-  /// F and first Piola-Kirchhoff stress at every quadrature point, of the last acceleration() call.
+  /// F at every quadrature point, of the last acceleration() call (stresses follow from it).
   const std::vector<Mat<dim>>& quadrature_F() const { return F_q_; }
-  const std::vector<Mat<dim>>& quadrature_P() const { return P_q_; }
   /// Configuration for flat positions.
   Configuration<dim> configuration(const Eigen::VectorXd& x) const;
   /// Flat positions x_I = F_box X_I.
@@ -80,7 +79,7 @@ private:
   std::vector<char> prescribed_;
   Configuration<dim> cfg_;
   std::vector<Vec<dim>> f_int_;
-  std::vector<Mat<dim>> F_q_, P_q_;
+  std::vector<Mat<dim>> F_q_;
   AssemblyWorkspace<dim> workspace_;
   int threads_ = 1;
   Eigen::VectorXd f_ext_, reaction_;
