@@ -46,7 +46,9 @@ void add_discretisation_options(CLI::App& app, DiscretisationOptions& o) {
   app.add_option("--weight", o.weight, "quartic (eq. 4) | cubic | wendland-c2")
       ->capture_default_str();
   app.add_option("--support", o.support, "support ratio R0/h, in (1, 10]")->capture_default_str();
-  app.add_option("--gradient", o.gradient, "corrected | shepard (uncorrected)")
+  app.add_option(
+         "--gradient", o.gradient,
+         "corrected | shepard (uncorrected Shepard) | sph (plain SPH sum, Lagrangian kernel)")
       ->capture_default_str();
   app.add_option("--eulerian-support", o.eulerian_support,
                  "Eulerian support R0 in the current frame: fixed | scaled (by det F^(1/2))")

@@ -123,7 +123,7 @@ TEST_CASE(
       const LagrangianSymbol<2> symbol(s);
       const Mat<2> F = plane_stretch(1.4, 0.8);
       const auto blocks = stiffness_blocks<2>(s, mat, F);
-      const Tensor4<3> A = tangent_moduli(mat, embed_in_3d<2, double>(F), 2);
+      const std::vector<Tensor4<3>> A = symbol.tangents(mat, F);
       for (int t = 0; t < 10; ++t) {
         const Vec<2> k = Vec<2>(u(rng), u(rng)) * M_PI / s.spacing;
         const ComplexMat<2> D = dispersion_matrix<2>(blocks, k);

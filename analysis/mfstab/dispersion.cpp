@@ -167,6 +167,7 @@ LagrangianSymbol<dim>::LagrangianSymbol(const DiscretisationSpec& spec) {
   // The stencils of the patch's first cell [0, h)^dim are those of every cell.
   const InternalForce<dim> force(periodic_patch<dim>(lag, cells), lag.kernel, PaperHyperelastic{});
   const ParticleModel<dim>& m = force.model();
+  const bool one_group = lag.kernel.gradient == GradientKind::corrected; // C_s = 0 for all s
   for (std::size_t q = 0; q < m.quadrature.size(); ++q) {
     const Vec<dim> s = m.quadrature[q].X / spec.spacing;
     bool in_first = true;
@@ -174,7 +175,8 @@ LagrangianSymbol<dim>::LagrangianSymbol(const DiscretisationSpec& spec) {
       in_first = in_first && s(a) >= -1e-9 && s(a) < 1.0 - 1e-9;
     if (!in_first) continue;
     const ReferenceStencil<dim>& st = force.stencil(q);
-    points_.push_back({m.quadrature[q].volume, st.offset, st.grad});
+    if (!one_group || groups_.empty()) groups_.push_back(st.deformation_offset);
+    points_.push_back({m.quadrature[q].volume, st.offset, st.grad, groups_.size() - 1});
   }
 }
 
@@ -191,23 +193,48 @@ std::vector<ComplexVec<dim>> LagrangianSymbol<dim>::beta(const Vec<dim>& k) cons
 }
 
 template <int dim>
-ComplexMat<dim> LagrangianSymbol<dim>::moment(const Vec<dim>& k) const {
+std::vector<ComplexMat<dim>> LagrangianSymbol<dim>::moments(const Vec<dim>& k) const {
   const std::vector<ComplexVec<dim>> b = beta(k);
-  ComplexMat<dim> B = ComplexMat<dim>::Zero();
+  std::vector<ComplexMat<dim>> B(groups_.size(), ComplexMat<dim>::Zero());
   for (std::size_t s = 0; s < points_.size(); ++s)
-    B += points_[s].volume * (b[s].conjugate() * b[s].transpose());
+    B[points_[s].group] += points_[s].volume * (b[s].conjugate() * b[s].transpose());
   return B;
 }
 
 template <int dim>
-ComplexMat<dim> LagrangianSymbol<dim>::matrix(const Tensor4<3>& A, const ComplexMat<dim>& B) {
+Mat<dim> LagrangianSymbol<dim>::group_deformation(std::size_t g, const Mat<dim>& F) const {
+  const Mat<dim>& C = groups_.at(g);
+  if (C.isZero(0.0)) return F; // corrected gradients: exactly F
+  return F * (Mat<dim>::Identity() - C) + C;
+}
+
+template <int dim>
+std::vector<Tensor4<3>> LagrangianSymbol<dim>::tangents(const Material& material,
+                                                        const Mat<dim>& F) const {
+  std::vector<Tensor4<3>> A;
+  A.reserve(groups_.size());
+  for (std::size_t g = 0; g < groups_.size(); ++g) {
+    const Mat<dim> Fg = group_deformation(g, F);
+    if (!(Fg.determinant() > 0.0))
+      throw DegenerateDiscretisation("det F = " + num(Fg.determinant()) +
+                                     " at a quadrature point of the lattice cell (F_s = F (I - "
+                                     "C_s) + C_s): must be positive");
+    A.push_back(tangent_moduli(material, embed_in_3d<dim, double>(Fg), dim));
+  }
+  return A;
+}
+
+template <int dim>
+ComplexMat<dim> LagrangianSymbol<dim>::matrix(const std::vector<Tensor4<3>>& A,
+                                              const std::vector<ComplexMat<dim>>& B) {
   ComplexMat<dim> D;
   for (int i = 0; i < dim; ++i)
     for (int k = 0; k < dim; ++k) {
       std::complex<double> v = 0.0;
-      for (int J = 0; J < dim; ++J)
-        for (int L = 0; L < dim; ++L)
-          v += A(i * 3 + J, k * 3 + L) * B(J, L);
+      for (std::size_t g = 0; g < A.size(); ++g)
+        for (int J = 0; J < dim; ++J)
+          for (int L = 0; L < dim; ++L)
+            v += A[g](i * 3 + J, k * 3 + L) * B[g](J, L);
       D(i, k) = v;
     }
   return D;

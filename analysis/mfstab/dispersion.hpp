@@ -10,8 +10,10 @@
 // sees two images of one particle: it is the exact linearisation of what the solver integrates. For
 // the Lagrangian kernel a closed form (the fast path) holds: with beta_s(k) = sum_J g_J(X_s) exp(i
 // k.(X_J - X_s)) for each quadrature point s of one cell,
-//   D_ik(k) = sum_s V_s A_iJkL(F) conj(beta_sJ) beta_sL,
-// which is Hermitian and needs only A(F) per state; a test proves it equal to the general path.
+//   D_ik(k) = sum_s V_s A_iJkL(F_s) conj(beta_sJ) beta_sL,
+// F_s the deformation the point carries (F itself for corrected gradients; see LagrangianSymbol),
+// which is Hermitian and needs only A(F_s) per state; a test proves it equal to the general path
+// for every gradient, quadrature, arrangement and weight.
 //
 // Units: k in rad/m (reference frame), D in Pa m^(dim-2), mass rho0 V0 in kg m^(dim-3), omega in
 // rad/s.
@@ -74,20 +76,32 @@ ComplexMat<dim> dispersion_matrix(const std::vector<StiffnessBlock<dim>>& blocks
                                   const Vec<dim>& k);
 
 /// The Lagrangian-kernel closed form: state-independent stencil data of one lattice cell.
-/// With B_JL(k) = sum_s V_s conj(beta_sJ) beta_sL (Hermitian, state-independent),
-/// D_ik(k) = sum_JL A_iJkL(F) B_JL(k).
+///
+/// Precondition (checked by the caller, StateAnalyser::closed_form): the Lagrangian kernel and a
+/// hyperelastic material. Then f_J = sum_s V_s P(F_s) g_sJ with F_s linear in the positions, and
+/// D_ik(k) = sum_s V_s A_iJkL(F_s) conj(beta_sJ) beta_sL exactly, where each quadrature point s of
+/// the cell carries F_s = F (I - C_s) + C_s (C_s = ReferenceStencil::deformation_offset, zero for
+/// corrected gradients: then F_s = F). The points are grouped by C_s: one group for corrected
+/// gradients, one group per point otherwise. With B_g(k) = sum_{s in g} V_s conj(beta_s) beta_s^T
+/// (Hermitian, state-independent), D_ik(k) = sum_g sum_JL A_iJkL(F_g) B_gJL(k).
 template <int dim>
 class LagrangianSymbol {
 public:
   explicit LagrangianSymbol(const DiscretisationSpec& spec);
   /// beta_s(k) for every quadrature point s of the cell (1/m).
   std::vector<ComplexVec<dim>> beta(const Vec<dim>& k) const;
-  /// B(k) (m^(dim-2)).
-  ComplexMat<dim> moment(const Vec<dim>& k) const;
-  /// D(k) from the tangent A (3D storage, row i*3+J) and B(k).
-  static ComplexMat<dim> matrix(const Tensor4<3>& A, const ComplexMat<dim>& B);
-  ComplexMat<dim> matrix(const Tensor4<3>& A, const Vec<dim>& k) const {
-    return matrix(A, moment(k));
+  /// B_g(k) for every group (m^(dim-2)).
+  std::vector<ComplexMat<dim>> moments(const Vec<dim>& k) const;
+  std::size_t groups() const { return groups_.size(); }
+  /// F_g = F (I - C_g) + C_g: the deformation that group g carries in the lattice at F.
+  Mat<dim> group_deformation(std::size_t g, const Mat<dim>& F) const;
+  /// A(F_g) for every group (3D storage, row i*3+J).
+  std::vector<Tensor4<3>> tangents(const Material& material, const Mat<dim>& F) const;
+  /// D(k) = sum_g A_g : B_g.
+  static ComplexMat<dim> matrix(const std::vector<Tensor4<3>>& A,
+                                const std::vector<ComplexMat<dim>>& B);
+  ComplexMat<dim> matrix(const std::vector<Tensor4<3>>& A, const Vec<dim>& k) const {
+    return matrix(A, moments(k));
   }
 
 private:
@@ -95,8 +109,10 @@ private:
     double volume;
     std::vector<Vec<dim>> offset; // X_J - X_s
     std::vector<Vec<dim>> grad;   // g_J(X_s)
+    std::size_t group;
   };
   std::vector<Point> points_;
+  std::vector<Mat<dim>> groups_; // C_g
 };
 
 /// Lumped mass per particle rho0 V0 (kg m^(dim-3)).

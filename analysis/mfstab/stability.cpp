@@ -75,23 +75,24 @@ StateAnalyser<dim>::StateAnalyser(DiscretisationSpec spec, Material material,
       mirror_ = mirror_ && found;
     }
   }
-  if (use_fast_path()) {
+  if (closed_form()) {
     symbol_.emplace(spec_);
     moment_.reserve(k_.size());
     for (const Vec<dim>& k : k_)
-      moment_.push_back(symbol_->moment(k));
+      moment_.push_back(symbol_->moments(k));
   }
 }
 
 template <int dim>
-bool StateAnalyser<dim>::use_fast_path() const {
+bool StateAnalyser<dim>::closed_form() const {
+  // Precondition of LagrangianSymbol: kernel fixed in the reference frame and a hyperelastic
+  // material (every Material is); valid for every gradient, quadrature and arrangement.
   return options_.fast_path && spec_.kernel.frame == KernelFrame::lagrangian;
 }
 
 template <int dim>
 ComplexMat<dim> StateAnalyser<dim>::matrix(const Mat<dim>& F, const Vec<dim>& k) const {
-  if (use_fast_path())
-    return symbol_->matrix(tangent_moduli(material_, embed_in_3d<dim, double>(F), dim), k);
+  if (closed_form()) return symbol_->matrix(symbol_->tangents(material_, F), k);
   return dispersion_matrix<dim>(stiffness_blocks<dim>(spec_, material_, F), k);
 }
 
@@ -114,10 +115,10 @@ StateResult<dim> StateAnalyser<dim>::analyse(const Mat<dim>& F) const {
   StateResult<dim> res;
   const bool hermitian = spec_.kernel.frame == KernelFrame::lagrangian;
   std::vector<StiffnessBlock<dim>> blocks;
-  Tensor4<3> A;
+  std::vector<Tensor4<3>> A;
   try {
-    if (use_fast_path())
-      A = tangent_moduli(material_, embed_in_3d<dim, double>(F), dim);
+    if (closed_form())
+      A = symbol_->tangents(material_, F);
     else
       blocks = stiffness_blocks<dim>(spec_, material_, F);
   } catch (const DegenerateDiscretisation& e) {
@@ -126,11 +127,11 @@ StateResult<dim> StateAnalyser<dim>::analyse(const Mat<dim>& F) const {
     res.min_omega2 = res.min_normalised = std::nan("");
     return res;
   }
-  auto D_at = [&](const Vec<dim>& k, const ComplexMat<dim>* B) {
-    if (use_fast_path()) return B ? LagrangianSymbol<dim>::matrix(A, *B) : symbol_->matrix(A, k);
+  auto D_at = [&](const Vec<dim>& k, const std::vector<ComplexMat<dim>>* B) {
+    if (closed_form()) return B ? LagrangianSymbol<dim>::matrix(A, *B) : symbol_->matrix(A, k);
     return dispersion_matrix<dim>(blocks, k);
   };
-  auto probe = [&](const Vec<dim>& k, const ComplexMat<dim>* B) {
+  auto probe = [&](const Vec<dim>& k, const std::vector<ComplexMat<dim>>* B) {
     const ComplexMat<dim> D = D_at(k, B);
     std::array<std::complex<double>, dim> mu;
     if (options_.fast_path) {
@@ -170,7 +171,7 @@ StateResult<dim> StateAnalyser<dim>::analyse(const Mat<dim>& F) const {
   const std::size_t count = quarter ? quarter_.size() : k_.size();
   for (std::size_t c = 0; c < count; ++c) {
     const std::size_t n = quarter ? quarter_[c] : c;
-    const Probe<dim> p = probe(k_[n], use_fast_path() ? &moment_[n] : nullptr);
+    const Probe<dim> p = probe(k_[n], closed_form() ? &moment_[n] : nullptr);
     if (is_unstable(p)) {
       unstable = true;
       if (p.growth > best_g) best_g = p.growth, arg_g = n;

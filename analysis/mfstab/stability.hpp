@@ -52,7 +52,7 @@ struct StabilityOptions {
   /// Refine only when the sampled minimum of Re(mu)/s lies below this margin (or the state is
   /// unstable): far from a threshold the verdict cannot change between samples.
   double refine_margin = 0.25;
-  bool fast_path = true; // Lagrangian closed form and closed-form 2 x 2 eigenvalues
+  bool fast_path = true; // Lagrangian closed form and closed-form small eigenvalues
   /// Scan only k1 >= 0 when the arrangement is mirror-symmetric (X1 -> -X1) and F is diagonal:
   /// then D(-k1, k2) = R D(k1, k2) R with R = diag(-1, 1), the same eigenvalues.
   bool use_symmetry = true;
@@ -82,6 +82,9 @@ public:
   /// The sampled wave vectors (rad/m).
   const std::vector<Vec<dim>>& samples() const { return k_; }
   double mass() const { return mass_; }
+  /// Whether the Lagrangian closed form (LagrangianSymbol) is used: options.fast_path and the
+  /// Lagrangian kernel. Every other case takes the general path (AD of the force routine).
+  bool closed_form() const;
   const DiscretisationSpec& spec() const { return spec_; }
 
 private:
@@ -93,8 +96,7 @@ private:
   bool mirror_ = false;              // the arrangement is symmetric under X1 -> -X1
   std::vector<std::size_t> quarter_; // samples with k1 >= 0
   std::optional<LagrangianSymbol<dim>> symbol_;
-  std::vector<ComplexMat<dim>> moment_; // B(k) of the Lagrangian symbol at the samples
-  bool use_fast_path() const;
+  std::vector<std::vector<ComplexMat<dim>>> moment_; // B_g(k) of the symbol at the samples
 };
 
 /// Material (PDE) verdict at F: stable iff min_N Q(N) > zero_tolerance * mu0. min_omega2 holds

@@ -22,18 +22,32 @@ EulerianSupport eulerian_support_from_string(const std::string& name) {
   throw InvalidInput("unknown Eulerian support '" + name + "': allowed are fixed, scaled");
 }
 std::string to_string(GradientKind kind) {
-  return kind == GradientKind::shepard ? "shepard" : "corrected";
+  switch (kind) {
+  case GradientKind::shepard:
+    return "shepard";
+  case GradientKind::corrected:
+    return "corrected";
+  case GradientKind::sph:
+    return "sph";
+  }
+  return "?";
 }
 GradientKind gradient_kind_from_string(const std::string& name) {
   if (name == "shepard") return GradientKind::shepard;
   if (name == "corrected") return GradientKind::corrected;
-  throw InvalidInput("unknown gradient '" + name + "': allowed are shepard, corrected");
+  if (name == "sph") return GradientKind::sph;
+  throw InvalidInput("unknown gradient '" + name + "': allowed are corrected, shepard, sph");
 }
 
 void KernelSettings::validate() const {
   if (!(support_ratio > 1.0) || !(support_ratio <= 10.0))
     throw InvalidInput("support ratio R0/h = " + num(support_ratio) +
                        ": must lie in (1, 10] (R0 <= h leaves a particle without neighbours)");
+  if (frame == KernelFrame::eulerian && gradient == GradientKind::sph)
+    throw InvalidInput("gradient 'sph' with the Eulerian kernel: not offered (it needs current "
+                       "particle volumes from a summation density or a continuity equation); use "
+                       "the Lagrangian kernel (total-Lagrangian SPH) or the gradients corrected, "
+                       "shepard");
 }
 
 template <int dim>
@@ -67,6 +81,27 @@ bool crosses(const Vec<dim>& p, const Vec<dim>& d, const CrackSegment<dim>& c) {
   }
 }
 
+// Uncorrected gradients: g^_J = g_J - phi_J G_q with G_q = sum_J g_J and phi_J the point's own
+// interpolation (delta_JI at particle I, w_J(X_s) at a stress point), so that sum_J g^_J = 0
+// (zero for Shepard gradients up to round-off, non-zero for SPH gradients off symmetric points);
+// then C_q = I - sum_J offset_J (x) g^_J.
+template <int dim>
+void make_zero_sum(const QuadraturePoint<dim>& qp, ReferenceStencil<dim>& st) {
+  Vec<dim> G = Vec<dim>::Zero();
+  for (const Vec<dim>& g : st.grad)
+    G += g;
+  for (std::size_t k = 0; k < st.grad.size(); ++k) {
+    double phi = st.w[k];
+    if (!qp.is_stress_point())
+      phi = (st.particle[k] == qp.particle && st.image[k].isZero()) ? 1.0 : 0.0;
+    st.grad[k] -= phi * G;
+  }
+  Mat<dim> M = Mat<dim>::Zero();
+  for (std::size_t k = 0; k < st.grad.size(); ++k)
+    M += st.offset[k] * st.grad[k].transpose();
+  st.deformation_offset = Mat<dim>::Identity() - M;
+}
+
 } // namespace
 
 template <int dim>
@@ -95,11 +130,15 @@ InternalForce<dim>::InternalForce(ParticleModel<dim> model, KernelSettings setti
                              st.image.push_back(n);
                              st.offset.push_back(d);
                            });
+    std::vector<double> volumes;
+    for (int j : st.particle)
+      volumes.push_back(model_.mass_volume[j]);
     try {
-      KernelAtPoint<dim, double> k =
-          evaluate_kernel<dim, double>(st.offset, settings_.weight, R0, settings_.gradient);
+      KernelAtPoint<dim, double> k = evaluate_kernel<dim, double>(st.offset, settings_.weight, R0,
+                                                                  settings_.gradient, &volumes);
       st.w = std::move(k.w);
       st.grad = std::move(k.grad);
+      if (settings_.gradient != GradientKind::corrected) make_zero_sum(model_.quadrature[q], st);
     } catch (const DegenerateDiscretisation& e) {
       throw DegenerateDiscretisation(std::string(e.what()) + ", at " + describe(q) +
                                      " (support ratio R0/h = " + num(settings_.support_ratio) +

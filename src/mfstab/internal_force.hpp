@@ -2,19 +2,38 @@
 // dynamics solver and for the stability analysis, which linearises exactly this code.
 //
 // For each quadrature point q (a particle for nodal integration, eq. 7, or a particle or stress
-// point, eq. 8) with reference volume V_q:
-//   Lagrangian kernel: kernel, neighbours and corrected gradients g_J = grad_X w_J(X_q) fixed in
-//   the
-//     reference frame;  F_q = sum_J x_J (x) g_J (eq. 15),  P_q = dpsi/dF,
-//     f_I += V_q P_q g_I                                         (first Piola-Kirchhoff, reference
-//     volume)
-//   Eulerian kernel: kernel and neighbours in the current frame at x_q;  gamma_J = grad_x w_J(x_q),
-//     F_q^-1 = sum_J X_J (x) gamma_J,  sigma_q = P_q F_q^T / J_q,  v_q = J_q V_q,
-//     f_I += v_q sigma_q gamma_I                                 (Cauchy stress, current volume)
-// Stress points move with the particles through eq. (2): x_s = sum_J w_J(X_s) x_J (reference
-// Shepard functions), for both kernels. The Eulerian support radius is R0 = ratio * h in the
-// current frame, either fixed or scaled by det(F_box)^(1/dim), F_box the deformation of the
-// periodic cell.
+// point, eq. 8) with reference volume V_q and displacements u_J = x_J - X_J:
+//
+//   Lagrangian kernel: kernel, neighbours and gradients g_J = grad_X w_J(X_q) fixed in the
+//   reference frame (eq. 15, in displacement form):
+//       F_q = I + sum_J (u_J - u_q) (x) g_J,        P_q = dpsi/dF (F_q),
+//       f_J += V_q P_q g_J                                    (eq. 8; first Piola-Kirchhoff, N)
+//
+//   Eulerian kernel: kernel and neighbours in the current frame at x_q, gamma_J = grad_x w_J(x_q):
+//       F_q^-1 = I - sum_J (u_J - u_q) (x) gamma_J,  sigma_q = P_q F_q^T / J_q,  v_q = J_q V_q,
+//       f_J += v_q sigma_q gamma_J = V_q P_q F_q^T gamma_J     (Cauchy stress, current volume)
+//
+// u_q is the point's own displacement: that of its particle, or for a stress point the motion of
+// eq. (2), x_s = sum_J w_J(X_s) x_J with reference Shepard functions (both kernels).
+//
+// Which F a point carries. With corrected gradients sum_J d_J (x) g_J = I, and the displacement
+// form equals the position form F_q = sum_J x_J (x) g_J: under x = F X every point carries F.
+// With uncorrected gradients (shepard, sph) the lattice moment M_q = sum_J (X_J - X_q) (x) g_J is
+// not I, and a lattice stretched by F gives the Lagrangian points
+//       F_q = I + (F - I) M_q                (M_q = c_q I on the symmetric lattices: c_q != 1),
+// the total-Lagrangian SPH measure: F = I is stress-free for every option, whatever M_q. The
+// Eulerian points carry F_q^-1 = I - (I - F^-1) m_q, m_q the current-frame moment.
+//
+// SPH gradients (Lagrangian kernel only): sum_J g_J = G_q need not vanish. The code uses
+// g^_J = g_J - phi_J G_q (phi_J = w_J(X_s) for a stress point, delta_JI for a particle), which
+// sums to zero, in both F_q and f_J, so that f is the gradient of sum_q V_q psi(F_q) and momentum
+// is conserved; at a particle this is the symmetric TLSPH force sum_J V_I V_J (P_I + P_J) grad W.
+// The Eulerian kernel with SPH gradients is refused: it would need current particle volumes
+// (summation density or a continuity equation), which this method does not carry.
+//
+// Stress points follow the particles by eq. (2) for both kernels. The Eulerian support radius is
+// R0 = ratio * h in the current frame, either fixed or scaled by det(F_box)^(1/dim), F_box the
+// deformation of the periodic cell.
 //
 // Forces in N per m^(3-dim) (Pa m^(dim-1)): in 2D, N per metre of thickness.
 //
@@ -77,7 +96,8 @@ struct QuadratureContribution {
 };
 
 /// The reference-frame stencil of a quadrature point: neighbours with their periodic images,
-/// Shepard functions (used for slaving stress points) and corrected gradients (Lagrangian kernel).
+/// Shepard functions (used for slaving stress points) and gradients (Lagrangian kernel; for SPH
+/// gradients the zero-sum g^_J above).
 template <int dim>
 struct ReferenceStencil {
   std::vector<int> particle;
@@ -85,6 +105,9 @@ struct ReferenceStencil {
   std::vector<Vec<dim>> offset; // X_J + cell * image - X_q
   std::vector<double> w;
   std::vector<Vec<dim>> grad;
+  /// C_q = I - M_q, M_q = sum_J offset_J (x) grad_J: F_q = sum_J (x_J - x_c) (x) grad_J + C_q for
+  /// any x_c. Exactly zero for corrected gradients (M_q = I is their defining identity).
+  Mat<dim> deformation_offset = Mat<dim>::Zero();
 };
 
 /// Per-quadrature-point buffers for a parallel assembly, owned by the caller and reused.
@@ -186,10 +209,11 @@ void InternalForce<dim>::contribution(std::size_t q, const Positions& pos,
   const Mat<dim> cell_now = Fbox * model_.box.cell;
   if (settings_.frame == KernelFrame::lagrangian) {
     const ReferenceStencil<dim>& st = stencil_[q];
-    // F = sum_J (x_J + image - c) (x) g_J; c (any constant, here the first neighbour) drops out
-    // since sum_J g_J = 0, and keeps round-off independent of the distance to the origin.
+    // F = I + sum_J (u_J - u_q) (x) g_J = sum_J (x_J + image - c) (x) g_J + C_q (eq. 15): c (any
+    // constant, here the first neighbour) drops out since sum_J g_J = 0, and keeps round-off
+    // independent of the distance to the origin.
     const Vec<dim> c = cfg.x[st.particle[0]] + cell_now * st.image[0].template cast<double>();
-    out.F = Mat<dim, S>::Constant(S(0.0));
+    out.F = st.deformation_offset.template cast<S>();
     for (std::size_t k = 0; k < st.particle.size(); ++k) {
       const Vec<dim> shift = cell_now * st.image[k].template cast<double>() - c;
       out.F += (pos(st.particle[k]) + shift.template cast<S>()) *
@@ -233,11 +257,18 @@ void InternalForce<dim>::contribution(std::size_t q, const Positions& pos,
     throw DegenerateDiscretisation(std::string(e.what()) + ", at " + describe(q) +
                                    " (current x = " + format_point(xq_value) + ")");
   }
-  // F^-1 = sum_J (X_J + reference image - X_q) (x) gamma_J
+  // F^-1 = I - sum_J (u_J - u_q) (x) gamma_J = I + sum_J (dX_J - d_J) (x) gamma_J, with
+  // dX_J = X_J + reference image - X_q and d_J = x_J - x_q; for corrected gradients
+  // sum_J d_J (x) gamma_J = I, leaving F^-1 = sum_J dX_J (x) gamma_J.
+  const bool corrected = settings_.gradient == GradientKind::corrected;
   Mat<dim, S> Finv = Mat<dim, S>::Constant(S(0.0));
+  if (!corrected) Finv = Mat<dim, S>::Identity();
   for (std::size_t k = 0; k < nb.size(); ++k) {
     const Vec<dim> dX = model_.X[nb[k]] + model_.box.cell * img[k].template cast<double>() - qp.X;
-    Finv += dX.template cast<S>() * kern.grad[k].transpose();
+    if (corrected)
+      Finv += dX.template cast<S>() * kern.grad[k].transpose();
+    else
+      Finv += (dX.template cast<S>() - offsets[k]) * kern.grad[k].transpose();
   }
   if (!(value_of(Finv.determinant()) > 0.0))
     throw DegenerateDiscretisation("det F^-1 = " + num(value_of(Finv.determinant())) + " at " +

@@ -14,6 +14,12 @@
 // derivatives). The correction changes gradients only; the functions stay Shepard functions.
 // A singular M (the kernel lost its neighbours) raises DegenerateDiscretisation.
 //
+// Plain SPH gradient (no Shepard normalisation, the form of most SPH solid codes):
+//   grad w_J = V_J grad W_J / (c_dim R0^dim),   c_dim = weight_integral(weight, dim),
+// with V_J the neighbour's volume; sum_J grad w_J = 0 holds only where the neighbourhood is
+// symmetric, and sum_J d_J (x) grad w_J ~ I only for a full, uniform neighbourhood. The functions
+// w_J stay Shepard functions (they slave the stress points, eq. 2).
+//
 // Templated on the scalar so that the Eulerian kernel can be differentiated with respect to
 // positions.
 #pragma once
@@ -26,9 +32,9 @@
 
 namespace mfstab {
 
-enum class GradientKind { shepard, corrected };
+enum class GradientKind { shepard, corrected, sph };
 
-/// "shepard", "corrected".
+/// "shepard", "corrected", "sph".
 std::string to_string(GradientKind kind);
 GradientKind gradient_kind_from_string(const std::string& name);
 
@@ -43,12 +49,14 @@ struct KernelAtPoint {
 /// Reciprocal-condition threshold below which the moment matrix counts as singular.
 inline constexpr double moment_matrix_rcond_limit = 1e-8;
 
-/// Evaluates Shepard functions and gradients from the offsets d_J = x_J - x.
+/// Evaluates Shepard functions and gradients from the offsets d_J = x_J - x. The SPH gradient
+/// needs the neighbours' volumes `volumes[J]` (m^dim; InvalidInput without them).
 /// Throws DegenerateDiscretisation if no neighbour carries weight, or (corrected gradients) if the
 /// moment matrix is singular; the caller adds where the point is.
 template <int dim, class S>
 KernelAtPoint<dim, S> evaluate_kernel(const std::vector<Vec<dim, S>>& offsets, WeightKind weight,
-                                      double support_radius, GradientKind gradient) {
+                                      double support_radius, GradientKind gradient,
+                                      const std::vector<double>* volumes = nullptr) {
   using std::sqrt;
   const std::size_t n = offsets.size();
   const double inv_R0_sq = 1.0 / (support_radius * support_radius);
@@ -79,6 +87,15 @@ KernelAtPoint<dim, S> evaluate_kernel(const std::vector<Vec<dim, S>>& offsets, W
     k.grad[J] = (gradW[J] - grad_sumW * k.w[J]) * inv_sum;
   }
   if (gradient == GradientKind::shepard) return k;
+  if (gradient == GradientKind::sph) {
+    if (volumes == nullptr || volumes->size() != n)
+      throw InvalidInput("the SPH gradient needs one volume per neighbour");
+    const double norm =
+        1.0 / (weight_integral(weight, dim) * std::pow(support_radius, static_cast<double>(dim)));
+    for (std::size_t J = 0; J < n; ++J)
+      k.grad[J] = gradW[J] * S((*volumes)[J] * norm);
+    return k;
+  }
 
   Mat<dim, S> M = Mat<dim, S>::Constant(S(0.0));
   for (std::size_t J = 0; J < n; ++J)

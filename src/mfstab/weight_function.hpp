@@ -39,6 +39,12 @@ double weight_slope(WeightKind kind, double q);
 /// Second derivative d2W/dq2 (double only).
 double weight_curvature(WeightKind kind, double q);
 
+/// Volume integral of the weight over its support for a unit support radius,
+///   c_dim = int_{|y| < 1} W(|y|) dy = S_dim int_0^1 W(q) q^(dim-1) dq,  S = 2, 2 pi, 4 pi,
+/// so that W(R/R0) / (c_dim R0^dim) integrates to one: the normalisation of the plain SPH kernel
+/// (dimensionless; dim = 1, 2 or 3). Exact: Gauss-Legendre on each polynomial piece.
+double weight_integral(WeightKind kind, int dim);
+
 // ---- implementation (templated on the scalar so that automatic differentiation passes through)
 // ----
 

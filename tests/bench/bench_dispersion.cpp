@@ -92,7 +92,7 @@ int main(int argc, char** argv) {
     const Mat<2> F = plane_stretch(1.1, 0.9);
     const DiscretisationSpec sl = spec(KernelFrame::lagrangian, Integration::stress_points);
     const LagrangianSymbol<2> sym(sl);
-    const Tensor4<3> A = tangent_moduli(mat, embed_in_3d<2, double>(F), 2);
+    const std::vector<Tensor4<3>> A = sym.tangents(mat, F);
     const DiscretisationSpec se = spec(KernelFrame::eulerian, Integration::stress_points);
     const auto blocks = stiffness_blocks<2>(se, mat, F);
     const int n = 20000;

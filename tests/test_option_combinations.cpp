@@ -1,0 +1,399 @@
+// Every option, not only the defaults: a table over kernel x gradient x quadrature x arrangement x
+// weight x support. For each combination the undeformed lattice is stress-free and never
+// unstable, the Lagrangian and Eulerian kernels coincide at F = I, the Lagrangian closed form
+// equals the general path (AD of the force routine) at stretched, sheared and rotated states, the
+// long-wave limit is the continuum's (exactly V0 Q(N) where the gradients are corrected, the
+// lattice-moment form otherwise), the dispersion matrix equals the finite-body spectrum of a
+// periodic patch, and the explicit solver grows an unstable state at the predicted rate. The 1D
+// uncorrected chain is checked against its closed-form dispersion relation.
+#include "mfstab/eigenvalues.hpp"
+#include "mfstab/finite_body.hpp"
+#include "mfstab/leapfrog.hpp"
+#include "mfstab/particle_system.hpp"
+#include "mfstab/stability.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <optional>
+#include <random>
+
+using namespace mfstab;
+
+namespace {
+
+struct Combination {
+  KernelFrame frame;
+  GradientKind gradient;
+  Integration integration;
+  Arrangement arrangement;
+  WeightKind weight;
+  double support;
+  DiscretisationSpec spec() const {
+    DiscretisationSpec s;
+    s.dim = 2;
+    s.kernel.frame = frame;
+    s.kernel.gradient = gradient;
+    s.kernel.weight = weight;
+    s.kernel.support_ratio = support;
+    s.integration = integration;
+    s.arrangement = arrangement;
+    return s;
+  }
+  std::string name() const {
+    return to_string(frame) + "/" + to_string(gradient) + "/" + to_string(integration) + "/" +
+           to_string(arrangement) + "/" + to_string(weight) + "/R0=" + num(support) + "h";
+  }
+};
+
+/// The whole table; the Eulerian kernel with SPH gradients is refused (tested separately).
+std::vector<Combination> all_combinations(const std::vector<double>& supports,
+                                          const std::vector<WeightKind>& weights) {
+  std::vector<Combination> out;
+  for (KernelFrame frame : {KernelFrame::lagrangian, KernelFrame::eulerian})
+    for (GradientKind g : {GradientKind::corrected, GradientKind::shepard, GradientKind::sph})
+      for (Integration integ : {Integration::nodal, Integration::stress_points})
+        for (Arrangement arr : {Arrangement::centre, Arrangement::triangles})
+          for (WeightKind w : weights)
+            for (double R : supports) {
+              if (frame == KernelFrame::eulerian && g == GradientKind::sph) continue;
+              out.push_back({frame, g, integ, arr, w, R});
+            }
+  return out;
+}
+
+Mat<2> rotation(double theta) {
+  Mat<2> R;
+  R << std::cos(theta), -std::sin(theta), std::sin(theta), std::cos(theta);
+  return R;
+}
+
+// The deformations of the comparisons: a stretch, a simple shear on a stretch, a stretch whose
+// principal axes are at 0.5 rad to the lattice, and a rigidly rotated stretch.
+std::vector<Mat<2>> test_states() {
+  Mat<2> shear;
+  shear << 1.1, 0.3, 0.0, 0.9;
+  const Mat<2> U = plane_stretch(1.25, 0.85);
+  return {plane_stretch(1.3, 0.8), shear, rotation(0.5) * U * rotation(-0.5), rotation(0.7) * U};
+}
+
+double relative(const ComplexMat<2>& a, const ComplexMat<2>& b) {
+  return (a - b).norm() / std::max(b.norm(), 1e-300);
+}
+
+} // namespace
+
+TEST_CASE("every option: the undeformed lattice is stress-free, never unstable, and the two "
+          "kernels coincide at F = I") {
+  const Material mat = PaperHyperelastic{};
+  const double mu0 = shear_modulus(mat);
+  int checked = 0;
+  for (const Combination& c :
+       all_combinations({1.5, 2.0, 2.7}, {all_weight_kinds.begin(), all_weight_kinds.end()})) {
+    INFO(c.name());
+    const DiscretisationSpec s = c.spec();
+    const Mat<2> I = Mat<2>::Identity();
+    // every quadrature point of the lattice at F = I carries F_q = I and P_q = 0
+    const InternalForce<2> force(periodic_patch<2>(s, patch_cells_needed<2>(s, I)), s.kernel, mat);
+    std::vector<Vec<2>> f;
+    std::vector<Mat<2>> Fq, Pq;
+    force.assemble(homogeneous_configuration(force.model(), I), f, &Fq, &Pq);
+    double worst_F = 0.0, worst_P = 0.0;
+    for (std::size_t q = 0; q < Fq.size(); ++q) {
+      worst_F = std::max(worst_F, (Fq[q] - I).cwiseAbs().maxCoeff());
+      worst_P = std::max(worst_P, Pq[q].cwiseAbs().maxCoeff() / mu0);
+    }
+    INFO("max |F_q - I| = " << worst_F << ", max |P_q|/mu0 = " << worst_P);
+    CHECK(worst_F < 1e-12);
+    CHECK(worst_P < 1e-11);
+    const StateResult<2> r = StateAnalyser<2>(s, mat).analyse(I);
+    INFO("verdict at F = I: " << to_string(r.verdict) << " " << r.reason);
+    CHECK(r.verdict != Verdict::unstable);
+    CHECK(r.verdict != Verdict::degenerate);
+    // Lagrangian = Eulerian at F = I (the SPH gradient has no Eulerian form)
+    if (c.frame == KernelFrame::lagrangian && c.gradient != GradientKind::sph) {
+      DiscretisationSpec e = s;
+      e.kernel.frame = KernelFrame::eulerian;
+      const auto lag = stiffness_blocks<2>(s, mat, I), eul = stiffness_blocks<2>(e, mat, I);
+      for (const Vec<2>& k : {Vec<2>(700.0, 1300.0), Vec<2>(3141.59, 0.0), Vec<2>(-2000, 2500)}) {
+        // measured against the shear stiffness mu0 V0 |k|^2: near a zero-energy mode D -> 0
+        const double scale = mu0 * s.spacing * s.spacing * k.squaredNorm();
+        const ComplexMat<2> a = dispersion_matrix<2>(lag, k), b = dispersion_matrix<2>(eul, k);
+        INFO("k = (" << k(0) << ", " << k(1)
+                     << "): |D_L - D_E| / (mu0 V0 k^2) = " << (a - b).norm() / scale);
+        CHECK((a - b).norm() < 1e-9 * scale);
+      }
+    }
+    ++checked;
+  }
+  CHECK(checked == 2 * 2 * 3 * 3 * 5); // (2 frames x 3 gradients - 1) x 2 x 2 x 3 weights x 3
+}
+
+TEST_CASE("the Lagrangian closed form equals the general path for every option and state, and is "
+          "used for the Lagrangian kernel only") {
+  const Material mat = NeoHookean{1e6, 3e6};
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (const Combination& c :
+       all_combinations({1.5, 2.0, 2.7}, {all_weight_kinds.begin(), all_weight_kinds.end()})) {
+    INFO(c.name());
+    const DiscretisationSpec s = c.spec();
+    const StateAnalyser<2> an(s, mat);
+    CHECK(an.closed_form() == (c.frame == KernelFrame::lagrangian));
+    StabilityOptions general;
+    general.fast_path = false;
+    CHECK_FALSE(StateAnalyser<2>(s, mat, general).closed_form());
+    if (c.frame != KernelFrame::lagrangian) continue;
+    const LagrangianSymbol<2> symbol(s);
+    for (const Mat<2>& F : test_states()) {
+      const auto blocks = stiffness_blocks<2>(s, mat, F);
+      const std::vector<Tensor4<3>> A = symbol.tangents(mat, F);
+      double worst = 0.0;
+      for (int t = 0; t < 6; ++t) {
+        const Vec<2> k = Vec<2>(u(rng), u(rng)) * M_PI / s.spacing;
+        const ComplexMat<2> D = dispersion_matrix<2>(blocks, k);
+        worst = std::max(worst, relative(symbol.matrix(A, k), D));
+        CHECK((D - D.adjoint()).norm() < 1e-9 * D.norm());
+      }
+      INFO("F = [" << F(0, 0) << " " << F(0, 1) << "; " << F(1, 0) << " " << F(1, 1)
+                   << "]: max |D_closed - D_AD| / |D_AD| = " << worst);
+      CHECK(worst < 1e-9);
+    }
+  }
+}
+
+TEST_CASE("fast and general paths give the same verdict and growth rate off the defaults") {
+  const Material mat = PaperHyperelastic{};
+  StabilityOptions general;
+  general.fast_path = false;
+  Mat<2> shear;
+  shear << 1.2, 0.3, 0.0, 0.9;
+  for (const Combination& c : all_combinations({2.0}, {WeightKind::quartic})) {
+    if (c.frame != KernelFrame::lagrangian) continue;
+    INFO(c.name());
+    const StateAnalyser<2> fast(c.spec(), mat), slow(c.spec(), mat, general);
+    for (const Mat<2>& F : {plane_stretch(1.5, 1.8), plane_stretch(2.2, 1.4), shear}) {
+      const StateResult<2> a = fast.analyse(F), b = slow.analyse(F);
+      INFO("fast " << to_string(a.verdict) << " " << a.growth_rate << " 1/s, general "
+                   << to_string(b.verdict) << " " << b.growth_rate << " 1/s");
+      CHECK(a.verdict == b.verdict);
+      CHECK(a.growth_rate == Approx(b.growth_rate).epsilon(1e-6).margin(1e-6));
+    }
+  }
+}
+
+TEST_CASE("long-wave limit for every option: V0 Q(N) with corrected gradients, the lattice-moment "
+          "form sum_s V_s A(F_s):(M_s^T N)(M_s^T N) without") {
+  const Material mat = PaperHyperelastic{};
+  for (const Combination& c : all_combinations({1.5, 2.0, 2.7}, {WeightKind::quartic})) {
+    INFO(c.name());
+    const DiscretisationSpec s = c.spec();
+    const bool corrected = c.gradient == GradientKind::corrected;
+    // Away from F = I only where the limit is known in closed form: the Lagrangian kernel, or
+    // corrected gradients (both kernels are consistent there); otherwise F = I.
+    const Mat<2> F = (corrected || c.frame == KernelFrame::lagrangian) ? plane_stretch(1.1, 0.95)
+                                                                       : Mat<2>::Identity();
+    const auto blocks = stiffness_blocks<2>(s, mat, F);
+    const double V0 = s.spacing * s.spacing;
+    // the limit tensor: sum over the cell's quadrature points of V_s A(F_s) acting on M_s^T N
+    DiscretisationSpec lag = s;
+    lag.kernel.frame = KernelFrame::lagrangian;
+    const InternalForce<2> force(periodic_patch<2>(lag, patch_cells_needed<2>(lag, F)), lag.kernel,
+                                 mat);
+    for (double theta : {0.0, 0.4, 1.1}) {
+      const Vec<2> N(std::cos(theta), std::sin(theta));
+      Mat<2> limit = Mat<2>::Zero();
+      for (std::size_t q = 0; q < force.model().quadrature.size(); ++q) {
+        const Vec<2> X = force.model().quadrature[q].X / s.spacing;
+        if (X(0) < -1e-9 || X(0) >= 1 - 1e-9 || X(1) < -1e-9 || X(1) >= 1 - 1e-9) continue;
+        const ReferenceStencil<2>& st = force.stencil(q);
+        const Mat<2> M = Mat<2>::Identity() - st.deformation_offset;
+        const Mat<2> Fs = F * M + st.deformation_offset;
+        const Tensor4<3> A = tangent_moduli(mat, embed_in_3d<2, double>(Fs), 2);
+        const Vec<2> m = corrected ? N : Vec<2>(M.transpose() * N);
+        for (int i = 0; i < 2; ++i)
+          for (int k = 0; k < 2; ++k)
+            for (int J = 0; J < 2; ++J)
+              for (int L = 0; L < 2; ++L)
+                limit(i, k) +=
+                    force.model().quadrature[q].volume * A(i * 3 + J, k * 3 + L) * m(J) * m(L);
+      }
+      const Mat<2> Q = acoustic_tensor(tangent_moduli(mat, embed_in_3d<2, double>(F), 2), N) * V0;
+      double prev = 1e300;
+      for (double kh : {0.1, 0.01}) {
+        const Vec<2> k = N * kh / s.spacing;
+        const ComplexMat<2> D = dispersion_matrix<2>(blocks, k) / k.squaredNorm();
+        const double err = (D.real() - limit).norm() / limit.norm();
+        INFO("theta " << theta << ", kh " << kh << ": |D/k^2 - limit| / |limit| = " << err
+                      << "; limit against V0 Q(N): " << (limit - Q).norm() / Q.norm());
+        CHECK(err < 3.0 * kh * kh + 1e-6); // second-order consistency
+        CHECK(err < prev);
+        prev = err;
+      }
+      if (corrected) CHECK((limit - Q).norm() < 1e-9 * Q.norm());
+    }
+  }
+}
+
+TEST_CASE("every option: D(k) equals the finite-body spectrum of a periodic patch at its "
+          "commensurate wave vectors") {
+  const Material mat = PaperHyperelastic{};
+  for (const Combination& c : all_combinations({2.0}, {WeightKind::quartic})) {
+    INFO(c.name());
+    const DiscretisationSpec s = c.spec();
+    Mat<2> F;
+    F << 1.12, 0.08, 0.0, 0.96;
+    const int cells = patch_cells_needed<2>(s, F);
+    const InternalForce<2> force(periodic_patch<2>(s, cells), s.kernel, mat);
+    ModesOptions o;
+    o.modes = 2 * cells * cells;
+    o.solver = ModesOptions::Solver::dense;
+    const ModesResult<2> body =
+        lowest_modes<2>(force, homogeneous_configuration(force.model(), F), s.density, {}, o);
+    const auto blocks = stiffness_blocks<2>(s, mat, F);
+    const double mass = particle_mass(s);
+    std::vector<std::complex<double>> predicted;
+    for (int i = 0; i < cells; ++i)
+      for (int j = 0; j < cells; ++j) {
+        const Vec<2> k(2 * M_PI * i / (cells * s.spacing), 2 * M_PI * j / (cells * s.spacing));
+        for (auto mu : lapack_eigenvalues(dispersion_matrix<2>(blocks, k), false))
+          predicted.push_back(mu / mass);
+      }
+    REQUIRE(body.modes.size() == predicted.size());
+    double worst = 0, scale = 0;
+    std::vector<char> used(body.modes.size(), 0);
+    for (const auto& p : predicted) {
+      std::size_t best = 0;
+      double d = 1e300;
+      for (std::size_t b = 0; b < body.modes.size(); ++b)
+        if (!used[b] && std::abs(body.modes[b].omega2 - p) < d)
+          d = std::abs(body.modes[b].omega2 - p), best = b;
+      used[best] = 1;
+      worst = std::max(worst, d);
+      scale = std::max(scale, std::abs(p));
+    }
+    INFO(cells << " x " << cells << " cells: max |omega^2_body - omega^2(k)| = " << worst << " of "
+               << scale << " rad^2/s^2");
+    CHECK(worst < 1e-8 * scale);
+  }
+}
+
+TEST_CASE("every option: the explicit solver grows an unstable state at the predicted rate") {
+  // Twin check on a periodic patch: the largest growth rate over the patch's commensurate wave
+  // vectors, from D(k) of the analysis, against the growth of a small random perturbation
+  // integrated by the leapfrog solver on the same InternalForce (measured between two late times).
+  const Material mat = PaperHyperelastic{};
+  const std::vector<Mat<2>> candidates = {plane_stretch(2.2, 1.4), plane_stretch(1.1, 1.0),
+                                          plane_stretch(1.5, 1.8), plane_stretch(1.0, 0.97)};
+  for (const Combination& c : all_combinations({2.0}, {WeightKind::quartic})) {
+    if (c.integration == Integration::nodal && c.arrangement == Arrangement::triangles) continue;
+    INFO(c.name());
+    const DiscretisationSpec s = c.spec();
+    const StateAnalyser<2> an(s, mat);
+    std::optional<Mat<2>> state;
+    for (const Mat<2>& F : candidates)
+      if (an.analyse(F).verdict == Verdict::unstable) {
+        state = F;
+        break;
+      }
+    REQUIRE(state);
+    const Mat<2> F = *state;
+    const int cells = std::max(patch_cells_needed<2>(s, F), 12);
+    const double mass = particle_mass(s);
+    // prediction: the fastest commensurate mode, its wave vector and polarisation
+    const auto blocks = stiffness_blocks<2>(s, mat, F);
+    double predicted = 0.0, omega_max = 0.0;
+    Vec<2> k_fast = Vec<2>::Zero();
+    ComplexVec<2> g_fast = ComplexVec<2>::Zero();
+    for (int i = 0; i < cells; ++i)
+      for (int j = 0; j < cells; ++j) {
+        const Vec<2> k(2 * M_PI * i / (cells * s.spacing), 2 * M_PI * j / (cells * s.spacing));
+        const ComplexMat<2> D = dispersion_matrix<2>(blocks, k);
+        for (auto mu : small_eigenvalues<2>(D, false)) {
+          const double growth = std::sqrt(std::max(0.0, 0.5 * (std::abs(mu) - mu.real())) / mass);
+          if (growth > predicted)
+            predicted = growth, k_fast = k, g_fast = small_eigenvector<2>(D, mu);
+          omega_max = std::max(omega_max, std::sqrt(std::abs(mu) / mass));
+        }
+      }
+    REQUIRE(predicted > 0.0);
+    // measurement: seeded with that plane wave, u_J = Re(g exp(i k.X_J)), 1e-10 h
+    InternalForce<2> force(periodic_patch<2>(s, cells), s.kernel, mat);
+    ParticleSystem<2> system(force, s.density, F);
+    LeapfrogState st;
+    st.x = system.homogeneous_positions();
+    const Eigen::VectorXd x0 = st.x;
+    const ParticleModel<2>& m = system.force().model();
+    for (std::size_t J = 0; J < m.num_particles(); ++J) {
+      const std::complex<double> phase(std::cos(k_fast.dot(m.X[J])), std::sin(k_fast.dot(m.X[J])));
+      for (int a = 0; a < 2; ++a)
+        st.x(2 * J + a) += 1e-10 * s.spacing * (g_fast(a) * phase).real() / g_fast.norm();
+    }
+    st.v = Eigen::VectorXd::Zero(st.x.size());
+    const Leapfrog lf(0.2 / omega_max);
+    lf.start(system, st);
+    // integrate 14 e-foldings of the predicted mode, measure over the last 6
+    const long steps = static_cast<long>(std::ceil(14.0 / (predicted * lf.dt())));
+    const long mark = static_cast<long>(std::ceil(8.0 / (predicted * lf.dt())));
+    double a_mark = 0.0;
+    for (long n = 0; n < steps; ++n) {
+      lf.advance(system, st);
+      if (n + 1 == mark) a_mark = (st.x - x0).norm();
+    }
+    const double measured = std::log((st.x - x0).norm() / a_mark) / ((steps - mark) * lf.dt());
+    INFO("state (" << F(0, 0) << ", " << F(1, 1) << "): predicted " << predicted
+                   << " 1/s, measured " << measured << " 1/s over " << steps << " steps");
+    CHECK(measured == Approx(predicted).epsilon(0.02));
+  }
+}
+
+TEST_CASE("the Eulerian kernel with SPH gradients is refused with the reason") {
+  KernelSettings k;
+  k.frame = KernelFrame::eulerian;
+  k.gradient = GradientKind::sph;
+  CHECK_THROWS_WITH(k.validate(), Catch::Contains("sph") && Catch::Contains("Eulerian"));
+}
+
+TEST_CASE("1D uncorrected chain, nodal integration: D(k) is the closed form written from W' and "
+          "the modulus at the points' own F") {
+  // Lagrangian kernel at particle I, neighbours n = J - I at distance |n| h inside R0:
+  //   g_n = -sign(n) W'(|n| h / R0) / (R0 Z),  Z = sum_n W(|n| h / R0) (Shepard) or c_1 R0 / h
+  //   (SPH, c_1 = int W), sum_n g_n = 0 by symmetry;
+  //   M = sum_n n h g_n,  F_q = 1 + (lambda - 1) M,  beta(k) = 2 i sum_{n>0} g_n sin(k n h),
+  //   D(k) = h A(F_q) |beta(k)|^2   (A = dP/dF of the uniaxial plane-strain state, V0 = h).
+  const Material mat = NeoHookean{1e6, 2e6};
+  for (GradientKind g : {GradientKind::shepard, GradientKind::sph})
+    for (double R : {1.5, 2.0, 3.2})
+      for (WeightKind w : all_weight_kinds) {
+        DiscretisationSpec s;
+        s.dim = 1;
+        s.integration = Integration::nodal;
+        s.kernel.gradient = g;
+        s.kernel.weight = w;
+        s.kernel.support_ratio = R;
+        const double h = s.spacing, R0 = R * h, lam = 1.15;
+        const int nmax = static_cast<int>(std::ceil(R));
+        double Z = 1.0; // W(0)
+        for (int n = 1; n <= nmax; ++n)
+          Z += 2.0 * weight_value(w, n / R);
+        if (g == GradientKind::sph) Z = weight_integral(w, 1) * R0 / h;
+        std::vector<double> gn(nmax + 1, 0.0);
+        double M = 0.0;
+        for (int n = 1; n <= nmax; ++n) {
+          gn[n] = -weight_slope(w, n / R) / (R0 * Z);
+          M += 2.0 * n * h * gn[n]; // n and -n: (-n h)(-g_n) = n h g_n
+        }
+        const double Fq = 1.0 + (lam - 1.0) * M;
+        const double A = tangent_moduli(mat, embed_in_3d<1, double>(Mat<1>::Constant(Fq)), 1)(0, 0);
+        const auto blocks = stiffness_blocks<1>(s, mat, Mat<1>::Constant(lam));
+        for (double kh : {0.3, 1.0, 2.0, 2.9}) {
+          double beta = 0.0;
+          for (int n = 1; n <= nmax; ++n)
+            beta += 2.0 * gn[n] * std::sin(kh * n);
+          const double expected = h * A * beta * beta;
+          const double D = dispersion_matrix<1>(blocks, Vec<1>(kh / h))(0, 0).real();
+          INFO(to_string(g) << ", " << to_string(w) << ", R0 = " << R << " h, kh = " << kh
+                            << ": M = " << M << ", D = " << D << ", closed form " << expected);
+          CHECK(D == Approx(expected).epsilon(1e-9).margin(1e-12 * A / h));
+        }
+      }
+}
