@@ -56,6 +56,8 @@ Commands::Commands(CLI::App& app, int argc, char** argv) : argc_(argc), argv_(ar
                    "<file>.json)")
       ->required();
   map_->add_flag("--no-boundary", no_boundary_, "skip locating the boundary");
+  map_->add_option("--plot", plot_,
+                   "draw the map: STEM.png, STEM.svg, STEM.gp and STEM_exact_boundary.csv");
   map_->add_option("--tile", tile_,
                    "i/n: compute only tile i (0-based) of n, a block of lambda2 rows, "
                    "for job arrays; join the tiles with mfstab merge");
@@ -92,8 +94,7 @@ Commands::Commands(CLI::App& app, int argc, char** argv) : argc_(argc), argv_(ar
   add_discretisation_options(*point_, disc_);
   add_material_options(*point_, material_);
   add_analysis_options(*point_, analysis_);
-  point_->add_option("--lambda1", l1_, "stretch lambda1")->capture_default_str();
-  point_->add_option("--lambda2", l2_, "stretch lambda2")->capture_default_str();
+  add_state_options(*point_, state_);
   point_->add_option("--points-per-leg", path_points_, "samples per leg of the path")
       ->capture_default_str();
   point_->add_option("--output", output_, "CSV file of the branches (optional)");
@@ -210,7 +211,32 @@ int Commands::run_map() {
   j["grid"] = to_json(request);
   if (request.tile_count == 1) j["misclassified_area_vs_exact"] = r.area;
   j["seconds"] = r.seconds;
+  if (!plot_.empty() && (request.tile_count > 1 || !request.locate_boundary))
+    throw InvalidInput("--plot draws a whole map with its boundary: not with --tile or "
+                       "--no-boundary");
   write_map(output_, r.map, j);
+  if (!plot_.empty()) {
+    const std::string exact_boundary = plot_ + "_exact_boundary.csv";
+    write_file_atomically(exact_boundary, boundary_csv(r.exact));
+    figures::DomainPanel panel;
+    panel.title =
+        to_string(spec.kernel.frame) + " kernel, " + to_string(spec.integration) + ", " +
+        to_string(spec.arrangement) + ", " + to_string(spec.kernel.gradient) + ", " +
+        to_string(spec.kernel.weight) + ", R0 = " + fmt(spec.kernel.support_ratio) + " h" +
+        (request.axes == MapAxes::stretch_shear ? ", lambda2 = " + fmt(request.fixed_lambda2)
+                                                : "") +
+        (request.rotation != 0.0
+             ? ", stretch axes at " + fmt(request.rotation * 180.0 / M_PI) + " deg"
+             : "");
+    panel.map_csv = output_;
+    panel.boundary_csv = boundary_path(output_);
+    panel.exact_boundary_csv = exact_boundary;
+    panel.output_stem = plot_;
+    panel.xlabel = "lambda_1";
+    panel.ylabel = request.axes == MapAxes::stretches ? "lambda_2" : "gamma (F_{12})";
+    panel.equal_aspect = request.axes == MapAxes::stretches;
+    figures::plot_stable_domain(panel);
+  }
   const auto [row0, row1] = request.tile_rows();
   if (request.tile_count > 1) {
     std::cout << "map tile " << request.tile_index << "/" << request.tile_count << ": lambda2 rows "
@@ -224,9 +250,10 @@ int Commands::run_map() {
             << r.map.count(Verdict::neutral) << " neutral, " << r.map.count(Verdict::unstable)
             << " unstable, " << r.map.count(Verdict::degenerate) << " degenerate; "
             << r.map.boundary.size() << " boundary segments\n"
-            << "misclassified area against the exact material domain: " << fmt(r.area)
-            << " (lambda1 x lambda2 units)\nwrote " << output_ << ", " << boundary_path(output_)
-            << ", " << output_ << ".json\n";
+            << "misclassified area against the exact material domain: " << fmt(r.area) << " ("
+            << request.axis_name(0) << " x " << request.axis_name(1) << " units)\nwrote " << output_
+            << ", " << boundary_path(output_) << ", " << output_ << ".json"
+            << (plot_.empty() ? "" : ", " + plot_ + ".png, " + plot_ + ".svg") << "\n";
   return 0;
 }
 
@@ -259,20 +286,21 @@ int Commands::run_point() {
   const DiscretisationSpec spec = disc_.to_spec(2);
   const Material material = material_.to_material();
   const StabilityOptions options = analysis_.to_options();
-  if (!(l1_ > 0.0) || !(l2_ > 0.0))
-    throw InvalidInput("stretches (" + num(l1_) + ", " + num(l2_) + "): must be positive");
   if (path_points_ < 2 || path_points_ > 100000)
     throw InvalidInput("--points-per-leg = " + std::to_string(path_points_) +
                        ": allowed 2 to 100000");
-  const Mat<2> F = plane_stretch(l1_, l2_);
+  const Mat<2> F = state_.to_F();
+  const std::string F_text = "[[" + fmt(F(0, 0)) + ", " + fmt(F(0, 1)) + "], [" + fmt(F(1, 0)) +
+                             ", " + fmt(F(1, 1)) + "]]";
   const StateAnalyser<2> analyser(spec, material, options);
   const StateResult<2> res = analyser.analyse(F);
   const StateResult<2> ex = exact_state<2>(material, spec.density, F, options.zero_tolerance);
-  std::cout << "state lambda1 = " << l1_ << ", lambda2 = " << l2_ << ", lambda3 = 1\n"
+  std::cout << "state F = " << F_text << ", lambda3 = 1\n"
             << "verdict: " << to_string(res.verdict) << "\n";
-  if (res.verdict == Verdict::degenerate)
+  std::vector<CellPointState<2>> points;
+  if (res.verdict == Verdict::degenerate) {
     std::cout << "reason: " << res.reason << "\n";
-  else
+  } else {
     std::cout << "min Re(mu)/(mu0 V0 |k|^2) = " << fmt(res.min_normalised)
               << "\nmin omega^2 = " << fmt(res.min_omega2) << " rad^2/s^2"
               << "\ngrowth rate Im(omega) = " << fmt(res.growth_rate) << " 1/s"
@@ -287,6 +315,14 @@ int Commands::run_point() {
               << "i, " << fmt(res.polarisation(1).real())
               << (res.polarisation(1).imag() >= 0 ? "+" : "") << fmt(res.polarisation(1).imag())
               << "i)\n";
+    // What the quadrature points carry (differs from F for uncorrected gradients).
+    points = cell_point_states<2>(spec, material, F);
+    for (const CellPointState<2>& p : points)
+      std::cout << (p.stress_point ? "stress point" : "particle") << " at X/h = ("
+                << fmt(p.X(0) / spec.spacing) << ", " << fmt(p.X(1) / spec.spacing) << "): F_q = [["
+                << fmt(p.F(0, 0)) << ", " << fmt(p.F(0, 1)) << "], [" << fmt(p.F(1, 0)) << ", "
+                << fmt(p.F(1, 1)) << "]]\n";
+  }
   std::cout << "exact material: " << to_string(ex.verdict)
             << " (min Q / mu0 = " << fmt(ex.min_normalised) << ")\n";
   if (res.verdict == Verdict::degenerate || (output_.empty() && plot_.empty())) return 0;
@@ -329,7 +365,13 @@ int Commands::run_point() {
   j["discretisation"] = to_json(spec);
   j["material"] = to_json(material);
   j["analysis"] = to_json(options);
-  j["state"] = {{"lambda1", l1_}, {"lambda2", l2_}, {"lambda3", 1.0}};
+  j["state"] = {{"F", {{F(0, 0), F(0, 1)}, {F(1, 0), F(1, 1)}}}, {"lambda3", 1.0}};
+  nlohmann::json carried = nlohmann::json::array();
+  for (const CellPointState<2>& p : points)
+    carried.push_back({{"kind", p.stress_point ? "stress point" : "particle"},
+                       {"X_over_h", {p.X(0) / spec.spacing, p.X(1) / spec.spacing}},
+                       {"F", {{p.F(0, 0), p.F(0, 1)}, {p.F(1, 0), p.F(1, 1)}}}});
+  j["quadrature_points_carry"] = carried;
   j["verdict"] = to_string(res.verdict);
   j["growth_rate_per_s"] = res.growth_rate;
   j["critical_k_rad_per_m"] = {res.k_critical(0), res.k_critical(1)};
@@ -338,8 +380,8 @@ int Commands::run_point() {
   if (!plot_.empty()) {
     figures::plot_dispersion_branches(csv_path,
                                       to_string(spec.kernel.frame) + " kernel, " +
-                                          to_string(spec.integration) + ", lambda = (" + fmt(l1_) +
-                                          ", " + fmt(l2_) + "): " + to_string(res.verdict),
+                                          to_string(spec.integration) + ", F = " + F_text + ": " +
+                                          to_string(res.verdict),
                                       ticks, plot_);
     std::cout << "wrote " << plot_ << ".png, " << plot_ << ".svg\n";
   }
@@ -479,13 +521,7 @@ int Commands::run_merge() {
   const DiscretisationSpec spec = spec_from_json(first["discretisation"]);
   const Material material = material_from_json(first["material"]);
   const StabilityOptions options = options_from_json(first["analysis"]);
-  MapRequest request;
-  const auto& g = first["grid"];
-  request.lambda1 = {g["lambda1"]["lo"].get<double>(), g["lambda1"]["hi"].get<double>(),
-                     g["lambda1"]["n"].get<int>()};
-  request.lambda2 = {g["lambda2"]["lo"].get<double>(), g["lambda2"]["hi"].get<double>(),
-                     g["lambda2"]["n"].get<int>()};
-  request.boundary_tolerance = g["boundary_tolerance"].get<double>();
+  MapRequest request = request_from_json(first["grid"]);
   request.threads = threads_;
   request.validate();
   // Join the rows; the verdicts are all the boundary needs.

@@ -37,6 +37,7 @@ private:
   MapGridOptions map_grid_;
   std::string lambda1_ = "0.5:3:51"; // figure1: its lo:hi (n from --resolution)
   double l1_ = 1.0, l2_ = 1.0, stretch_ = 1.0;
+  StateOptions state_; // point: any plane F
   std::string output_;
   std::string plot_;
   double boundary_tolerance_ = 1e-3;

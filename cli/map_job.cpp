@@ -12,11 +12,32 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 } // namespace
 
 nlohmann::json to_json(const MapRequest& r) {
-  return {{"lambda1", {{"lo", r.lambda1.lo}, {"hi", r.lambda1.hi}, {"n", r.lambda1.n}}},
-          {"lambda2", {{"lo", r.lambda2.lo}, {"hi", r.lambda2.hi}, {"n", r.lambda2.n}}},
-          {"lambda3", 1.0},
-          {"boundary_tolerance", r.boundary_tolerance},
-          {"threads", r.threads}};
+  nlohmann::json j = {
+      {"axes", to_string(r.axes)},
+      {"lambda1", {{"lo", r.lambda1.lo}, {"hi", r.lambda1.hi}, {"n", r.lambda1.n}}},
+      {r.axis_name(1), {{"lo", r.lambda2.lo}, {"hi", r.lambda2.hi}, {"n", r.lambda2.n}}},
+      {"lambda3", 1.0},
+      {"rotation_rad", r.rotation},
+      {"state", "F = R(rotation) [[lambda1, gamma], [0, lambda2]] R(rotation)^T"},
+      {"boundary_tolerance", r.boundary_tolerance},
+      {"threads", r.threads}};
+  if (r.axes == MapAxes::stretch_shear) j["lambda2"] = r.fixed_lambda2;
+  return j;
+}
+
+MapRequest request_from_json(const nlohmann::json& g) {
+  MapRequest r;
+  r.axes = map_axes_from_string(g.value("axes", std::string("lambda1:lambda2")));
+  auto range = [&](const char* key) {
+    const nlohmann::json& a = g.at(key);
+    return GridRange{a.at("lo").get<double>(), a.at("hi").get<double>(), a.at("n").get<int>()};
+  };
+  r.lambda1 = range("lambda1");
+  r.lambda2 = range(r.axes == MapAxes::stretches ? "lambda2" : "gamma");
+  if (r.axes == MapAxes::stretch_shear) r.fixed_lambda2 = g.at("lambda2").get<double>();
+  r.rotation = g.value("rotation_rad", 0.0);
+  r.boundary_tolerance = g.at("boundary_tolerance").get<double>();
+  return r;
 }
 
 nlohmann::json verdict_counts(const StabilityMap& m) {

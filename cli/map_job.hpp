@@ -13,6 +13,8 @@
 namespace mfstab::cli {
 
 nlohmann::json to_json(const MapRequest& r);
+/// The grid of a sidecar (mfstab merge); a sidecar without axes is a (lambda1, lambda2) map.
+MapRequest request_from_json(const nlohmann::json& grid);
 nlohmann::json verdict_counts(const StabilityMap& m);
 
 struct MapRun {

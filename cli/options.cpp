@@ -1,5 +1,7 @@
 #include "options.hpp"
 
+#include <cmath>
+#include <sstream>
 #include <variant>
 
 namespace mfstab::cli {
@@ -57,19 +59,92 @@ void add_discretisation_options(CLI::App& app, DiscretisationOptions& o) {
   app.add_option("--density", o.density, "reference density rho0 in kg/m^3")->capture_default_str();
 }
 
+namespace {
+
+double parse_number(const std::string& text, const std::string& name) {
+  try {
+    std::size_t end = 0;
+    const double v = std::stod(text, &end);
+    if (end != text.size()) throw std::invalid_argument("trailing");
+    if (!std::isfinite(v)) throw std::invalid_argument("not finite");
+    return v;
+  } catch (const std::exception&) {
+    throw InvalidInput(name + " = '" + text + "': expected one finite number");
+  }
+}
+
+constexpr double degree = M_PI / 180.0;
+
+} // namespace
+
 MapRequest MapGridOptions::to_request() const {
   MapRequest r;
+  r.axes = map_axes_from_string(axes);
   r.lambda1 = GridRange::parse(lambda1, "--lambda1");
-  r.lambda2 = GridRange::parse(lambda2, "--lambda2");
+  if (r.axes == MapAxes::stretches) {
+    r.lambda2 = GridRange::parse(lambda2, "--lambda2");
+  } else {
+    r.lambda2 = GridRange::parse(gamma, "--gamma", false);
+    // lambda2 is held: one value, or the default range taken as lambda2 = 1
+    r.fixed_lambda2 =
+        lambda2 == MapGridOptions{}.lambda2 ? 1.0 : parse_number(lambda2, "--lambda2");
+  }
+  if (!std::isfinite(rotation_deg) || std::abs(rotation_deg) > 360.0)
+    throw InvalidInput("--rotation = " + num(rotation_deg) + " degrees: allowed -360 to 360");
+  r.rotation = rotation_deg * degree;
   r.boundary_tolerance = boundary_tolerance;
   r.threads = threads;
   r.validate();
   return r;
 }
 
+Mat<2> StateOptions::to_F() const {
+  if (!F.empty()) {
+    std::stringstream ss(F);
+    std::string item;
+    std::vector<double> v;
+    while (std::getline(ss, item, ','))
+      v.push_back(parse_number(item, "--F entry"));
+    if (v.size() != 4)
+      throw InvalidInput("--F = '" + F + "': expected four numbers F11,F12,F21,F22 (2D)");
+    Mat<2> M;
+    M << v[0], v[1], v[2], v[3];
+    if (!(M.determinant() > 0.0))
+      throw InvalidInput("--F = '" + F + "': det F = " + num(M.determinant()) +
+                         ", must be positive");
+    return M;
+  }
+  if (!std::isfinite(rotation_deg) || std::abs(rotation_deg) > 360.0)
+    throw InvalidInput("--rotation = " + num(rotation_deg) + " degrees: allowed -360 to 360");
+  return plane_state(lambda1, lambda2, shear, rotation_deg * degree);
+}
+
+void add_state_options(CLI::App& app, StateOptions& o) {
+  app.add_option("--lambda1", o.lambda1, "stretch lambda1")->capture_default_str();
+  app.add_option("--lambda2", o.lambda2, "stretch lambda2")->capture_default_str();
+  app.add_option("--shear", o.shear, "simple shear gamma superposed on the stretch (F12)")
+      ->capture_default_str();
+  app.add_option("--rotation", o.rotation_deg,
+                 "angle of the stretch axes to the lattice axes, degrees (anticlockwise)")
+      ->capture_default_str();
+  app.add_option("--F", o.F,
+                 "the full deformation gradient F11,F12,F21,F22 (replaces the four above)");
+}
+
 void add_map_grid_options(CLI::App& app, MapGridOptions& o) {
+  app.add_option("--axes", o.axes,
+                 "lambda1:lambda2 (stretches) | lambda1:gamma (stretch against simple shear at "
+                 "fixed --lambda2)")
+      ->capture_default_str();
   app.add_option("--lambda1", o.lambda1, "stretch range lo:hi:n")->capture_default_str();
-  app.add_option("--lambda2", o.lambda2, "stretch range lo:hi:n")->capture_default_str();
+  app.add_option("--lambda2", o.lambda2,
+                 "stretch range lo:hi:n (one value with --axes lambda1:gamma, default 1)")
+      ->capture_default_str();
+  app.add_option("--gamma", o.gamma, "shear range lo:hi:n (--axes lambda1:gamma)")
+      ->capture_default_str();
+  app.add_option("--rotation", o.rotation_deg,
+                 "angle of the stretch axes to the lattice axes, degrees (anticlockwise)")
+      ->capture_default_str();
   app.add_option("--boundary-tolerance", o.boundary_tolerance, "bisection tolerance on lambda")
       ->capture_default_str();
   app.add_option("--threads", o.threads, "worker threads, 0 = all cores")->capture_default_str();

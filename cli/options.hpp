@@ -42,9 +42,12 @@ struct AnalysisOptions {
   StabilityOptions to_options() const;
 };
 
-/// The grid of a map: --lambda1, --lambda2 (lo:hi:n), --boundary-tolerance, --threads.
+/// The grid of a map: --axes, --lambda1, --lambda2 (lo:hi:n; one value with lambda1:gamma
+/// axes), --gamma, --rotation (degrees), --boundary-tolerance, --threads.
 struct MapGridOptions {
   std::string lambda1 = "0.5:3:51", lambda2 = "0.5:3:51";
+  std::string axes = "lambda1:lambda2", gamma = "-0.5:0.5:51";
+  double rotation_deg = 0.0;
   double boundary_tolerance = 1e-3;
   int threads = 0;
   MapRequest to_request() const;
@@ -52,6 +55,15 @@ struct MapGridOptions {
 
 void add_discretisation_options(CLI::App& app, DiscretisationOptions& o);
 void add_map_grid_options(CLI::App& app, MapGridOptions& o);
+
+/// One state's deformation gradient from --lambda1, --lambda2, --shear, --rotation (degrees), or
+/// --F (four numbers F11,F12,F21,F22, which then replace the others).
+struct StateOptions {
+  double lambda1 = 1.0, lambda2 = 1.0, shear = 0.0, rotation_deg = 0.0;
+  std::string F;
+  Mat<2> to_F() const;
+};
+void add_state_options(CLI::App& app, StateOptions& o);
 void add_material_options(CLI::App& app, MaterialOptions& o);
 void add_analysis_options(CLI::App& app, AnalysisOptions& o);
 

@@ -17,7 +17,8 @@ std::string fmt(double v) {
 
 std::string map_csv(const StabilityMap& map) {
   std::ostringstream s;
-  s << "lambda1,lambda2,verdict,min_omega2,growth_rate,k1,k2,min_normalised,max_omega,"
+  s << map.request.axis_name(0) << ',' << map.request.axis_name(1)
+    << ",verdict,min_omega2,growth_rate,k1,k2,min_normalised,max_omega,"
        "pol1_re,pol1_im,pol2_re,pol2_im\n";
   const int n1 = map.request.lambda1.n;
   const auto [row0, row1] = map.request.tile_rows();
@@ -36,7 +37,8 @@ std::string map_csv(const StabilityMap& map) {
 
 std::string boundary_csv(const StabilityMap& map) {
   std::ostringstream s;
-  s << "lambda1_a,lambda2_a,lambda1_b,lambda2_b\n";
+  const std::string a = map.request.axis_name(0), b = map.request.axis_name(1);
+  s << a << "_a," << b << "_a," << a << "_b," << b << "_b\n";
   for (const BoundarySegment& b : map.boundary)
     s << fmt(b.a(0)) << ',' << fmt(b.a(1)) << ',' << fmt(b.b(0)) << ',' << fmt(b.b(1)) << '\n';
   return s.str();

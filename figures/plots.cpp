@@ -54,9 +54,9 @@ std::string preamble(const std::string& title) {
 
 void plot_stable_domain(const DomainPanel& p) {
   std::ostringstream s;
-  s << preamble(p.title)
-    << "set xlabel 'lambda_1'\nset ylabel 'lambda_2'\n"
-       "set size ratio -1\nset autoscale fix\n"
+  s << preamble(p.title) << "set xlabel '" << p.xlabel << "'\nset ylabel '" << p.ylabel << "'\n"
+    << (p.equal_aspect ? "set size ratio -1\n" : "")
+    << "set autoscale fix\n"
        "set palette defined (0 '#9ed39b', 1 '#cfe8a9', 2 '#f4f4f4', 3 '#b0b0b0')\n"
        "set cbrange [-0.5:3.5]\n"
        "set cbtics ('stable' 0, 'neutral' 1, 'unstable' 2, 'degenerate' 3)\n"

@@ -14,6 +14,8 @@ struct DomainPanel {
   std::string boundary_csv;       // its boundary segments
   std::string exact_boundary_csv; // the exact material's boundary, drawn over it
   std::string output_stem;        // writes <stem>.png, <stem>.svg and <stem>.gp
+  std::string xlabel = "lambda_1", ylabel = "lambda_2";
+  bool equal_aspect = true; // both axes are stretches
 };
 
 /// A stable-domain panel: verdicts as a coloured image, method and exact boundaries as curves.

@@ -11,6 +11,7 @@
 #include "mfstab/leapfrog.hpp"
 #include "mfstab/particle_system.hpp"
 #include "mfstab/stability.hpp"
+#include "mfstab/stability_map.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -396,4 +397,94 @@ TEST_CASE("1D uncorrected chain, nodal integration: D(k) is the closed form writ
           CHECK(D == Approx(expected).epsilon(1e-9).margin(1e-12 * A / h));
         }
       }
+}
+
+TEST_CASE("general F: a rigid rotation changes nothing with corrected gradients (and is not "
+          "objective without), a mirrored shear gives the mirrored verdict, and the material "
+          "domain is isotropic") {
+  const Material mat = PaperHyperelastic{};
+  for (const Combination& c : all_combinations({2.0}, {WeightKind::quartic})) {
+    if (c.arrangement == Arrangement::triangles) continue; // not mirror-symmetric in X1
+    INFO(c.name());
+    const StateAnalyser<2> an(c.spec(), mat);
+    for (const Mat<2>& U : {plane_state(1.15, 0.95, 0.2, 0.0), plane_state(1.3, 1.1, -0.3, 0.4)}) {
+      const StateResult<2> a = an.analyse(U);
+      if (c.gradient == GradientKind::corrected) {
+        // objectivity: x -> Q x rotates the current configuration only (both kernels)
+        const StateResult<2> b = an.analyse(rotation(0.9) * U);
+        INFO("verdicts " << to_string(a.verdict) << " / " << to_string(b.verdict) << ", growth "
+                         << a.growth_rate << " / " << b.growth_rate << " 1/s");
+        CHECK(a.verdict == b.verdict);
+        CHECK(b.growth_rate == Approx(a.growth_rate).epsilon(1e-6).margin(1e-6));
+        CHECK(b.min_normalised == Approx(a.min_normalised).epsilon(1e-6).margin(1e-9));
+      } else if (c.frame == KernelFrame::lagrangian) {
+        // The displacement form is not objective where M_q != I: a rigid rotation Q of the
+        // lattice at U gives F_q = I + (Q U - I) M_q, not Q F_q(U) (documented; the analysis
+        // follows the code).
+        const Mat<2> Q = rotation(0.9);
+        const auto at_U = cell_point_states<2>(c.spec(), mat, U);
+        const auto at_QU = cell_point_states<2>(c.spec(), mat, Mat<2>(Q * U));
+        for (std::size_t p = 0; p < at_U.size(); ++p) {
+          // M_q from the unrotated state: F_q(U) = I + (U - I) M_q
+          const Mat<2> M = (U - Mat<2>::Identity()).inverse() * (at_U[p].F - Mat<2>::Identity());
+          const Mat<2> expected = Mat<2>::Identity() + (Q * U - Mat<2>::Identity()) * M;
+          CHECK((at_QU[p].F - expected).norm() < 1e-12);
+          CHECK((at_QU[p].F - Q * at_U[p].F).norm() > 1e-3);
+        }
+      }
+      // the mirror X1 -> -X1 of the lattice maps F to R F R, R = diag(-1, 1)
+      const Mat<2> R = plane_stretch(-1.0, 1.0);
+      const StateResult<2> m = an.analyse(R * U * R);
+      CHECK(m.verdict == a.verdict);
+      CHECK(m.growth_rate == Approx(a.growth_rate).epsilon(1e-6).margin(1e-6));
+    }
+  }
+  for (double theta : {0.3, 0.8, 1.4}) {
+    const StateResult<2> a = exact_state<2>(mat, 1000.0, plane_stretch(2.2, 1.3));
+    const StateResult<2> b = exact_state<2>(mat, 1000.0, plane_state(2.2, 1.3, 0.0, theta));
+    CHECK(a.verdict == b.verdict);
+    CHECK(b.min_normalised == Approx(a.min_normalised).epsilon(1e-3));
+  }
+  // a quarter turn of the stretch axes on the square lattice swaps the stretches
+  const StateAnalyser<2> lag(Combination{KernelFrame::lagrangian, GradientKind::shepard,
+                                         Integration::stress_points, Arrangement::centre,
+                                         WeightKind::quartic, 2.0}
+                                 .spec(),
+                             mat);
+  const StateResult<2> q = lag.analyse(plane_state(1.5, 1.8, 0.0, M_PI / 2));
+  const StateResult<2> s = lag.analyse(plane_stretch(1.8, 1.5));
+  CHECK(q.verdict == s.verdict);
+  CHECK(q.growth_rate == Approx(s.growth_rate).epsilon(1e-6));
+}
+
+TEST_CASE("a map over (lambda1, gamma) evaluates plane_state at each node") {
+  MapRequest r;
+  r.axes = MapAxes::stretch_shear;
+  r.lambda1 = {0.8, 1.2, 3};
+  r.lambda2 = {-0.2, 0.2, 3};
+  r.fixed_lambda2 = 0.9;
+  r.rotation = 0.25;
+  r.locate_boundary = false;
+  r.threads = 1;
+  std::vector<Mat<2>> seen;
+  compute_map(r, [&](const Mat<2>& F) {
+    seen.push_back(F);
+    return StateResult<2>{};
+  });
+  REQUIRE(seen.size() == 9);
+  for (int i2 = 0; i2 < 3; ++i2)
+    for (int i1 = 0; i1 < 3; ++i1) {
+      const Mat<2> expected = plane_state(r.lambda1.value(i1), 0.9, r.lambda2.value(i2), 0.25);
+      bool found = false;
+      for (const Mat<2>& F : seen)
+        found = found || (F - expected).norm() < 1e-15;
+      CHECK(found);
+      // R U R^T keeps det U = lambda1 lambda2
+      CHECK(expected.determinant() == Approx(0.9 * r.lambda1.value(i1)));
+    }
+  CHECK(r.axis_name(1) == "gamma");
+  r.lambda2 = {-0.2, 0.2, 3};
+  CHECK_NOTHROW(r.validate()); // negative shears are allowed, negative stretches are not
+  r.lambda1 = {-0.2, 0.2, 3};
+  CHECK_THROWS_AS(r.validate(), InvalidInput);
 }

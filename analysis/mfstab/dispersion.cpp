@@ -72,6 +72,14 @@ double periodic_distance(const Mat<dim>& cell, const Vec<dim>& d) {
   return (cell * s).norm();
 }
 
+// Whether reference position X lies in the patch's first lattice cell [0, h)^dim.
+template <int dim>
+bool in_first_cell(const Vec<dim>& X, double h) {
+  for (int a = 0; a < dim; ++a)
+    if (!(X(a) / h >= -1e-9 && X(a) / h < 1.0 - 1e-9)) return false;
+  return true;
+}
+
 } // namespace
 
 template <int dim>
@@ -127,6 +135,25 @@ Vec<dim> base_state_residual(const DiscretisationSpec& spec, const Material& mat
 }
 
 template <int dim>
+std::vector<CellPointState<dim>> cell_point_states(const DiscretisationSpec& spec,
+                                                   const Material& material, const Mat<dim>& F) {
+  spec.validate();
+  const int cells = patch_cells_needed<dim>(spec, F);
+  const InternalForce<dim> force(periodic_patch<dim>(spec, cells), spec.kernel, material);
+  std::vector<Vec<dim>> f;
+  std::vector<Mat<dim>> Fq, Pq;
+  force.assemble(homogeneous_configuration(force.model(), F), f, &Fq, &Pq);
+  std::vector<CellPointState<dim>> out;
+  const ParticleModel<dim>& m = force.model();
+  for (std::size_t q = 0; q < m.quadrature.size(); ++q) {
+    if (in_first_cell<dim>(m.quadrature[q].X, spec.spacing))
+      out.push_back({m.quadrature[q].is_stress_point(), m.quadrature[q].X, m.quadrature[q].volume,
+                     Fq[q], Pq[q]});
+  }
+  return out;
+}
+
+template <int dim>
 ComplexMat<dim> dispersion_matrix(const std::vector<StiffnessBlock<dim>>& blocks,
                                   const Vec<dim>& k) {
   using C = std::complex<double>;
@@ -169,11 +196,7 @@ LagrangianSymbol<dim>::LagrangianSymbol(const DiscretisationSpec& spec) {
   const ParticleModel<dim>& m = force.model();
   const bool one_group = lag.kernel.gradient == GradientKind::corrected; // C_s = 0 for all s
   for (std::size_t q = 0; q < m.quadrature.size(); ++q) {
-    const Vec<dim> s = m.quadrature[q].X / spec.spacing;
-    bool in_first = true;
-    for (int a = 0; a < dim; ++a)
-      in_first = in_first && s(a) >= -1e-9 && s(a) < 1.0 - 1e-9;
-    if (!in_first) continue;
+    if (!in_first_cell<dim>(m.quadrature[q].X, spec.spacing)) continue;
     const ReferenceStencil<dim>& st = force.stencil(q);
     if (!one_group || groups_.empty()) groups_.push_back(st.deformation_offset);
     points_.push_back({m.quadrature[q].volume, st.offset, st.grad, groups_.size() - 1});
@@ -250,6 +273,10 @@ template std::vector<StiffnessBlock<2>> stiffness_blocks<2>(const Discretisation
                                                             const Material&, const Mat<2>&);
 template Vec<1> base_state_residual<1>(const DiscretisationSpec&, const Material&, const Mat<1>&);
 template Vec<2> base_state_residual<2>(const DiscretisationSpec&, const Material&, const Mat<2>&);
+template std::vector<CellPointState<1>> cell_point_states<1>(const DiscretisationSpec&,
+                                                             const Material&, const Mat<1>&);
+template std::vector<CellPointState<2>> cell_point_states<2>(const DiscretisationSpec&,
+                                                             const Material&, const Mat<2>&);
 template ComplexMat<1> dispersion_matrix<1>(const std::vector<StiffnessBlock<1>>&, const Vec<1>&);
 template ComplexMat<2> dispersion_matrix<2>(const std::vector<StiffnessBlock<2>>&, const Vec<2>&);
 template class LagrangianSymbol<1>;

@@ -70,6 +70,23 @@ template <int dim>
 Vec<dim> base_state_residual(const DiscretisationSpec& spec, const Material& material,
                              const Mat<dim>& F);
 
+/// What one quadrature point of the lattice cell carries in the lattice deformed by F: F_q differs
+/// from F where the gradients do not reproduce linear fields (see internal_force.hpp).
+template <int dim>
+struct CellPointState {
+  bool stress_point;
+  Vec<dim> X;    // reference position in the cell [0, h)^dim (m)
+  double volume; // m^dim
+  Mat<dim> F;    // deformation gradient at the point
+  Mat<dim> P;    // first Piola-Kirchhoff stress (Pa)
+};
+
+/// The quadrature points of one lattice cell at state F, from the force routine itself.
+/// Throws DegenerateDiscretisation where the discretisation breaks down.
+template <int dim>
+std::vector<CellPointState<dim>> cell_point_states(const DiscretisationSpec& spec,
+                                                   const Material& material, const Mat<dim>& F);
+
 /// D(k) = sum_J K_0J exp(i k.offset_J), the phases built from powers of exp(i k_a h).
 template <int dim>
 ComplexMat<dim> dispersion_matrix(const std::vector<StiffnessBlock<dim>>& blocks,

@@ -20,6 +20,22 @@ std::string to_string(Verdict v) {
   return "?";
 }
 
+Mat<2> plane_state(double lambda1, double lambda2, double gamma, double theta) {
+  for (const auto& [name, v] : {std::pair<const char*, double>{"lambda1", lambda1},
+                                {"lambda2", lambda2},
+                                {"gamma", gamma},
+                                {"theta", theta}})
+    if (!std::isfinite(v)) throw InvalidInput(std::string(name) + " = " + num(v) + ": not finite");
+  if (!(lambda1 > 0.0) || !(lambda2 > 0.0))
+    throw InvalidInput("stretches (" + num(lambda1) + ", " + num(lambda2) + "): must be positive");
+  Mat<2> U;
+  U << lambda1, gamma, 0.0, lambda2;
+  if (theta == 0.0) return U;
+  Mat<2> R;
+  R << std::cos(theta), -std::sin(theta), std::sin(theta), std::cos(theta);
+  return R * U * R.transpose();
+}
+
 void StabilityOptions::validate() const {
   if (k_samples < 2 || k_samples > 4096)
     throw InvalidInput("k samples per half axis = " + std::to_string(k_samples) +

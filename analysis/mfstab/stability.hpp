@@ -44,6 +44,12 @@ inline Mat<2> plane_stretch(double lambda1, double lambda2) {
   return F;
 }
 
+/// A general plane state: the stretch diag(lambda1, lambda2) with a simple shear gamma superposed
+/// (F12 = gamma), all expressed in axes rotated by theta (radians, anticlockwise) from the lattice:
+///   F = R(theta) [[lambda1, gamma], [0, lambda2]] R(theta)^T   (lambda3 = 1, plane strain).
+/// theta = gamma = 0 is plane_stretch. Throws InvalidInput for non-finite values or det F <= 0.
+Mat<2> plane_state(double lambda1, double lambda2, double gamma, double theta);
+
 struct StabilityOptions {
   int k_samples = 16;           // samples per half axis of the zone (n above)
   double zero_tolerance = 1e-6; // on Re(mu)/s(k)

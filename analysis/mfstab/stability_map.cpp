@@ -10,7 +10,7 @@
 
 namespace mfstab {
 
-GridRange GridRange::parse(const std::string& text, const std::string& name) {
+GridRange GridRange::parse(const std::string& text, const std::string& name, bool stretch) {
   GridRange r;
   std::stringstream ss(text);
   std::string a, b, c;
@@ -25,12 +25,14 @@ GridRange GridRange::parse(const std::string& text, const std::string& name) {
   } catch (const std::exception&) {
     throw InvalidInput(name + " = '" + text + "': expected lo:hi:n with numbers, e.g. 0.5:3:51");
   }
-  r.validate(name);
+  r.validate(name, stretch);
   return r;
 }
 
-void GridRange::validate(const std::string& name) const {
-  if (!(lo > 0.0) || !std::isfinite(lo) || !std::isfinite(hi))
+void GridRange::validate(const std::string& name, bool stretch) const {
+  if (!std::isfinite(lo) || !std::isfinite(hi))
+    throw InvalidInput(name + " = " + num(lo) + ":" + num(hi) + ": both ends must be finite");
+  if (stretch && !(lo > 0.0))
     throw InvalidInput(name + " lower end " + num(lo) + ": stretches must be positive and finite");
   if (n < 1 || n > 100000)
     throw InvalidInput(name + " with n = " + std::to_string(n) + " points: allowed 1 to 100000");
@@ -38,9 +40,34 @@ void GridRange::validate(const std::string& name) const {
     throw InvalidInput(name + " = " + num(lo) + ":" + num(hi) + ": hi must exceed lo when n > 1");
 }
 
+std::string to_string(MapAxes a) {
+  return a == MapAxes::stretches ? "lambda1:lambda2" : "lambda1:gamma";
+}
+
+MapAxes map_axes_from_string(const std::string& name) {
+  if (name == "lambda1:lambda2") return MapAxes::stretches;
+  if (name == "lambda1:gamma") return MapAxes::stretch_shear;
+  throw InvalidInput("unknown map axes '" + name + "': allowed are lambda1:lambda2, lambda1:gamma");
+}
+
+Mat<2> MapRequest::state(double a, double b) const {
+  if (axes == MapAxes::stretches && rotation == 0.0) return plane_stretch(a, b);
+  return axes == MapAxes::stretches ? plane_state(a, b, 0.0, rotation)
+                                    : plane_state(a, fixed_lambda2, b, rotation);
+}
+
+std::string MapRequest::axis_name(int axis) const {
+  if (axis == 0) return "lambda1";
+  return axes == MapAxes::stretches ? "lambda2" : "gamma";
+}
+
 void MapRequest::validate() const {
   lambda1.validate("lambda1");
-  lambda2.validate("lambda2");
+  lambda2.validate(axis_name(1), axes == MapAxes::stretches);
+  if (axes == MapAxes::stretch_shear && (!(fixed_lambda2 > 0.0) || !std::isfinite(fixed_lambda2)))
+    throw InvalidInput("fixed lambda2 = " + num(fixed_lambda2) + ": must be positive and finite");
+  if (!std::isfinite(rotation))
+    throw InvalidInput("rotation = " + num(rotation) + ": must be finite");
   if (!(boundary_tolerance > 0.0))
     throw InvalidInput("boundary tolerance = " + num(boundary_tolerance) + ": must be > 0");
   if (threads < 0 || threads > 1024)
@@ -109,7 +136,7 @@ StabilityMap compute_map(const MapRequest& request, const StateFunction& state) 
   parallel_for(n1 * (row1 - row0), request.threads, [&](int k) {
     const int idx = row0 * n1 + k;
     map.states[idx] =
-        state(plane_stretch(request.lambda1.value(idx % n1), request.lambda2.value(idx / n1)));
+        state(request.state(request.lambda1.value(idx % n1), request.lambda2.value(idx / n1)));
   });
   if (request.locate_boundary && request.tile_count == 1) locate_boundary(map, state);
   return map;
@@ -139,7 +166,7 @@ void locate_boundary(StabilityMap& map, const StateFunction& state) {
     const bool in_a = inside(i1, i2);
     while ((b - a).norm() > request.boundary_tolerance) {
       const Vec<2> m = 0.5 * (a + b);
-      if (in_stable_domain(state(plane_stretch(m(0), m(1))).verdict) == in_a)
+      if (in_stable_domain(state(request.state(m(0), m(1))).verdict) == in_a)
         a = m;
       else
         b = m;

@@ -1,4 +1,6 @@
-// Stable-domain maps over the plane-strain stretches (lambda1, lambda2), lambda3 = 1.
+// Stable-domain maps over two parameters of a plane-strain state (lambda3 = 1): the stretches
+// (lambda1, lambda2), or a stretch against a superposed simple shear (lambda1, gamma) at fixed
+// lambda2, either with the stretch axes rotated by theta against the lattice (plane_state).
 //
 // A map evaluates a state function (the discrete analysis or the exact material) on a regular grid,
 // then locates the boundary of the stable domain: on every grid edge whose ends fall on different
@@ -23,13 +25,31 @@ struct GridRange {
   int n = 1;
   double value(int i) const { return n == 1 ? lo : lo + (hi - lo) * i / (n - 1); }
   double step() const { return n == 1 ? 0.0 : (hi - lo) / (n - 1); }
-  /// Parses "lo:hi:n"; throws InvalidInput naming the text and the rule.
-  static GridRange parse(const std::string& text, const std::string& name);
-  void validate(const std::string& name) const;
+  /// Parses "lo:hi:n"; throws InvalidInput naming the text and the rule. A stretch range must be
+  /// positive; a shear range (stretch = false) may be negative.
+  static GridRange parse(const std::string& text, const std::string& name, bool stretch = true);
+  void validate(const std::string& name, bool stretch = true) const;
 };
 
+/// What the two axes of a map are.
+enum class MapAxes {
+  stretches,    // (lambda1, lambda2): F = plane_state(lambda1, lambda2, 0, theta)
+  stretch_shear // (lambda1, gamma): F = plane_state(lambda1, fixed_lambda2, gamma, theta)
+};
+/// "lambda1:lambda2", "lambda1:gamma".
+std::string to_string(MapAxes a);
+MapAxes map_axes_from_string(const std::string& name);
+
 struct MapRequest {
+  /// The first and second axis: lambda1, and lambda2 or gamma (by `axes`).
   GridRange lambda1{0.5, 3.0, 51}, lambda2{0.5, 3.0, 51};
+  MapAxes axes = MapAxes::stretches;
+  double fixed_lambda2 = 1.0; // lambda2 of a stretch_shear map
+  double rotation = 0.0;      // theta, radians: the stretch axes against the lattice axes
+  /// The deformation gradient at axis values (a, b).
+  Mat<2> state(double a, double b) const;
+  /// "lambda1", and "lambda2" or "gamma".
+  std::string axis_name(int axis) const;
   double boundary_tolerance = 1e-3; // on lambda
   bool locate_boundary = true;
   int threads = 0;                    // 0: all hardware threads
@@ -43,7 +63,7 @@ struct MapRequest {
 MapRequest square_request(double lo, double hi, int n, double boundary_tolerance, int threads);
 
 struct BoundarySegment {
-  Vec<2> a, b; // (lambda1, lambda2) end points
+  Vec<2> a, b; // end points in the map's axes, (lambda1, lambda2) or (lambda1, gamma)
 };
 
 struct StabilityMap {

@@ -22,7 +22,11 @@
 // not I, and a lattice stretched by F gives the Lagrangian points
 //       F_q = I + (F - I) M_q                (M_q = c_q I on the symmetric lattices: c_q != 1),
 // the total-Lagrangian SPH measure: F = I is stress-free for every option, whatever M_q. The
-// Eulerian points carry F_q^-1 = I - (I - F^-1) m_q, m_q the current-frame moment.
+// Eulerian points carry F_q^-1 = I - (I - F^-1) m_q, m_q the current-frame moment. The price,
+// as in the codes that use it: where M_q != I the measure is not objective, a rigid rotation Q of
+// a lattice at F gives F_q = I + (Q F - I) M_q != Q F_q (the position form sum_J x_J (x) g_J is
+// objective but stressed at rest). The analysis follows the code: rotated states of uncorrected
+// kernels are analysed as such.
 //
 // SPH gradients (Lagrangian kernel only): sum_J g_J = G_q need not vanish. The code uses
 // g^_J = g_J - phi_J G_q (phi_J = w_J(X_s) for a stress point, delta_JI for a particle), which

@@ -109,4 +109,25 @@ check "resumed run removes its checkpoint" test ! -e "$work/parts/checkpoint.bin
 check "resumed time series is bit-identical" cmp -s "$work/whole/time_series.csv" "$work/parts/time_series.csv"
 check "resumed final state is bit-identical" cmp -s "$(ls "$work"/whole/particles_*.vtu | tail -1)" "$(ls "$work"/parts/particles_*.vtu | tail -1)"
 
+# Any plane F: --F, --shear, --rotation for point; (lambda1, gamma) axes for map.
+"$mfstab" point --F 1.1,0.3,0,0.9 > "$work/pf.txt"
+check "point --F exits 0 and prints the state" grep -q "state F = \[\[1.1, 0.3\], \[0, 0.9\]\]" "$work/pf.txt"
+check "point reports what the quadrature points carry" grep -q "stress point at X/h = (0.5, 0.5): F_q" "$work/pf.txt"
+"$mfstab" point --F 1.1,0.3,0 2> "$work/err.txt"
+check "--F with three numbers exits 2" test $? -eq 2
+check "--F names what it expects" grep -q "expected four numbers F11,F12,F21,F22" "$work/err.txt"
+"$mfstab" point --F 1,0,0,-1 2> "$work/err.txt"
+check "--F with det F < 0 is refused" grep -q "det F = -1, must be positive" "$work/err.txt"
+"$mfstab" map --axes lambda1:gamma --lambda1 0.8:1.2:3 --gamma -0.2:0.2:3 --lambda2 0.95 --output "$work/g.csv" > /dev/null
+check "map over (lambda1, gamma) exits 0" test $? -eq 0
+check "its CSV names the gamma axis" grep -q "^lambda1,gamma,verdict" "$work/g.csv"
+check "its sidecar records the fixed lambda2" grep -q '"lambda2": 0.95' "$work/g.csv.json"
+"$mfstab" map --axes lambda1:gamma --lambda2 0.5:1:3 --output "$work/bad.csv" 2> "$work/err.txt"
+check "a lambda2 range with shear axes is refused" grep -q "expected one finite number" "$work/err.txt"
+"$mfstab" map --axes lambda2:gamma --output "$work/bad.csv" 2> "$work/err.txt"
+check "unknown axes list the allowed ones" grep -q "allowed are lambda1:lambda2, lambda1:gamma" "$work/err.txt"
+"$mfstab" map --kernel eulerian --gradient sph --output "$work/bad.csv" 2> "$work/err.txt"
+check "Eulerian SPH is refused with the reason" grep -q "gradient 'sph' with the Eulerian kernel" "$work/err.txt"
+check "no file after refused options" test ! -e "$work/bad.csv"
+
 exit $fail
