@@ -39,6 +39,8 @@ add_subdirectory(analysis)
 add_subdirectory(solver)
 add_subdirectory(figures)
 add_subdirectory(cli)
+# `cmake --install build` puts both programs into <prefix>/bin (default /usr/local/bin, on PATH).
+install(TARGETS mfstab mfstab-mpi RUNTIME DESTINATION bin)
 
 if(MFSTAB_BUILD_TESTS)
   find_package(Catch2 REQUIRED)
