@@ -16,5 +16,10 @@ target_compile_definitions(mfstab_tests PRIVATE MFSTAB_SOURCE_DIR="${PROJECT_SOU
 catch_discover_tests(mfstab_tests)
 
 add_test(NAME cli_behaviour COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli.sh $<TARGET_FILE:mfstab>)
+# Every shell command of README.md, run in a temporary folder with build/cli on PATH.
+add_test(NAME readme_commands
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_readme.sh ${PROJECT_SOURCE_DIR}/README.md
+                 $<TARGET_FILE_DIR:mfstab>)
+set_tests_properties(readme_commands PROPERTIES TIMEOUT 300)
 add_subdirectory(bench)
 add_test(NAME clang_format COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_format.sh ${PROJECT_SOURCE_DIR})

@@ -1,0 +1,196 @@
+#!/usr/bin/env bash
+# Every shell command in README.md works as written.
+#
+#   bash tests/test_readme.sh README.md build/cli      (ctest runs it as readme_commands)
+#
+# What is a command: each logical line (a trailing backslash joins lines; blank lines and lines that
+# are only a comment are not commands) of every fenced block opened with ```sh, ```bash or ```shell.
+# Other fences (``` alone, ```toml, ...) are not shell and are not run.
+#
+# Opting out: a block is not run when the line directly before its opening fence is
+#
+#   <!-- readme-test: skip (reason) -->
+#
+# on a line of its own. The reason is required (it says why the block cannot run here, e.g. it
+# installs packages or builds the project); a line starting with `<!-- readme-test` that is not
+# exactly this, or a marker not directly followed by a fence, fails the test.
+#
+# How a command runs: `bash -e -o pipefail -c "<command>"` in a fresh temporary folder holding a
+# copy of solver/scenes/ and analysis/meshes/, so relative paths in the README resolve and nothing is
+# written to the checkout. The build's program folder is on PATH, so the README says `mfstab` and
+# `mfstab-mpi` by name (the README says how to put them on PATH). It must exit 0.
+#
+# What is checked to exist: `mfstab` and `mfstab-mpi` are reached through a shim that logs each
+# call's arguments, after the shell has expanded them; after the command, the files the README says
+# that subcommand writes must exist (rules in expect_outputs below, one per subcommand; a subcommand
+# without a rule fails the test, so a new one gets a rule).
+#
+# Smaller inputs: where a README command is the full-size run (the paper's grids), it is run with the
+# literal substitutions below. Each must match at least one README command, or the test fails.
+substitutions=(
+  # the paper's 201 x 201 and 81 x 81 grids take 8 s on two free cores; the plots are the same code
+  "mfstab figure1|mfstab figure1 --resolution 21 --eulerian-resolution 11"
+)
+set -u
+readme="$(cd "$(dirname "$1")" && pwd)/$(basename "$1")"
+bindir="$(cd "$2" && pwd)"
+src="$(dirname "$readme")"
+for p in mfstab mfstab-mpi; do
+  [ -x "$bindir/$p" ] || { echo "FAILED: no program $bindir/$p"; exit 1; }
+done
+work="$(mktemp -d)"
+trap 'rm -rf "$work"' EXIT
+fail=0
+
+# --- extract the commands: one file per command, and its README line number -----------------------
+mkdir -p "$work/commands"
+awk -v out="$work/commands" '
+  function bad(msg) { printf "FAILED: README.md:%d: %s\n", NR, msg; status = 1 }
+  BEGIN { inside = 0; shell = 0; skip = ""; pending = ""; pending_line = 0; n = 0; status = 0 }
+  {
+    line = $0
+    if (!inside) {
+      if (line ~ /^[ \t]*```/) {
+        inside = 1
+        shell = (line ~ /^[ \t]*```(sh|bash|shell)[ \t]*$/)
+        skip = pending; pending = ""
+        if (skip != "") printf "skipped block at README.md:%d: %s\n", NR, skip
+        next
+      }
+      if (pending != "") bad("readme-test marker at line " pending_line " is not directly before a fence")
+      pending = ""
+      if (line ~ /^[ \t]*<!--[ \t]*readme-test/) {
+        if (match(line, /^<!-- readme-test: skip \(.+\) -->$/)) {
+          pending = substr(line, 25, length(line) - 29); pending_line = NR
+        } else bad("malformed marker, expected <!-- readme-test: skip (reason) -->")
+      }
+      next
+    }
+    if (line ~ /^[ \t]*```[ \t]*$/) {
+      if (cont != "") bad("command ends with a backslash at the end of its block")
+      inside = 0; cont = ""; next
+    }
+    if (!shell || skip != "") next
+    if (cont == "" && (line ~ /^[ \t]*$/ || line ~ /^[ \t]*#/)) next
+    if (cont == "") start = NR
+    if (line ~ /\\$/) { cont = cont substr(line, 1, length(line) - 1) " "; next }
+    cmd = cont line; cont = ""
+    n++
+    f = sprintf("%s/%03d", out, n)
+    printf "%d\n%s\n", start, cmd > f
+    close(f)
+  }
+  END { if (pending != "") bad("readme-test marker at the end of the file"); exit status }
+' "$readme" || fail=1
+count="$(ls "$work/commands" | wc -l)"
+[ "$count" -gt 0 ] || { echo "FAILED: no shell commands found in $readme"; exit 1; }
+
+# --- the shims: log the arguments, then run the real program -------------------------------------
+mkdir -p "$work/shim" "$work/log" "$work/run"
+for p in mfstab mfstab-mpi; do
+  cat > "$work/shim/$p" <<EOF
+#!/usr/bin/env bash
+f="\$(mktemp "$work/log/call.XXXXXX")"
+printf '%s\0' "$p" "\$PWD" "\$@" > "\$f"
+exec "$bindir/$p" "\$@"
+EOF
+  chmod +x "$work/shim/$p"
+done
+export PATH="$work/shim:$PATH"
+
+# --- what the README says each subcommand writes --------------------------------------------------
+missing=()
+expect() { # dir, path... : each must exist
+  local dir="$1"; shift
+  for p in "$@"; do
+    case "$p" in /*) ;; *) p="$dir/$p" ;; esac
+    compgen -G "$p" > /dev/null || missing+=("${p#"$work/run/"}")
+  done
+}
+expect_outputs() { # program, cwd, arguments...
+  local prog="$1" dir="$2"; shift 2
+  local sub="${1:-}"; shift || true
+  local output="" output_dir="figures" plot="" no_boundary=0 tile=0 scene="" run_output="" a
+  while [ $# -gt 0 ]; do
+    a="$1"; shift
+    case "$a" in
+      --help|-h|--dry-run) return 0 ;;
+      --output) output="${1:-}"; shift ;;
+      --output=*) output="${a#--output=}" ;;
+      --output-dir) output_dir="${1:-}"; shift ;;
+      --output-dir=*) output_dir="${a#--output-dir=}" ;;
+      --plot) plot="${1:-}"; shift ;;
+      --plot=*) plot="${a#--plot=}" ;;
+      --no-boundary) no_boundary=1 ;;
+      --tile|--tile=*) tile=1 ;;
+      --set) case "${1:-}" in run.output=*) run_output="${1#run.output=}" ;; esac; shift ;;
+      -*) ;;
+      *) [ -z "$scene" ] && scene="$a" ;;
+    esac
+  done
+  output="${output%/}"
+  case "$sub" in
+    map|exact|merge) # <file>.csv, <stem>_boundary.csv (not for a tile), <file>.json
+      expect "$dir" "$output" "$output.json"
+      [ "$no_boundary" = 1 ] || [ "$tile" = 1 ] || expect "$dir" "${output%.csv}_boundary.csv" ;;
+    point)
+      [ -z "$output" ] || expect "$dir" "$output"
+      [ -z "$plot" ] || expect "$dir" "$plot.png" "$plot.svg" ;;
+    chain) ;; # prints only
+    figure1) expect "$dir" "$output_dir"/figure1{a,b}.{png,svg} ;;
+    charts) expect "$dir" "$output_dir"/pareto_{boundary,solver}.{png,svg} ;;
+    run) # the folder: --output, else run.output from --set or from the scene file
+      [ -n "$output" ] || output="$run_output"
+      [ -n "$output" ] || output="$(sed -n 's/^output *= *"\(.*\)".*/\1/p' "$dir/$scene" | head -1)"
+      expect "$dir" "$output/summary.json" "$output/time_series.csv" "$output/particles.pvd" ;;
+    modes) expect "$dir" "$output/modes.csv" "$output/modes.json" "$output/mode_*.vtu" ;;
+    *) missing+=("(no rule in tests/test_readme.sh for '$prog $sub')") ;;
+  esac
+}
+
+# --- run them ------------------------------------------------------------------------------------
+(cd "$src" && cp -r --parents solver/scenes analysis/meshes "$work/run") || exit 1
+used=()
+t_all=$SECONDS
+for f in "$work"/commands/*; do
+  line="$(sed -n 1p "$f")"
+  cmd="$(sed -n 2p "$f")"
+  run="$cmd"
+  for i in "${!substitutions[@]}"; do
+    from="${substitutions[$i]%%|*}"
+    to="${substitutions[$i]#*|}"
+    if [[ "$run" == *"$from"* ]]; then
+      run="${run//"$from"/"$to"}"
+      used[$i]=1
+    fi
+  done
+  rm -f "$work"/log/call.*
+  t0=$SECONDS
+  (cd "$work/run" && bash -e -o pipefail -c "$run") > "$work/out.txt" 2>&1
+  rc=$?
+  missing=()
+  calls=0
+  for c in "$work"/log/call.*; do
+    [ -e "$c" ] || continue
+    calls=$((calls + 1))
+    mapfile -d '' args < "$c"
+    expect_outputs "${args[@]}"
+  done
+  what="README.md:$line: $cmd"
+  [ "$run" = "$cmd" ] || what="$what  (run as: $run)"
+  if [ "$rc" -ne 0 ]; then
+    echo "FAILED (exit $rc): $what"
+    tail -n 20 "$work/out.txt" | sed 's/^/    /'
+    fail=1
+  elif [ ${#missing[@]} -gt 0 ]; then
+    echo "FAILED (not written: ${missing[*]}): $what"
+    fail=1
+  else
+    echo "ok ($((SECONDS - t0)) s, $calls call(s)): $what"
+  fi
+done
+for i in "${!substitutions[@]}"; do
+  [ -n "${used[$i]:-}" ] || { echo "FAILED: substitution '${substitutions[$i]}' matches no README command"; fail=1; }
+done
+echo "$count README commands in $((SECONDS - t_all)) s"
+exit $fail
