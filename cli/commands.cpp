@@ -229,8 +229,8 @@ int Commands::run_map() {
              ? ", stretch axes at " + fmt(request.rotation * 180.0 / M_PI) + " deg"
              : "");
     panel.map_csv = output_;
-    panel.boundary_csv = boundary_path(output_);
-    panel.exact_boundary_csv = exact_boundary;
+    panel.boundary_csv = r.map.boundary.empty() ? "" : boundary_path(output_);
+    panel.exact_boundary_csv = r.exact.boundary.empty() ? "" : exact_boundary;
     panel.output_stem = plot_;
     panel.xlabel = "lambda_1";
     panel.ylabel = request.axes == MapAxes::stretches ? "lambda_2" : "gamma (F_{12})";

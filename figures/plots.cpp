@@ -63,16 +63,17 @@ void plot_stable_domain(const DomainPanel& p) {
        "set key outside bottom center horizontal\n"
        "code(s) = s eq 'stable' ? 0 : s eq 'neutral' ? 1 : s eq 'unstable' ? 2 : 3\n"
        "plot '"
-    << p.map_csv
-    << "' every ::1 using 1:2:(code(strcol(3))) with image notitle, \\\n"
-       "     '"
-    << p.boundary_csv
-    << "' every ::1 using 1:2:($3-$1):($4-$2) with vectors nohead lw 3 lc rgb '#1b5e20' title "
-       "'method boundary', \\\n"
-       "     '"
-    << p.exact_boundary_csv
-    << "' every ::1 using 1:2:($3-$1):($4-$2) with vectors nohead lw 2 dt 2 lc rgb '#000000' title "
-       "'exact (material) boundary'\n";
+    << p.map_csv << "' every ::1 using 1:2:(code(strcol(3))) with image notitle";
+  // a boundary file without segments (a map entirely on one side) is not drawn
+  if (!p.boundary_csv.empty())
+    s << ", \\\n     '" << p.boundary_csv
+      << "' every ::1 using 1:2:($3-$1):($4-$2) with vectors nohead lw 3 lc rgb '#1b5e20' title "
+         "'method boundary'";
+  if (!p.exact_boundary_csv.empty())
+    s << ", \\\n     '" << p.exact_boundary_csv
+      << "' every ::1 using 1:2:($3-$1):($4-$2) with vectors nohead lw 2 dt 2 lc rgb '#000000' "
+         "title 'exact (material) boundary'";
+  s << "\n";
   render(p.output_stem, s.str());
 }
 

@@ -132,7 +132,8 @@ expect_outputs() { # program, cwd, arguments...
   case "$sub" in
     map|exact|merge) # <file>.csv, <stem>_boundary.csv (not for a tile), <file>.json
       expect "$dir" "$output" "$output.json"
-      [ "$no_boundary" = 1 ] || [ "$tile" = 1 ] || expect "$dir" "${output%.csv}_boundary.csv" ;;
+      [ "$no_boundary" = 1 ] || [ "$tile" = 1 ] || expect "$dir" "${output%.csv}_boundary.csv"
+      [ -z "$plot" ] || expect "$dir" "$plot.png" "$plot.svg" "${plot}_exact_boundary.csv" ;;
     point)
       [ -z "$output" ] || expect "$dir" "$output"
       [ -z "$plot" ] || expect "$dir" "$plot.png" "$plot.svg" ;;
