@@ -5,13 +5,15 @@
 // long-wave limit is the continuum's (exactly V0 Q(N) where the gradients are corrected, the
 // lattice-moment form otherwise), the dispersion matrix equals the finite-body spectrum of a
 // periodic patch, and the explicit solver grows an unstable state at the predicted rate. The 1D
-// uncorrected chain is checked against its closed-form dispersion relation.
+// uncorrected chain is checked against its closed-form dispersion relations: Lagrangian, and
+// Eulerian (Shepard normalisation moved with the particles; Swegle's rule with omega^2 itself).
 #include "mfstab/eigenvalues.hpp"
 #include "mfstab/finite_body.hpp"
 #include "mfstab/leapfrog.hpp"
 #include "mfstab/particle_system.hpp"
 #include "mfstab/stability.hpp"
 #include "mfstab/stability_map.hpp"
+#include "mfstab/swegle.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -487,4 +489,173 @@ TEST_CASE("a map over (lambda1, gamma) evaluates plane_state at each node") {
   CHECK_NOTHROW(r.validate()); // negative shears are allowed, negative stretches are not
   r.lambda1 = {-0.2, 0.2, 3};
   CHECK_THROWS_AS(r.validate(), InvalidInput);
+}
+
+namespace {
+
+/// The Eulerian-kernel 1D chain with uncorrected Shepard gradients and nodal integration,
+/// linearised by hand about x_J = lambda X_J (the derivation is in the test below). Rc is the
+/// current support radius (EulerianSupport::fixed), the quadrature volume V = h.
+struct EulerianShepardChain {
+  WeightKind weight;
+  double h, Rc, lambda;
+  int nmax;         // neighbours n = 1 .. nmax on each side may lie inside the support
+  double S0 = 0.0;  // sum_n W_n, W_0 = 1
+  double m = 0.0;   // current moment sum_n (x_{I+n} - x_I) gamma_n
+  double F = 0.0;   // F_q: F^-1 = 1 - (1 - 1/lambda) m
+  double P = 0.0;   // first Piola at F_q (Pa)
+  double A = 0.0;   // dP/dF at F_q (Pa)
+  double tau = 0.0; // Kirchhoff stress P F (Pa)
+
+  EulerianShepardChain(WeightKind w, double ratio, double spacing, double stretch,
+                       const Material& mat)
+      : weight(w), h(spacing), Rc(ratio * spacing), lambda(stretch),
+        nmax(static_cast<int>(std::ceil(ratio / stretch)) + 1) {
+    S0 = 1.0;
+    double sum_nW1 = 0.0;
+    for (int n = 1; n <= nmax; ++n) {
+      S0 += 2.0 * W(n);
+      sum_nW1 += n * W1(n);
+    }
+    m = -2.0 * lambda * h * sum_nW1 / (Rc * S0);
+    F = 1.0 / (1.0 - (1.0 - 1.0 / lambda) * m);
+    const Mat3 F3 = embed_in_3d<1, double>(Mat<1>::Constant(F));
+    P = first_piola(mat, F3)(0, 0);
+    A = tangent_moduli(mat, F3, 1)(0, 0);
+    tau = P * F;
+  }
+  double q(int n) const { return n * lambda * h / Rc; }
+  double W(int n) const { return weight_value(weight, q(n)); }
+  double W1(int n) const { return weight_slope(weight, q(n)); }
+  double W2(int n) const { return weight_curvature(weight, q(n)); }
+
+  /// D(k) (Pa/m), step (6) of the derivation.
+  double D(double k) const {
+    double b = 0.0, T = 0.0, ds = 0.0, C = 1.0;
+    for (int n = 1; n <= nmax; ++n) {
+      const double s = std::sin(k * n * h), c = std::cos(k * n * h);
+      b += -2.0 * W1(n) * s / (Rc * S0);
+      T += 2.0 * n * W2(n) * s / (Rc * Rc);
+      ds += 2.0 * W2(n) * (1.0 - c) / (Rc * Rc);
+      C += 2.0 * W(n) * c;
+    }
+    const double material =
+        (A * F + P) * F * F *
+        (b * b * (1.0 + (1.0 - 1.0 / lambda) * m) - (lambda - 1.0) * h * b * T / S0);
+    const double stress = tau * (b * b - (S0 + C) * ds / (S0 * S0));
+    return h * (material + stress);
+  }
+};
+
+} // namespace
+
+TEST_CASE("1D Eulerian Shepard chain with nodal integration: D(k) is the closed form written from "
+          "W W' W'' the stress and the modulus and gives Swegle's rule") {
+  // Particle I at x_I = lambda I h, quadrature point q = I with V = h, neighbours n = J - I.
+  // (1) Shepard functions at x_I with signed r_n = x_I - x_{I+n}: w(r) = W(|r|/Rc),
+  //     w'(r) = sgn(r) W'/Rc, w''(r) = W''/Rc^2; S = sum_n w(r_n), s = sum_n w'(r_n),
+  //     gamma_n = (w'(r_n) - w(r_n) s / S) / S   (kernel.hpp).
+  // (2) Homogeneous state, r_n = -n lambda h, W_n = W(|n| lambda h / Rc) (W'_n, W''_n alike):
+  //     s = 0 by symmetry, S0 = sum_n W_n, gamma_n = -sgn(n) W'_n / (Rc S0),
+  //     m = sum_n n lambda h gamma_n = -(2 lambda h / (Rc S0)) sum_{n>0} n W'_n,
+  //     F^-1 = 1 - sum_n (u_{I+n} - u_I) gamma_n = 1 - (lambda - 1) h sum_n n gamma_n
+  //          = 1 - (1 - 1/lambda) m.
+  // (3) Plane wave delta x_J = exp(i k X_J): every variation at point I is exp(i k X_I) times
+  //     delta r_n = 1 - e^{iknh},  delta(u_{I+n} - u_I) = e^{iknh} - 1, so that
+  //     delta S = sum_n w'_n delta r_n = -i S0 b,  b = -(2/(Rc S0)) sum_{n>0} W'_n sin(knh),
+  //     delta s = sum_n w''_n delta r_n = (2/Rc^2) sum_{n>0} W''_n (1 - cos(knh)),
+  //     delta gamma_n = w''_n delta r_n / S0 - W_n delta s / S0^2 - w'_n delta S / S0^2
+  //     (the normalisation: every neighbour's motion moves every gamma_n).
+  // (4) beta = sum_n gamma_n e^{iknh} = i b, and with T = (2/Rc^2) sum_{n>0} n W''_n sin(knh),
+  //     sum_n n delta gamma_n = -i T / S0 + beta m / (lambda h), hence
+  //     delta F^-1 = -beta - (lambda - 1) h sum_n n delta gamma_n
+  //                = -beta (1 + (1 - 1/lambda) m) + i (lambda - 1) h T / S0,
+  //     delta F = -F^2 delta F^-1.
+  // (5) f_0 = sum_I h tau(F_I) gamma^I_{0-I}, tau = P F; the point I = -n carries e^{-iknh}:
+  //     D = h [tau'(F) delta F sum_n gamma_n e^{-iknh} + tau sum_n delta gamma_n e^{-iknh}],
+  //     sum_n gamma_n e^{-iknh} = conj(beta) = -beta,  tau' = d(P F)/dF = A F + P, and from
+  //     sum_n w''_n (e^{-iknh} - 1) = -delta s, sum_n W_n e^{-iknh} = C = sum_n W_n cos(knh),
+  //     sum_n w'_n e^{-iknh} = delta S:
+  //     sum_n delta gamma_n e^{-iknh} = b^2 - (S0 + C) delta s / S0^2.
+  // (6) D(k) = h { (A F + P) F^2 [b^2 (1 + (1 - 1/lambda) m) - (lambda - 1) h b T / S0]
+  //              + tau [b^2 - (S0 + C) delta s / S0^2] },   F, P, A, tau at the point's own F.
+  //     At lambda = 1 it is h A b^2, the Lagrangian chain's form.
+  const Material mat = NeoHookean{1e6, 2e6};
+  double worst = 0.0;
+  for (WeightKind w : all_weight_kinds)
+    for (double R : {1.5, 2.0, 2.7})
+      for (double lam : {0.9, 1.0, 1.15}) {
+        DiscretisationSpec s;
+        s.dim = 1;
+        s.integration = Integration::nodal;
+        s.kernel.frame = KernelFrame::eulerian;
+        s.kernel.gradient = GradientKind::shepard;
+        s.kernel.eulerian_support = EulerianSupport::fixed;
+        s.kernel.weight = w;
+        s.kernel.support_ratio = R;
+        const EulerianShepardChain chain(w, R, s.spacing, lam, mat);
+        const double h = s.spacing, scale = chain.A / h;
+        const Mat<1> F = Mat<1>::Constant(lam);
+        // the point carries F^-1 = 1 - (1 - 1/lambda) m, not lambda
+        const double Fq = cell_point_states<1>(s, mat, F)[0].F(0, 0);
+        INFO(to_string(w) << ", R0 = " << R << " h, lambda = " << lam << ": m = " << chain.m
+                          << ", F_q = " << Fq << ", closed form " << chain.F);
+        CHECK(Fq == Approx(chain.F).epsilon(1e-13));
+        const auto blocks = stiffness_blocks<1>(s, mat, F);
+        for (double kh : {0.3, 1.0, 2.0, 2.9, M_PI}) {
+          const double D = dispersion_matrix<1>(blocks, Vec<1>(kh / h))(0, 0).real();
+          const double expected = chain.D(kh / h);
+          INFO("kh = " << kh << ": D = " << D << ", closed form " << expected << " Pa/m");
+          CHECK(D == Approx(expected).epsilon(1e-8).margin(1e-12 * scale));
+          if (std::abs(expected) > 1e-6 * scale)
+            worst = std::max(worst, std::abs(D - expected) / std::abs(expected));
+        }
+      }
+  INFO("max |D_AD - D_closed| / |D_closed| = " << worst);
+  CHECK(worst < 1e-8);
+
+  // Swegle's rule. Support 1.5 h, 0.8 <= lambda <= 1.3: only n = +-1 inside (lambda/1.5 < 1 <=
+  // 2 lambda/1.5). At kh = pi, b = T = 0, C = 1 - 2 W_1, S0 + C = 2, delta s = 4 W''_1 / Rc^2:
+  //   omega^2(pi/h) = D / (rho0 h) = -8 tau W''_1 / (rho0 Rc^2 S0^2),
+  // negative exactly where W''(lambda h/Rc) sigma > 0 (sigma = tau / J has tau's sign). Where it
+  // is positive the material term dominates the stress term tau b^2 at every k for this material.
+  const Material soft = NeoHookean{1e6, 0.5e6};
+  for (WeightKind w : all_weight_kinds)
+    for (double lam : {0.8, 0.9, 0.95, 1.05, 1.1, 1.2, 1.3}) {
+      DiscretisationSpec s;
+      s.dim = 1;
+      s.integration = Integration::nodal;
+      s.kernel.frame = KernelFrame::eulerian;
+      s.kernel.gradient = GradientKind::shepard;
+      s.kernel.weight = w;
+      s.kernel.support_ratio = 1.5;
+      const double h = s.spacing, rho = s.density, mass = particle_mass(s);
+      const EulerianShepardChain chain(w, 1.5, h, lam, soft);
+      REQUIRE(chain.W(1) > 0.0);
+      REQUIRE(chain.W(2) == 0.0);
+      const double W2 = chain.W2(1);
+      const double omega2_pi =
+          -8.0 * chain.tau * W2 / (rho * chain.Rc * chain.Rc * chain.S0 * chain.S0);
+      const auto blocks = stiffness_blocks<1>(s, soft, Mat<1>::Constant(lam));
+      const double omega2_scale = chain.A / (h * mass);
+      double min_omega2 = 1e300, worst_swegle = 0.0;
+      for (int t = 1; t <= 64; ++t) {
+        const double k = t * M_PI / (64 * h);
+        const double omega2 = chain.D(k) / mass;
+        const double omega2_AD = dispersion_matrix<1>(blocks, Vec<1>(k))(0, 0).real() / mass;
+        CHECK(omega2_AD == Approx(omega2).epsilon(1e-8).margin(1e-12 * omega2_scale));
+        worst_swegle =
+            std::max(worst_swegle, std::abs(omega2_AD - omega2) / (std::abs(omega2) + 1e-12));
+        min_omega2 = std::min(min_omega2, omega2);
+      }
+      const SweglePrediction p = swegle_prediction(w, lam, h, 1.5 * h, chain.tau / chain.F);
+      INFO(to_string(w) << ", lambda = " << lam << ": tau = " << chain.tau << " Pa, W''_1 = " << W2
+                        << ", omega^2(pi/h) = " << omega2_pi << " (closed form "
+                        << chain.D(M_PI / h) / mass << "), min omega^2 = " << min_omega2
+                        << " rad^2/s^2, max rel. error against AD " << worst_swegle);
+      CHECK(chain.D(M_PI / h) / mass == Approx(omega2_pi).epsilon(1e-12));
+      CHECK((omega2_pi < 0.0) == (W2 * chain.tau > 0.0));
+      CHECK((min_omega2 < 0.0) == (W2 * chain.tau > 0.0));
+      CHECK((min_omega2 < 0.0) == p.destabilising);
+    }
 }
