@@ -51,6 +51,10 @@ Commands::Commands(CLI::App& app, int argc, char** argv) : argc_(argc), argv_(ar
   add_material_options(*map_, material_);
   add_analysis_options(*map_, analysis_);
   add_map_grid_options(*map_, map_grid_);
+  map_->add_option("--dimension", dimension_,
+                   "2 (plane strain lattices) | 3 (3D lattices at --lambda3: cubic with "
+                   "--arrangement centre, or tetrahedra)")
+      ->capture_default_str();
   map_->add_option("--output", output_,
                    "CSV file of states (also writes <stem>_boundary.csv and "
                    "<file>.json)")
@@ -95,6 +99,11 @@ Commands::Commands(CLI::App& app, int argc, char** argv) : argc_(argc), argv_(ar
   add_material_options(*point_, material_);
   add_analysis_options(*point_, analysis_);
   add_state_options(*point_, state_);
+  point_
+      ->add_option("--dimension", dimension_,
+                   "2 (plane strain) | 3 (3D lattice: --F with nine numbers or the stretches and "
+                   "--lambda3)")
+      ->capture_default_str();
   point_->add_option("--points-per-leg", path_points_, "samples per leg of the path")
       ->capture_default_str();
   point_->add_option("--output", output_, "CSV file of the branches (optional)");
@@ -182,7 +191,9 @@ int Commands::run() {
 
 int Commands::run_map() {
   require_output(output_);
-  const DiscretisationSpec spec = disc_.to_spec(2);
+  if (dimension_ != 2 && dimension_ != 3)
+    throw InvalidInput("--dimension = " + std::to_string(dimension_) + ": allowed 2, 3");
+  const DiscretisationSpec spec = disc_.to_spec(dimension_);
   const Material material = material_.to_material();
   const StabilityOptions options = analysis_.to_options();
   MapRequest request = map_grid_.to_request();
@@ -283,6 +294,9 @@ int Commands::run_exact() {
 }
 
 int Commands::run_point() {
+  if (dimension_ == 3) return run_point_3d();
+  if (dimension_ != 2)
+    throw InvalidInput("--dimension = " + std::to_string(dimension_) + ": allowed 2, 3");
   const DiscretisationSpec spec = disc_.to_spec(2);
   const Material material = material_.to_material();
   const StabilityOptions options = analysis_.to_options();
@@ -452,6 +466,84 @@ int Commands::run_figure1() {
   std::cout << "wrote " << figure_dir_
             << "/figure1a.png, figure1a.svg, figure1b.png, figure1b.svg in "
             << fmt(seconds_since(t_all)) << " s\n";
+  return 0;
+}
+
+// The 3D state: verdict, growth, critical k, polarisation, the points' F_q, the material; JSON
+// with --output (the branch path G-X-M-Y-G is the 2D one: no branches in 3D).
+int Commands::run_point_3d() {
+  const DiscretisationSpec spec = disc_.to_spec(3);
+  const Material material = material_.to_material();
+  const StabilityOptions options = analysis_.to_options();
+  if (!plot_.empty())
+    throw InvalidInput("--plot draws the 2D branch path: not with --dimension 3 (use --output "
+                       "for the JSON record)");
+  const Mat<3> F = state_.to_F3();
+  auto vec_text = [](const auto& v) {
+    std::string t = "(";
+    for (int a = 0; a < v.size(); ++a)
+      t += (a ? ", " : "") + fmt(v(a));
+    return t + ")";
+  };
+  std::string F_text = "[";
+  for (int i = 0; i < 3; ++i)
+    F_text += (i ? ", " : "") + vec_text(Vec<3>(F.row(i).transpose()));
+  F_text += "]";
+  const auto t0 = std::chrono::steady_clock::now();
+  const StateAnalyser<3> analyser(spec, material, options);
+  const StateResult<3> res = analyser.analyse(F);
+  const double seconds = seconds_since(t0);
+  const StateResult<3> ex = exact_state<3>(material, spec.density, F, options.zero_tolerance);
+  std::cout << "state F = " << F_text << " (3D, " << to_string(spec.arrangement) << " lattice)\n"
+            << "verdict: " << to_string(res.verdict) << "\n";
+  nlohmann::json carried = nlohmann::json::array();
+  if (res.verdict == Verdict::degenerate) {
+    std::cout << "reason: " << res.reason << "\n";
+  } else {
+    std::cout << "min Re(mu)/(mu0 V0 |k|^2) = " << fmt(res.min_normalised)
+              << "\ngrowth rate Im(omega) = " << fmt(res.growth_rate) << " 1/s"
+              << "\ncritical k = " << vec_text(res.k_critical)
+              << " rad/m = " << vec_text(Vec<3>(res.k_critical * spec.spacing / M_PI)) << " pi/h"
+              << "\npolarisation |g| components = " << vec_text(Vec<3>(res.polarisation.cwiseAbs()))
+              << "\n";
+    for (const CellPointState<3>& p : cell_point_states<3>(spec, material, F)) {
+      std::string row = "[";
+      for (int i = 0; i < 3; ++i)
+        row += (i ? ", " : "") + vec_text(Vec<3>(p.F.row(i).transpose()));
+      std::cout << (p.stress_point ? "stress point" : "particle")
+                << " at X/h = " << vec_text(Vec<3>(p.X / spec.spacing)) << ": F_q = " << row
+                << "]\n";
+      carried.push_back(
+          {{"kind", p.stress_point ? "stress point" : "particle"},
+           {"X_over_h", {p.X(0) / spec.spacing, p.X(1) / spec.spacing, p.X(2) / spec.spacing}},
+           {"F",
+            {{p.F(0, 0), p.F(0, 1), p.F(0, 2)},
+             {p.F(1, 0), p.F(1, 1), p.F(1, 2)},
+             {p.F(2, 0), p.F(2, 1), p.F(2, 2)}}}});
+    }
+  }
+  std::cout << "exact material: " << to_string(ex.verdict)
+            << " (min Q / mu0 = " << fmt(ex.min_normalised) << ")\n"
+            << "analysed in " << fmt(seconds) << " s (" << analyser.samples().size()
+            << " wave vectors sampled)\n";
+  if (output_.empty()) return 0;
+  nlohmann::json j = provenance(argc_, argv_);
+  j["what"] = "3D state analysis";
+  j["discretisation"] = to_json(spec);
+  j["material"] = to_json(material);
+  j["analysis"] = to_json(options);
+  j["state"] = {
+      {"F",
+       {{F(0, 0), F(0, 1), F(0, 2)}, {F(1, 0), F(1, 1), F(1, 2)}, {F(2, 0), F(2, 1), F(2, 2)}}}};
+  j["verdict"] = to_string(res.verdict);
+  j["reason"] = res.reason;
+  j["growth_rate_per_s"] = res.growth_rate;
+  j["min_normalised"] = res.min_normalised;
+  j["critical_k_rad_per_m"] = {res.k_critical(0), res.k_critical(1), res.k_critical(2)};
+  j["quadrature_points_carry"] = carried;
+  j["material_verdict"] = to_string(ex.verdict);
+  write_file_atomically(output_, j.dump(2) + "\n");
+  std::cout << "wrote " << output_ << "\n";
   return 0;
 }
 

@@ -38,6 +38,7 @@ private:
   std::string lambda1_ = "0.5:3:51"; // figure1: its lo:hi (n from --resolution)
   double l1_ = 1.0, l2_ = 1.0, stretch_ = 1.0;
   StateOptions state_; // point: any plane F
+  int dimension_ = 2;  // map, point: 2 (plane strain) or 3
   std::string output_;
   std::string plot_;
   double boundary_tolerance_ = 1e-3;
@@ -58,6 +59,7 @@ private:
   int run_map();
   int run_exact();
   int run_point();
+  int run_point_3d();
   int run_figure1();
   int run_chain();
   int run_run();

@@ -1,6 +1,7 @@
 #include "map_job.hpp"
 
 #include <chrono>
+#include <memory>
 #include <sstream>
 
 namespace mfstab::cli {
@@ -16,7 +17,7 @@ nlohmann::json to_json(const MapRequest& r) {
       {"axes", to_string(r.axes)},
       {"lambda1", {{"lo", r.lambda1.lo}, {"hi", r.lambda1.hi}, {"n", r.lambda1.n}}},
       {r.axis_name(1), {{"lo", r.lambda2.lo}, {"hi", r.lambda2.hi}, {"n", r.lambda2.n}}},
-      {"lambda3", 1.0},
+      {"lambda3", r.lambda3},
       {"rotation_rad", r.rotation},
       {"state", "F = R(rotation) [[lambda1, gamma], [0, lambda2]] R(rotation)^T"},
       {"boundary_tolerance", r.boundary_tolerance},
@@ -36,6 +37,7 @@ MapRequest request_from_json(const nlohmann::json& g) {
   r.lambda2 = range(r.axes == MapAxes::stretches ? "lambda2" : "gamma");
   if (r.axes == MapAxes::stretch_shear) r.fixed_lambda2 = g.at("lambda2").get<double>();
   r.rotation = g.value("rotation_rad", 0.0);
+  r.lambda3 = g.value("lambda3", 1.0);
   r.boundary_tolerance = g.at("boundary_tolerance").get<double>();
   return r;
 }
@@ -47,18 +49,40 @@ nlohmann::json verdict_counts(const StabilityMap& m) {
           {"degenerate", m.count(Verdict::degenerate)}};
 }
 
+MapStates map_states(const DiscretisationSpec& spec, const Material& material,
+                     const StabilityOptions& options, double lambda3) {
+  MapStates s;
+  const double rho0 = spec.density, tol = options.zero_tolerance;
+  if (spec.dim == 3) {
+    auto analyser = std::make_shared<const StateAnalyser<3>>(spec, material, options);
+    s.method = in_plane([analyser](const Mat<3>& F) { return analyser->analyse(F); }, lambda3);
+    s.exact = in_plane(
+        [material, rho0, tol](const Mat<3>& F) { return exact_state<3>(material, rho0, F, tol); },
+        lambda3);
+    return s;
+  }
+  if (lambda3 != 1.0)
+    throw InvalidInput("lambda3 = " + num(lambda3) +
+                       " with a 2D analysis: plane strain has "
+                       "lambda3 = 1 (use --dimension 3)");
+  auto analyser = std::make_shared<const StateAnalyser<2>>(spec, material, options);
+  s.method = [analyser](const Mat<2>& F) { return analyser->analyse(F); };
+  s.exact = [material, rho0, tol](const Mat<2>& F) {
+    return exact_state<2>(material, rho0, F, tol);
+  };
+  return s;
+}
+
 MapRun run_method_map(const DiscretisationSpec& spec, const Material& material,
                       const StabilityOptions& options, const MapRequest& request) {
   MapRun r;
   const auto t0 = std::chrono::steady_clock::now();
-  const StateAnalyser<2> analyser(spec, material, options);
-  r.map = compute_map(request, [&](const Mat<2>& F) { return analyser.analyse(F); });
+  const MapStates states = map_states(spec, material, options, request.lambda3);
+  r.map = compute_map(request, states.method);
   r.seconds = seconds_since(t0);
   if (request.tile_count > 1) return r; // compared with the exact domain once merged
   const auto t1 = std::chrono::steady_clock::now();
-  r.exact = compute_map(request, [&](const Mat<2>& F) {
-    return exact_state<2>(material, spec.density, F, options.zero_tolerance);
-  });
+  r.exact = compute_map(request, states.exact);
   r.exact_seconds = seconds_since(t1);
   r.area = misclassified_area(r.map, r.exact);
   return r;
@@ -94,11 +118,9 @@ std::size_t read_verdicts(const std::string& rows, StabilityMap& map, std::size_
 double finish_joined_map(StabilityMap& map, const std::string& csv, const DiscretisationSpec& spec,
                          const Material& material, const StabilityOptions& options,
                          nlohmann::json sidecar, const std::string& output) {
-  const StateAnalyser<2> analyser(spec, material, options);
-  locate_boundary(map, [&](const Mat<2>& F) { return analyser.analyse(F); });
-  const StabilityMap exact = compute_map(map.request, [&](const Mat<2>& F) {
-    return exact_state<2>(material, spec.density, F, options.zero_tolerance);
-  });
+  const MapStates states = map_states(spec, material, options, map.request.lambda3);
+  locate_boundary(map, states.method);
+  const StabilityMap exact = compute_map(map.request, states.exact);
   const double area = misclassified_area(map, exact);
   sidecar["misclassified_area_vs_exact"] = area;
   write_file_atomically(output, csv);

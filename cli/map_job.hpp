@@ -17,6 +17,14 @@ nlohmann::json to_json(const MapRequest& r);
 MapRequest request_from_json(const nlohmann::json& grid);
 nlohmann::json verdict_counts(const StabilityMap& m);
 
+/// The state functions of a map: the method (2D, or 3D at lambda3 through in_plane) and the exact
+/// material. Safe to call from several threads.
+struct MapStates {
+  StateFunction method, exact;
+};
+MapStates map_states(const DiscretisationSpec& spec, const Material& material,
+                     const StabilityOptions& options, double lambda3);
+
 struct MapRun {
   StabilityMap map, exact;
   double seconds = 0.0, exact_seconds = 0.0, area = 0.0;

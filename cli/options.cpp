@@ -92,19 +92,55 @@ MapRequest MapGridOptions::to_request() const {
   if (!std::isfinite(rotation_deg) || std::abs(rotation_deg) > 360.0)
     throw InvalidInput("--rotation = " + num(rotation_deg) + " degrees: allowed -360 to 360");
   r.rotation = rotation_deg * degree;
+  r.lambda3 = lambda3;
   r.boundary_tolerance = boundary_tolerance;
   r.threads = threads;
   r.validate();
   return r;
 }
 
-Mat<2> StateOptions::to_F() const {
+namespace {
+
+std::vector<double> parse_list(const std::string& text, const std::string& name) {
+  std::stringstream ss(text);
+  std::string item;
+  std::vector<double> v;
+  while (std::getline(ss, item, ','))
+    v.push_back(parse_number(item, name + " entry"));
+  return v;
+}
+
+} // namespace
+
+Mat<3> StateOptions::to_F3() const {
+  Mat<3> M = Mat<3>::Zero();
   if (!F.empty()) {
-    std::stringstream ss(F);
-    std::string item;
-    std::vector<double> v;
-    while (std::getline(ss, item, ','))
-      v.push_back(parse_number(item, "--F entry"));
+    const std::vector<double> v = parse_list(F, "--F");
+    if (v.size() != 9)
+      throw InvalidInput("--F = '" + F + "': expected nine numbers F11,F12,F13,F21,...,F33 (3D)");
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j)
+        M(i, j) = v[3 * i + j];
+  } else {
+    if (!std::isfinite(rotation_deg) || std::abs(rotation_deg) > 360.0)
+      throw InvalidInput("--rotation = " + num(rotation_deg) + " degrees: allowed -360 to 360");
+    if (!(lambda3 > 0.0) || !std::isfinite(lambda3))
+      throw InvalidInput("--lambda3 = " + num(lambda3) + ": must be positive and finite");
+    M.topLeftCorner<2, 2>() = plane_state(lambda1, lambda2, shear, rotation_deg * degree);
+    M(2, 2) = lambda3;
+  }
+  if (!(M.determinant() > 0.0))
+    throw InvalidInput("--F = '" + F + "': det F = " + num(M.determinant()) + ", must be positive");
+  return M;
+}
+
+Mat<2> StateOptions::to_F() const {
+  if (lambda3 != 1.0)
+    throw InvalidInput("--lambda3 = " + num(lambda3) +
+                       " with a 2D analysis: plane strain has "
+                       "lambda3 = 1 (use --dimension 3)");
+  if (!F.empty()) {
+    const std::vector<double> v = parse_list(F, "--F");
     if (v.size() != 4)
       throw InvalidInput("--F = '" + F + "': expected four numbers F11,F12,F21,F22 (2D)");
     Mat<2> M;
@@ -127,8 +163,11 @@ void add_state_options(CLI::App& app, StateOptions& o) {
   app.add_option("--rotation", o.rotation_deg,
                  "angle of the stretch axes to the lattice axes, degrees (anticlockwise)")
       ->capture_default_str();
+  app.add_option("--lambda3", o.lambda3, "out-of-plane stretch (--dimension 3)")
+      ->capture_default_str();
   app.add_option("--F", o.F,
-                 "the full deformation gradient F11,F12,F21,F22 (replaces the four above)");
+                 "the full deformation gradient row by row: F11,F12,F21,F22 (2D) or nine numbers "
+                 "(3D); replaces the stretches, shear and rotation");
 }
 
 void add_map_grid_options(CLI::App& app, MapGridOptions& o) {
@@ -144,6 +183,8 @@ void add_map_grid_options(CLI::App& app, MapGridOptions& o) {
       ->capture_default_str();
   app.add_option("--rotation", o.rotation_deg,
                  "angle of the stretch axes to the lattice axes, degrees (anticlockwise)")
+      ->capture_default_str();
+  app.add_option("--lambda3", o.lambda3, "out-of-plane stretch of a 3D map (--dimension 3)")
       ->capture_default_str();
   app.add_option("--boundary-tolerance", o.boundary_tolerance, "bisection tolerance on lambda")
       ->capture_default_str();

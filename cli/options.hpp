@@ -48,6 +48,7 @@ struct MapGridOptions {
   std::string lambda1 = "0.5:3:51", lambda2 = "0.5:3:51";
   std::string axes = "lambda1:lambda2", gamma = "-0.5:0.5:51";
   double rotation_deg = 0.0;
+  double lambda3 = 1.0; // with --dimension 3
   double boundary_tolerance = 1e-3;
   int threads = 0;
   MapRequest to_request() const;
@@ -59,9 +60,11 @@ void add_map_grid_options(CLI::App& app, MapGridOptions& o);
 /// One state's deformation gradient from --lambda1, --lambda2, --shear, --rotation (degrees), or
 /// --F (four numbers F11,F12,F21,F22, which then replace the others).
 struct StateOptions {
-  double lambda1 = 1.0, lambda2 = 1.0, shear = 0.0, rotation_deg = 0.0;
+  double lambda1 = 1.0, lambda2 = 1.0, lambda3 = 1.0, shear = 0.0, rotation_deg = 0.0;
   std::string F;
   Mat<2> to_F() const;
+  /// 3D: --F with nine numbers (row by row), or [[plane state, 0], [0, lambda3]].
+  Mat<3> to_F3() const;
 };
 void add_state_options(CLI::App& app, StateOptions& o);
 void add_material_options(CLI::App& app, MaterialOptions& o);

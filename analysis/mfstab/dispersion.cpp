@@ -9,9 +9,12 @@
 namespace mfstab {
 
 void DiscretisationSpec::validate() const {
-  if (dim != 1 && dim != 2)
-    throw InvalidInput("dimension " + std::to_string(dim) +
-                       ": the dispersion analysis supports 1 and 2");
+  if (dim < 1 || dim > 3)
+    throw InvalidInput("dimension " + std::to_string(dim) + ": allowed 1, 2, 3");
+  if (dim == 2 && arrangement == Arrangement::tetrahedra)
+    throw InvalidInput("arrangement 'tetrahedra' is 3D: in 2D allowed are centre, triangles");
+  if (dim == 3 && arrangement == Arrangement::triangles)
+    throw InvalidInput("arrangement 'triangles' is 2D: in 3D allowed are centre, tetrahedra");
   if (!(spacing > 0.0) || !std::isfinite(spacing))
     throw InvalidInput("particle spacing h = " + num(spacing) + " m: must be positive");
   if (!(density > 0.0) || !std::isfinite(density))
@@ -27,8 +30,11 @@ template <int dim>
 ParticleModel<dim> periodic_patch(const DiscretisationSpec& spec, int cells) {
   if constexpr (dim == 1) {
     return make_chain(cells, spec.spacing, spec.integration, true);
-  } else {
+  } else if constexpr (dim == 2) {
     return make_lattice(spec.arrangement, cells, cells, spec.spacing, spec.integration, true);
+  } else {
+    return make_lattice(spec.arrangement, cells, cells, cells, spec.spacing, spec.integration,
+                        true);
   }
 }
 
@@ -265,21 +271,30 @@ ComplexMat<dim> LagrangianSymbol<dim>::matrix(const std::vector<Tensor4<3>>& A,
 
 template ParticleModel<1> periodic_patch<1>(const DiscretisationSpec&, int);
 template ParticleModel<2> periodic_patch<2>(const DiscretisationSpec&, int);
+template ParticleModel<3> periodic_patch<3>(const DiscretisationSpec&, int);
 template int patch_cells_needed<1>(const DiscretisationSpec&, const Mat<1>&);
 template int patch_cells_needed<2>(const DiscretisationSpec&, const Mat<2>&);
+template int patch_cells_needed<3>(const DiscretisationSpec&, const Mat<3>&);
 template std::vector<StiffnessBlock<1>> stiffness_blocks<1>(const DiscretisationSpec&,
                                                             const Material&, const Mat<1>&);
 template std::vector<StiffnessBlock<2>> stiffness_blocks<2>(const DiscretisationSpec&,
                                                             const Material&, const Mat<2>&);
+template std::vector<StiffnessBlock<3>> stiffness_blocks<3>(const DiscretisationSpec&,
+                                                            const Material&, const Mat<3>&);
 template Vec<1> base_state_residual<1>(const DiscretisationSpec&, const Material&, const Mat<1>&);
 template Vec<2> base_state_residual<2>(const DiscretisationSpec&, const Material&, const Mat<2>&);
+template Vec<3> base_state_residual<3>(const DiscretisationSpec&, const Material&, const Mat<3>&);
 template std::vector<CellPointState<1>> cell_point_states<1>(const DiscretisationSpec&,
                                                              const Material&, const Mat<1>&);
 template std::vector<CellPointState<2>> cell_point_states<2>(const DiscretisationSpec&,
                                                              const Material&, const Mat<2>&);
+template std::vector<CellPointState<3>> cell_point_states<3>(const DiscretisationSpec&,
+                                                             const Material&, const Mat<3>&);
 template ComplexMat<1> dispersion_matrix<1>(const std::vector<StiffnessBlock<1>>&, const Vec<1>&);
 template ComplexMat<2> dispersion_matrix<2>(const std::vector<StiffnessBlock<2>>&, const Vec<2>&);
+template ComplexMat<3> dispersion_matrix<3>(const std::vector<StiffnessBlock<3>>&, const Vec<3>&);
 template class LagrangianSymbol<1>;
 template class LagrangianSymbol<2>;
+template class LagrangianSymbol<3>;
 
 } // namespace mfstab

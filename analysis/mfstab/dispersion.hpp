@@ -29,8 +29,8 @@ namespace mfstab {
 
 /// Everything `mfstab map` needs to describe the discretisation.
 struct DiscretisationSpec {
-  int dim = 2;                                   // 1 (chain) or 2 (lattice)
-  Arrangement arrangement = Arrangement::centre; // 2D only
+  int dim = 2;                                   // 1 (chain), 2 or 3 (lattices)
+  Arrangement arrangement = Arrangement::centre; // 2D: centre, triangles; 3D: centre, tetrahedra
   Integration integration = Integration::stress_points;
   KernelSettings kernel;
   double spacing = 1.0e-3; // h (m)

@@ -2,6 +2,9 @@
 
 #include "mfstab/types.hpp"
 
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+
 #include <lapacke.h>
 
 namespace mfstab {
@@ -37,8 +40,22 @@ std::vector<std::complex<double>> lapack_eigenvalues(const ComplexDynMat& D, boo
 template <int n>
 std::array<std::complex<double>, n>
 small_eigenvalues(const Eigen::Matrix<std::complex<double>, n, n>& D, bool hermitian) {
-  static_assert(n == 1 || n == 2, "closed forms for 1 x 1 and 2 x 2 only");
-  if constexpr (n == 1) {
+  static_assert(n >= 1 && n <= 3, "small matrices: 1 x 1, 2 x 2, 3 x 3");
+  if constexpr (n == 3) {
+    // Eigen's solvers (tested equal to LAPACK): Hermitian ascending, general by ascending real part
+    std::array<std::complex<double>, 3> mu;
+    if (hermitian) {
+      const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3cd> es(D, Eigen::EigenvaluesOnly);
+      for (int a = 0; a < 3; ++a)
+        mu[a] = es.eigenvalues()(a);
+    } else {
+      const Eigen::ComplexEigenSolver<Eigen::Matrix3cd> es(D, false);
+      for (int a = 0; a < 3; ++a)
+        mu[a] = es.eigenvalues()(a);
+      std::sort(mu.begin(), mu.end(), [](auto x, auto y) { return x.real() < y.real(); });
+    }
+    return mu;
+  } else if constexpr (n == 1) {
     return {hermitian ? std::complex<double>(D(0, 0).real(), 0.0) : D(0, 0)};
   } else {
     if (hermitian) {
@@ -68,7 +85,12 @@ template <int n>
 Eigen::Matrix<std::complex<double>, n, 1>
 small_eigenvector(const Eigen::Matrix<std::complex<double>, n, n>& D, std::complex<double> mu) {
   Eigen::Matrix<std::complex<double>, n, 1> v;
-  if constexpr (n == 1) {
+  if constexpr (n == 3) {
+    // null vector of D - mu I: the right singular vector of the least singular value
+    const Eigen::Matrix3cd A = D - mu * Eigen::Matrix3cd::Identity();
+    const Eigen::JacobiSVD<Eigen::Matrix3cd> svd(A, Eigen::ComputeFullV);
+    v = svd.matrixV().col(2);
+  } else if constexpr (n == 1) {
     v(0) = 1.0;
   } else {
     // (D - mu I) v = 0: take the row of larger norm, v orthogonal to it
@@ -86,6 +108,10 @@ template std::array<std::complex<double>, 1>
 small_eigenvalues<1>(const Eigen::Matrix<std::complex<double>, 1, 1>&, bool);
 template std::array<std::complex<double>, 2>
 small_eigenvalues<2>(const Eigen::Matrix<std::complex<double>, 2, 2>&, bool);
+template std::array<std::complex<double>, 3>
+small_eigenvalues<3>(const Eigen::Matrix<std::complex<double>, 3, 3>&, bool);
+template Eigen::Matrix<std::complex<double>, 3, 1>
+small_eigenvector<3>(const Eigen::Matrix<std::complex<double>, 3, 3>&, std::complex<double>);
 template Eigen::Matrix<std::complex<double>, 1, 1>
 small_eigenvector<1>(const Eigen::Matrix<std::complex<double>, 1, 1>&, std::complex<double>);
 template Eigen::Matrix<std::complex<double>, 2, 1>

@@ -2,6 +2,7 @@
 
 #include "mfstab/eigenvalues.hpp"
 
+#include <array>
 #include <cmath>
 
 namespace mfstab {
@@ -63,7 +64,7 @@ StateAnalyser<dim>::StateAnalyser(DiscretisationSpec spec, Material material,
   if constexpr (dim == 1) {
     for (int i = 1; i <= n; ++i)
       k_.push_back(Vec<1>(i * dk));
-  } else {
+  } else if constexpr (dim == 2) {
     for (int j = 0; j <= n; ++j)
       for (int i = -n + 1; i <= n; ++i) {
         if (i == 0 && j == 0) continue;
@@ -71,25 +72,45 @@ StateAnalyser<dim>::StateAnalyser(DiscretisationSpec spec, Material material,
         if (j == n && i < 0) continue; // k2 = pi/h is the same line as k2 = -pi/h
         k_.push_back(Vec<2>(i * dk, j * dk));
       }
+  } else {
+    // the half k3 >= 0; on the plane k3 = 0 the half (k2, k1) > 0 lexicographically
+    for (int l = 0; l <= n; ++l)
+      for (int j = -n + 1; j <= n; ++j)
+        for (int i = -n + 1; i <= n; ++i) {
+          if (l == 0 && (j < 0 || (j == 0 && i <= 0))) continue;
+          k_.push_back(Vec<3>(i * dk, j * dk, l * dk));
+        }
   }
-  for (std::size_t n = 0; n < k_.size(); ++n)
-    if (k_[n](0) >= 0.0) quarter_.push_back(n);
-  if constexpr (dim == 2) {
-    // Mirror test on one cell of the patch: every quadrature point (offset, volume) has its image
-    // under X1 -> -X1, modulo the lattice.
-    const ParticleModel<2> cell = periodic_patch<2>(spec_, 3);
-    mirror_ = true;
-    for (const auto& a : cell.quadrature) {
-      bool found = false;
-      for (const auto& b : cell.quadrature) {
-        Vec<2> d = Vec<2>(-a.X(0), a.X(1)) - b.X;
-        d(0) -= spec_.spacing * std::round(d(0) / spec_.spacing);
-        d(1) -= spec_.spacing * std::round(d(1) / spec_.spacing);
-        if (d.norm() < 1e-9 * spec_.spacing && std::abs(a.volume - b.volume) <= 1e-12 * a.volume)
-          found = true;
+  // Mirror test on one cell of the patch for each axis a < dim - 1: every quadrature point
+  // (offset, volume) has its image under X_a -> -X_a, modulo the lattice.
+  std::array<bool, 3> mirror_axis{false, false, false};
+  if constexpr (dim >= 2) {
+    const ParticleModel<dim> cell = periodic_patch<dim>(spec_, 3);
+    for (int axis = 0; axis < dim - 1; ++axis) {
+      mirror_axis[axis] = true;
+      for (const auto& a : cell.quadrature) {
+        bool found = false;
+        for (const auto& b : cell.quadrature) {
+          Vec<dim> d = a.X;
+          d(axis) = -d(axis);
+          d -= b.X;
+          for (int c = 0; c < dim; ++c)
+            d(c) -= spec_.spacing * std::round(d(c) / spec_.spacing);
+          if (d.norm() < 1e-9 * spec_.spacing && std::abs(a.volume - b.volume) <= 1e-12 * a.volume)
+            found = true;
+        }
+        mirror_axis[axis] = mirror_axis[axis] && found;
       }
-      mirror_ = mirror_ && found;
     }
+  }
+  mirror_ = dim >= 2;
+  for (int axis = 0; axis < dim - 1; ++axis)
+    mirror_ = mirror_ && mirror_axis[axis];
+  for (std::size_t m = 0; m < k_.size(); ++m) {
+    bool reduced = true;
+    for (int axis = 0; axis < dim - 1; ++axis)
+      reduced = reduced && k_[m](axis) >= 0.0;
+    if (reduced) quarter_.push_back(m);
   }
   if (closed_form()) {
     symbol_.emplace(spec_);
@@ -182,8 +203,12 @@ StateResult<dim> StateAnalyser<dim>::analyse(const Mat<dim>& F) const {
   double best_r = 1e300, best_g = -1.0;
   std::size_t arg_r = 0, arg_g = 0;
   res.min_omega2 = 1e300;
-  const bool quarter = options_.use_symmetry && mirror_ && (dim == 1 || F(0, dim - 1) == 0.0) &&
-                       (dim == 1 || F(dim - 1, 0) == 0.0);
+  // the reduced zone needs F to commute with every mirror: F diagonal
+  bool diagonal = true;
+  for (int a = 0; a < dim; ++a)
+    for (int b = 0; b < dim; ++b)
+      diagonal = diagonal && (a == b || F(a, b) == 0.0);
+  const bool quarter = options_.use_symmetry && mirror_ && diagonal;
   const std::size_t count = quarter ? quarter_.size() : k_.size();
   for (std::size_t c = 0; c < count; ++c) {
     const std::size_t n = quarter ? quarter_[c] : c;
@@ -277,7 +302,9 @@ StateResult<dim> exact_state(const Material& material, double density, const Mat
 
 template StateResult<1> exact_state<1>(const Material&, double, const Mat<1>&, double);
 template StateResult<2> exact_state<2>(const Material&, double, const Mat<2>&, double);
+template StateResult<3> exact_state<3>(const Material&, double, const Mat<3>&, double);
 template class StateAnalyser<1>;
 template class StateAnalyser<2>;
+template class StateAnalyser<3>;
 
 } // namespace mfstab

@@ -61,6 +61,25 @@ std::string MapRequest::axis_name(int axis) const {
   return axes == MapAxes::stretches ? "lambda2" : "gamma";
 }
 
+StateFunction in_plane(std::function<StateResult<3>(const Mat<3>&)> state, double lambda3) {
+  return [state = std::move(state), lambda3](const Mat<2>& F2) {
+    Mat<3> F = Mat<3>::Zero();
+    F.topLeftCorner<2, 2>() = F2;
+    F(2, 2) = lambda3;
+    const StateResult<3> r = state(F);
+    StateResult<2> out;
+    out.verdict = r.verdict;
+    out.min_omega2 = r.min_omega2;
+    out.min_normalised = r.min_normalised;
+    out.growth_rate = r.growth_rate;
+    out.max_omega = r.max_omega;
+    out.k_critical = r.k_critical.head<2>();
+    out.polarisation = r.polarisation.head<2>();
+    out.reason = r.reason;
+    return out;
+  };
+}
+
 void MapRequest::validate() const {
   lambda1.validate("lambda1");
   lambda2.validate(axis_name(1), axes == MapAxes::stretches);
@@ -68,6 +87,8 @@ void MapRequest::validate() const {
     throw InvalidInput("fixed lambda2 = " + num(fixed_lambda2) + ": must be positive and finite");
   if (!std::isfinite(rotation))
     throw InvalidInput("rotation = " + num(rotation) + ": must be finite");
+  if (!(lambda3 > 0.0) || !std::isfinite(lambda3))
+    throw InvalidInput("lambda3 = " + num(lambda3) + ": must be positive and finite");
   if (!(boundary_tolerance > 0.0))
     throw InvalidInput("boundary tolerance = " + num(boundary_tolerance) + ": must be > 0");
   if (threads < 0 || threads > 1024)

@@ -46,6 +46,7 @@ struct MapRequest {
   MapAxes axes = MapAxes::stretches;
   double fixed_lambda2 = 1.0; // lambda2 of a stretch_shear map
   double rotation = 0.0;      // theta, radians: the stretch axes against the lattice axes
+  double lambda3 = 1.0;       // out-of-plane stretch of a 3D analysis (in_plane); 1 in 2D
   /// The deformation gradient at axis values (a, b).
   Mat<2> state(double a, double b) const;
   /// "lambda1", and "lambda2" or "gamma".
@@ -75,6 +76,11 @@ struct StabilityMap {
 };
 
 using StateFunction = std::function<StateResult<2>(const Mat<2>&)>;
+
+/// A 3D analysis seen by a map over in-plane states: the map's F2 becomes F = [[F2, 0], [0,
+/// lambda3]]; the result keeps its verdict and scalars and the in-plane components of k_critical
+/// and of the polarisation (the full 3D vectors: mfstab point --dimension 3).
+StateFunction in_plane(std::function<StateResult<3>(const Mat<3>&)> state, double lambda3);
 
 /// Runs the map (the states of its tile; the boundary too for a whole map). `state` must be safe to
 /// call from several threads at once.

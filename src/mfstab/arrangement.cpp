@@ -3,13 +3,23 @@
 namespace mfstab {
 
 std::string to_string(Arrangement a) {
-  return a == Arrangement::centre ? "centre" : "triangles";
+  switch (a) {
+  case Arrangement::centre:
+    return "centre";
+  case Arrangement::triangles:
+    return "triangles";
+  case Arrangement::tetrahedra:
+    return "tetrahedra";
+  }
+  return "?";
 }
 
 Arrangement arrangement_from_string(const std::string& name) {
   if (name == "centre") return Arrangement::centre;
   if (name == "triangles") return Arrangement::triangles;
-  throw InvalidInput("unknown arrangement '" + name + "': allowed are centre, triangles");
+  if (name == "tetrahedra") return Arrangement::tetrahedra;
+  throw InvalidInput("unknown arrangement '" + name +
+                     "': allowed are centre, triangles (2D), tetrahedra (3D)");
 }
 
 namespace {
@@ -144,9 +154,63 @@ SimplexMesh<2> make_triangulated_lattice_mesh(int n1, int n2, double h, bool per
 
 ParticleModel<2> make_lattice(Arrangement arrangement, int n1, int n2, double h,
                               Integration integration, bool periodic) {
+  if (arrangement == Arrangement::tetrahedra)
+    throw InvalidInput("arrangement 'tetrahedra' is 3D: in 2D allowed are centre, triangles");
   if (arrangement == Arrangement::centre)
     return make_square_lattice(n1, n2, h, integration, periodic);
   return model_from_mesh(make_triangulated_lattice_mesh(n1, n2, h, periodic), integration, h);
+}
+
+SimplexMesh<3> make_tetrahedral_lattice_mesh(int n1, int n2, int n3, double h, bool periodic) {
+  check_lattice_size(n1, h, "number of cells n1");
+  check_lattice_size(n2, h, "number of cells n2");
+  check_lattice_size(n3, h, "number of cells n3");
+  if (periodic && (n1 < 3 || n2 < 3 || n3 < 3)) // vertices are minimal images
+    throw InvalidInput("periodic tetrahedral lattice of " + std::to_string(n1) + " x " +
+                       std::to_string(n2) + " x " + std::to_string(n3) +
+                       " cells: at least 3 x 3 x 3 needed");
+  SimplexMesh<3> mesh;
+  mesh.box.cell = Mat<3>::Identity();
+  const int n[3] = {n1, n2, n3};
+  for (int a = 0; a < 3; ++a) {
+    mesh.box.cell(a, a) = n[a] * h;
+    mesh.box.periodic[a] = periodic;
+  }
+  const int p1 = periodic ? n1 : n1 + 1, p2 = periodic ? n2 : n2 + 1, p3 = periodic ? n3 : n3 + 1;
+  for (int k = 0; k < p3; ++k)
+    for (int j = 0; j < p2; ++j)
+      for (int i = 0; i < p1; ++i)
+        mesh.nodes.emplace_back(i * h, j * h, k * h);
+  auto node = [&](int i, int j, int k) { return ((k % p3) * p2 + (j % p2)) * p1 + (i % p1); };
+  // Kuhn: one tetrahedron per ordering (a, b, c) of the axes, the path 0 -> e_a -> e_a + e_b -> 1
+  const int orders[6][3] = {{0, 1, 2}, {0, 2, 1}, {1, 0, 2}, {1, 2, 0}, {2, 0, 1}, {2, 1, 0}};
+  for (int k = 0; k < n3; ++k)
+    for (int j = 0; j < n2; ++j)
+      for (int i = 0; i < n1; ++i)
+        for (const auto& o : orders) {
+          int c[3] = {i, j, k};
+          std::array<int, 4> t;
+          t[0] = node(c[0], c[1], c[2]);
+          for (int s = 0; s < 3; ++s) {
+            ++c[o[s]];
+            t[s + 1] = node(c[0], c[1], c[2]);
+          }
+          // the odd orderings are left-handed: swap two vertices for a positive volume
+          const bool odd =
+              (o[0] == 0 && o[1] == 2) || (o[0] == 1 && o[1] == 0) || (o[0] == 2 && o[1] == 1);
+          if (odd) std::swap(t[1], t[2]);
+          mesh.elements.push_back(t);
+        }
+  return mesh;
+}
+
+ParticleModel<3> make_lattice(Arrangement arrangement, int n1, int n2, int n3, double h,
+                              Integration integration, bool periodic) {
+  if (arrangement == Arrangement::triangles)
+    throw InvalidInput("arrangement 'triangles' is 2D: in 3D allowed are centre, tetrahedra");
+  if (arrangement == Arrangement::centre)
+    return make_cubic_lattice(n1, n2, n3, h, integration, periodic);
+  return model_from_mesh(make_tetrahedral_lattice_mesh(n1, n2, n3, h, periodic), integration, h);
 }
 
 } // namespace mfstab

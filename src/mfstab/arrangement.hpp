@@ -5,6 +5,11 @@
 //   square/centre  2D square lattice, stress points at the cell centres; the combined set is a
 //   square
 //                  lattice rotated by 45 degrees, so V^M = V^S = h^2/2, V^0 = h^2.
+//   cubic/centre   3D simple cubic lattice, stress points at the cube centres (V^M = V^S = h^3/2).
+//   tetrahedra     3D simple cubic lattice, each cube split into the six tetrahedra around its
+//                  diagonal from (0,0,0) to (1,1,1) (Kuhn's triangulation, the same in every cube,
+//                  so the lattice stays one particle per cell); stress points and volumes by the
+//                  finite-element mapping: V^S = (101/128) h^3/6 at each centroid.
 //   triangles      2D square lattice, each cell split into two triangles along the diagonal from
 //                  (0,0) to (1,1); stress points and volumes by the finite-element mapping (eq.
 //                  11-12): V^S = h^2/3 at each centroid, V^M = h^2/3, V^0 = h^2.
@@ -20,7 +25,9 @@
 
 namespace mfstab {
 
-enum class Arrangement { centre, triangles };
+/// centre: cell-centre stress points (2D square, 3D cubic); triangles: 2D only; tetrahedra: 3D
+/// only.
+enum class Arrangement { centre, triangles, tetrahedra };
 std::string to_string(Arrangement a);
 Arrangement arrangement_from_string(const std::string& name);
 
@@ -40,8 +47,14 @@ ParticleModel<3> make_cubic_lattice(int n1, int n2, int n3, double h, Integratio
 /// The triangle mesh of an n1 x n2 square lattice (two triangles per cell).
 SimplexMesh<2> make_triangulated_lattice_mesh(int n1, int n2, double h, bool periodic);
 
-/// Either arrangement by name.
+/// The tetrahedral mesh of an n1 x n2 x n3 cubic lattice (six Kuhn tetrahedra per cube).
+SimplexMesh<3> make_tetrahedral_lattice_mesh(int n1, int n2, int n3, double h, bool periodic);
+
+/// Either 2D arrangement by name (centre, triangles).
 ParticleModel<2> make_lattice(Arrangement arrangement, int n1, int n2, double h,
+                              Integration integration, bool periodic);
+/// Either 3D arrangement by name (centre, tetrahedra).
+ParticleModel<3> make_lattice(Arrangement arrangement, int n1, int n2, int n3, double h,
                               Integration integration, bool periodic);
 
 } // namespace mfstab

@@ -130,4 +130,18 @@ check "unknown axes list the allowed ones" grep -q "allowed are lambda1:lambda2,
 check "Eulerian SPH is refused with the reason" grep -q "gradient 'sph' with the Eulerian kernel" "$work/err.txt"
 check "no file after refused options" test ! -e "$work/bad.csv"
 
+# 3D lattices: one state and a map over (lambda1, lambda2) at lambda3.
+"$mfstab" point --dimension 3 --arrangement tetrahedra --F 1.05,0.1,0,0,0.98,0,0,0,1.01 --k-samples 4 --output "$work/p3.json" > "$work/p3.txt"
+check "3D point exits 0 and names the lattice" grep -q "(3D, tetrahedra lattice)" "$work/p3.txt"
+check "3D point JSON records the full F" grep -q '"quadrature_points_carry"' "$work/p3.json"
+"$mfstab" map --dimension 3 --lambda3 1.2 --lambda1 0.8:2:3 --lambda2 0.8:2:3 --k-samples 4 --output "$work/m3.csv" > /dev/null
+check "3D map exits 0" test $? -eq 0
+check "3D map sidecar records lambda3 and dim 3" grep -q '"lambda3": 1.2' "$work/m3.csv.json"
+"$mfstab" map --lambda3 1.2 --output "$work/bad.csv" 2> "$work/err.txt"
+check "lambda3 != 1 in 2D is refused" grep -q "plane strain has lambda3 = 1" "$work/err.txt"
+"$mfstab" point --dimension 3 --arrangement triangles 2> "$work/err.txt"
+check "a 2D arrangement in 3D is refused" grep -q "arrangement 'triangles' is 2D" "$work/err.txt"
+"$mfstab" point --dimension 4 2> "$work/err.txt"
+check "dimension 4 is refused" grep -q "dimension = 4: allowed 2, 3" "$work/err.txt"
+
 exit $fail
