@@ -128,5 +128,33 @@ int main(int argc, char** argv) {
                 cells, cells, 1e3 * patch, patch / lag_fast, 1e6 * lag_fast,
                 to_string(r.verdict).c_str());
   }
+  // 3D states (the analyser built once, as in a map; its construction timed apart).
+  std::printf("3D, one state (single thread; construction of the analyser apart):\n");
+  for (int ks : {8, 16}) {
+    for (Arrangement arr : {Arrangement::centre, Arrangement::tetrahedra})
+      for (KernelFrame frame : {KernelFrame::lagrangian, KernelFrame::eulerian}) {
+        if (frame == KernelFrame::eulerian && ks == 16) continue;
+        DiscretisationSpec s = spec(frame, Integration::stress_points);
+        s.dim = 3;
+        s.arrangement = arr;
+        StabilityOptions o;
+        o.k_samples = ks;
+        double t0 = now();
+        const StateAnalyser<3> an(s, mat, o);
+        const double build = now() - t0;
+        const int repeats = frame == KernelFrame::lagrangian ? 50 : 3;
+        t0 = now();
+        for (int r = 0; r < repeats; ++r) {
+          const Mat<3> F = Vec<3>(0.9 + 0.2 * r / repeats, 1.05, 0.98).asDiagonal();
+          volatile double sink = an.analyse(F).min_normalised;
+          (void)sink;
+        }
+        const double t = (now() - t0) / repeats;
+        std::printf("  %-10s %-10s k-samples %2d (%5zu k): %9.2f ms per state (target %s), "
+                    "analyser built in %7.1f ms\n",
+                    to_string(frame).c_str(), to_string(arr).c_str(), ks, an.samples().size(),
+                    1e3 * t, frame == KernelFrame::lagrangian ? "2 ms" : "30 ms", 1e3 * build);
+      }
+  }
   return 0;
 }
