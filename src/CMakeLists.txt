@@ -9,6 +9,7 @@ add_library(mfstab_core
   mfstab/finite_element_mapping.cpp
   mfstab/gmsh_reader.cpp
   mfstab/arrangement.cpp
+  mfstab/discretisation.cpp
   mfstab/internal_force.cpp)
 add_library(mfstab::core ALIAS mfstab_core)
 target_include_directories(mfstab_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

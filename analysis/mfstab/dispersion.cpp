@@ -8,30 +8,6 @@
 
 namespace mfstab {
 
-void DiscretisationSpec::validate() const {
-  if (dim != 1 && dim != 2)
-    throw InvalidInput("dimension " + std::to_string(dim) +
-                       ": the dispersion analysis supports 1 and 2");
-  if (!(spacing > 0.0) || !std::isfinite(spacing))
-    throw InvalidInput("particle spacing h = " + num(spacing) + " m: must be positive");
-  if (!(density > 0.0) || !std::isfinite(density))
-    throw InvalidInput("density rho0 = " + num(density) + " kg/m^3: must be positive");
-  kernel.validate();
-}
-
-double particle_mass(const DiscretisationSpec& spec) {
-  return spec.density * std::pow(spec.spacing, spec.dim);
-}
-
-template <int dim>
-ParticleModel<dim> periodic_patch(const DiscretisationSpec& spec, int cells) {
-  if constexpr (dim == 1) {
-    return make_chain(cells, spec.spacing, spec.integration, true);
-  } else {
-    return make_lattice(spec.arrangement, cells, cells, spec.spacing, spec.integration, true);
-  }
-}
-
 template <int dim>
 int patch_cells_needed(const DiscretisationSpec& spec, const Mat<dim>& F) {
   const double alpha = spec.kernel.support_ratio;
@@ -213,8 +189,6 @@ ComplexMat<dim> LagrangianSymbol<dim>::matrix(const Tensor4<3>& A, const Complex
   return D;
 }
 
-template ParticleModel<1> periodic_patch<1>(const DiscretisationSpec&, int);
-template ParticleModel<2> periodic_patch<2>(const DiscretisationSpec&, int);
 template int patch_cells_needed<1>(const DiscretisationSpec&, const Mat<1>&);
 template int patch_cells_needed<2>(const DiscretisationSpec&, const Mat<2>&);
 template std::vector<StiffnessBlock<1>> stiffness_blocks<1>(const DiscretisationSpec&,

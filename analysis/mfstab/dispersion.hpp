@@ -17,24 +17,12 @@
 // rad/s.
 #pragma once
 
-#include "mfstab/arrangement.hpp"
-#include "mfstab/internal_force.hpp"
+#include "mfstab/discretisation.hpp"
 
 #include <complex>
 #include <vector>
 
 namespace mfstab {
-
-/// Everything `mfstab map` needs to describe the discretisation.
-struct DiscretisationSpec {
-  int dim = 2;                                   // 1 (chain) or 2 (lattice)
-  Arrangement arrangement = Arrangement::centre; // 2D only
-  Integration integration = Integration::stress_points;
-  KernelSettings kernel;
-  double spacing = 1.0e-3; // h (m)
-  double density = 1000.0; // rho0 (kg/m^3)
-  void validate() const;
-};
 
 template <int dim>
 using ComplexMat = Eigen::Matrix<std::complex<double>, dim, dim>;
@@ -48,10 +36,6 @@ struct StiffnessBlock {
   Eigen::Matrix<int, dim, 1> lattice;
   Mat<dim> K; // Pa m^(dim-2)
 };
-
-/// The periodic unit-cell model of one arrangement (one particle per lattice cell).
-template <int dim>
-ParticleModel<dim> periodic_patch(const DiscretisationSpec& spec, int cells);
 
 /// Number of lattice cells per direction a patch needs so that no image is seen twice at state F.
 template <int dim>
@@ -98,8 +82,5 @@ private:
   };
   std::vector<Point> points_;
 };
-
-/// Lumped mass per particle rho0 V0 (kg m^(dim-3)).
-double particle_mass(const DiscretisationSpec& spec);
 
 } // namespace mfstab
