@@ -14,6 +14,7 @@
 
 #include "mfstab/run.hpp"
 #include "mfstab/stability_map.hpp"
+#include "mfstab/timing.hpp"
 
 #include <chrono>
 #include <ctime>
@@ -47,9 +48,7 @@ std::vector<const Point*> pareto(const std::vector<Point>& pts, const std::strin
 struct Timer {
   std::chrono::steady_clock::time_point wall = std::chrono::steady_clock::now();
   std::clock_t cpu = std::clock();
-  double wall_s() const {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - wall).count();
-  }
+  double wall_s() const { return seconds_since(wall); }
   double cpu_s() const { return double(std::clock() - cpu) / CLOCKS_PER_SEC; }
 };
 

@@ -13,6 +13,7 @@
 #include "mfstab/run.hpp"
 #include "mfstab/stability_map.hpp"
 #include "mfstab/swegle.hpp"
+#include "mfstab/timing.hpp"
 #include "mfstab/vtk_writer.hpp"
 
 #include <algorithm>
@@ -33,10 +34,6 @@ std::string version_string() {
 }
 
 namespace {
-
-double seconds_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
 
 void require_output(const std::string& output) {
   if (output.empty()) throw InvalidInput("--output is required (a .csv file)");

@@ -1,15 +1,10 @@
 #include "map_job.hpp"
 
-#include <chrono>
+#include "mfstab/timing.hpp"
+
 #include <sstream>
 
 namespace mfstab::cli {
-
-namespace {
-double seconds_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
-} // namespace
 
 nlohmann::json to_json(const MapRequest& r) {
   return {{"lambda1", {{"lo", r.lambda1.lo}, {"hi", r.lambda1.hi}, {"n", r.lambda1.n}}},

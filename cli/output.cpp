@@ -9,12 +9,6 @@
 
 namespace mfstab::cli {
 
-std::string fmt(double v) {
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.12g", v);
-  return buf;
-}
-
 std::string map_csv(const StabilityMap& map) {
   std::ostringstream s;
   s << "lambda1,lambda2,verdict,min_omega2,growth_rate,k1,k2,min_normalised,max_omega,"

@@ -23,7 +23,4 @@ std::string boundary_path(const std::string& csv_path);
 /// The provenance every sidecar records: program, version, git revision, command line, time.
 nlohmann::json provenance(int argc, char** argv);
 
-/// Formats a double with 12 significant digits.
-std::string fmt(double v);
-
 } // namespace mfstab::cli

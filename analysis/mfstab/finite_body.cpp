@@ -3,6 +3,7 @@
 #include "mfstab/arpack_eigen.hpp"
 #include "mfstab/eigenvalues.hpp"
 #include "mfstab/tangent.hpp"
+#include "mfstab/timing.hpp"
 
 #include <Eigen/CholmodSupport>
 #include <Eigen/SparseLU>
@@ -12,12 +13,6 @@
 #include <cmath>
 
 namespace mfstab {
-
-namespace {
-double seconds_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
-} // namespace
 
 void ModesOptions::validate() const {
   if (modes < 1 || modes > 10000)

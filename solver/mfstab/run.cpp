@@ -8,6 +8,7 @@
 #include "mfstab/particle_system.hpp"
 #include "mfstab/stability.hpp"
 #include "mfstab/time_step.hpp"
+#include "mfstab/timing.hpp"
 #include "mfstab/vtk_writer.hpp"
 
 #include <array>
@@ -21,17 +22,6 @@
 namespace mfstab {
 
 namespace {
-
-using Clock = std::chrono::steady_clock;
-double since(Clock::time_point t0) {
-  return std::chrono::duration<double>(Clock::now() - t0).count();
-}
-
-std::string fmt(double v) {
-  char b[40];
-  std::snprintf(b, sizeof b, "%.12g", v);
-  return b;
-}
 
 // ---- reading the common sections --------------------------------------------------------------
 
@@ -466,17 +456,17 @@ RunResult integrate(Setup<dim>& setup, const RunSettings& rs, const std::string&
     work += 0.5 * setup.dt * (power + power_prev); // trapezoidal rule
     power_prev = power;
     obs.record(s, sys);
-    t_step += since(t0);
+    t_step += seconds_since(t0);
     if (s.step % rs.output_every == 0 || s.step == last_step || obs.done(s)) {
       const auto t1 = Clock::now();
       output();
-      t_out += since(t1);
+      t_out += seconds_since(t1);
     }
     if (s.step % rs.checkpoint_every == 0) save();
     if (opt.progress && s.step % 64 == 0) opt.progress(double(s.step) / double(last_step));
   }
   if (opt.progress) opt.progress(1.0);
-  const double wall = since(t_start);
+  const double wall = seconds_since(t_start);
   const double n_particles = double(sys.force().model().num_particles());
   const long steps = s.step - steps_at_start;
   if (result.status != RunResult::Status::fault) {

@@ -50,6 +50,13 @@ inline std::string num(double v) {
   return buf;
 }
 
+/// Formats a number for data files and reports with 12 significant digits ("%.12g").
+inline std::string fmt(double v) {
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%.12g", v);
+  return buf;
+}
+
 /// Formats a vector as "(a, b, c)" for error messages.
 template <class Derived>
 std::string format_point(const Eigen::MatrixBase<Derived>& v) {

@@ -4,8 +4,8 @@
 // mapping, Lagrangian kernel, R0/h = 2): assembly, factorisation and ARPACK times.
 #include "mfstab/arrangement.hpp"
 #include "mfstab/finite_body.hpp"
+#include "mfstab/timing.hpp"
 
-#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 
@@ -23,11 +23,10 @@ int main(int argc, char** argv) {
     ModesOptions o;
     o.modes = 10;
     o.solver = ModesOptions::Solver::arpack;
-    const auto t0 = std::chrono::steady_clock::now();
+    const auto t0 = Clock::now();
     const ModesResult<2> r = lowest_modes<2>(
         force, homogeneous_configuration(force.model(), Mat<2>(Mat<2>::Identity())), 1000.0, {}, o);
-    const double total =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const double total = seconds_since(t0);
     std::printf(
         "%7zu particles (%4d x %4d cells): %8.2f s total, assembly %7.2f s, factorisation %7.2f s, "
         "ARPACK %6.2f s; %s, %d zero modes (target: 100000 particles < 60 s)\n",

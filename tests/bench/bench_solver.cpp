@@ -2,11 +2,11 @@
 // Run: ./build/tests/bench/mfstab_bench_solver [cells]
 // Particle-steps per second on a periodic patch (single thread), for several discretisations, with
 // ratios to the 2D Lagrangian stress-point case (support ratio 2), the reference case.
-#include "mfstab/dispersion.hpp"
+#include "mfstab/discretisation.hpp"
 #include "mfstab/leapfrog.hpp"
 #include "mfstab/particle_system.hpp"
+#include "mfstab/timing.hpp"
 
-#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <random>
@@ -35,10 +35,10 @@ double particle_steps_per_second(KernelFrame frame, Integration integ, int cells
   s.v = Eigen::VectorXd::Zero(s.x.size());
   const Leapfrog lf(2e-7);
   lf.start(sys, s);
-  const auto t0 = std::chrono::steady_clock::now();
+  const auto t0 = Clock::now();
   for (int n = 0; n < steps; ++n)
     lf.advance(sys, s);
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double wall = seconds_since(t0);
   return double(sys.force().model().num_particles()) * steps / wall;
 }
 
