@@ -37,6 +37,7 @@ target_compile_options(mfstab_warnings INTERFACE -Wall -Wextra -Wpedantic
 add_subdirectory(src)
 add_subdirectory(analysis)
 add_subdirectory(solver)
+add_subdirectory(twin)
 add_subdirectory(figures)
 add_subdirectory(cli)
 

@@ -11,7 +11,7 @@ add_custom_target(mfstab_version
 add_library(mfstab_cli STATIC options.cpp output.cpp map_job.cpp commands.cpp charts.cpp)
 add_dependencies(mfstab_cli mfstab_version)
 target_include_directories(mfstab_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
-target_link_libraries(mfstab_cli PUBLIC mfstab::analysis mfstab::solver mfstab::figures CLI11::CLI11
+target_link_libraries(mfstab_cli PUBLIC mfstab::analysis mfstab::solver mfstab::twin mfstab::figures CLI11::CLI11
                       nlohmann_json::nlohmann_json PRIVATE mfstab_warnings)
 
 add_executable(mfstab mfstab_main.cpp)

@@ -10,10 +10,10 @@
 #include "mfstab/eigenvalues.hpp"
 #include "mfstab/finite_body.hpp"
 #include "mfstab/gmsh_reader.hpp"
-#include "mfstab/run.hpp"
 #include "mfstab/stability_map.hpp"
 #include "mfstab/swegle.hpp"
 #include "mfstab/timing.hpp"
+#include "mfstab/twin_check.hpp"
 #include "mfstab/vtk_writer.hpp"
 
 #include <algorithm>
@@ -669,7 +669,7 @@ int Commands::run_run() {
     };
   std::signal(SIGINT, request_stop);
   std::signal(SIGTERM, request_stop);
-  const RunResult r = run_scene(std::move(scene), opt);
+  const RunResult r = run_scene_with_twin_check(std::move(scene), opt);
   std::signal(SIGINT, SIG_DFL);
   std::signal(SIGTERM, SIG_DFL);
   if (r.status == RunResult::Status::dry_run) {

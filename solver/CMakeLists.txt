@@ -1,14 +1,24 @@
 # Explicit dynamics on the same internal-force routine: integrator, right-hand side, scenes, output.
+# Depends on src/ only (never on analysis/): what a scene takes from the dispersion analysis comes
+# in as plain data (PatchSeed), composed above both in twin/.
 pkg_check_modules(TOMLPP REQUIRED IMPORTED_TARGET tomlplusplus)
 add_library(mfstab_solver
   mfstab/leapfrog.cpp
   mfstab/particle_system.cpp
   mfstab/time_step.cpp
+  mfstab/time_step_choice.cpp
   mfstab/vtk_writer.cpp
   mfstab/checkpoint.cpp
   mfstab/scene.cpp
+  mfstab/scene_settings.cpp
+  mfstab/observers.cpp
+  mfstab/run_output.cpp
+  mfstab/run_loop.cpp
+  mfstab/patch_scene.cpp
+  mfstab/bar_scene.cpp
+  mfstab/plate_scene.cpp
   mfstab/run.cpp)
 add_library(mfstab::solver ALIAS mfstab_solver)
 target_include_directories(mfstab_solver PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(mfstab_solver PUBLIC mfstab::core mfstab::analysis PkgConfig::TOMLPP
+target_link_libraries(mfstab_solver PUBLIC mfstab::core PkgConfig::TOMLPP
                       nlohmann_json::nlohmann_json PRIVATE mfstab_warnings)

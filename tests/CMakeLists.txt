@@ -11,7 +11,7 @@ add_executable(mfstab_tests
   test_solver.cpp
   test_finite_body.cpp
   test_gmsh_reader.cpp)
-target_link_libraries(mfstab_tests PRIVATE mfstab::analysis mfstab::solver Catch2::Catch2 mfstab_warnings)
+target_link_libraries(mfstab_tests PRIVATE mfstab::analysis mfstab::solver mfstab::twin Catch2::Catch2 mfstab_warnings)
 target_compile_definitions(mfstab_tests PRIVATE MFSTAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 catch_discover_tests(mfstab_tests)
 

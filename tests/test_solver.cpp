@@ -1,7 +1,7 @@
 // The dynamics solver against the dispersion analysis (the twin checks), the integrator's order,
 // energy balance, time-step limit, faults, and interruption with bit-identical resumption.
 #include "mfstab/leapfrog.hpp"
-#include "mfstab/run.hpp"
+#include "mfstab/twin_check.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -53,7 +53,7 @@ RunResult run(Scene s, const std::string& name, std::vector<std::string> sets = 
   RunOptions o;
   o.output_dir = temp_dir(name);
   o.resume = false;
-  return run_scene(std::move(s), o);
+  return run_scene_with_twin_check(std::move(s), o);
 }
 
 double periods_run(const RunResult& r) {
@@ -124,7 +124,8 @@ TEST_CASE("twin check: a neutral (zero-energy) mode does not grow, both kernels"
 TEST_CASE("power iteration finds the largest frequency the dispersion analysis predicts") {
   RunOptions o;
   o.dry_run = true;
-  const RunResult r = run_scene(patch("lagrangian", 1.2, 0.9, "arrangement = \"triangles\"\n"), o);
+  const RunResult r =
+      run_scene_with_twin_check(patch("lagrangian", 1.2, 0.9, "arrangement = \"triangles\"\n"), o);
   const double power = r.summary["time_step"]["omega_max_power_iteration_rad_s"];
   const double disp = r.summary["time_step"]["omega_max_dispersion_rad_s"];
   INFO("power iteration " << power << " rad/s, dispersion " << disp << " rad/s");
@@ -200,10 +201,10 @@ TEST_CASE("a time step above the critical one is refused unless forced") {
   o.dry_run = true;
   Scene s = patch("lagrangian", 1.2, 0.9);
   s.set("run.dt=1e-4");
-  CHECK_THROWS_WITH(run_scene(s, o),
+  CHECK_THROWS_WITH(run_scene_with_twin_check(s, o),
                     Catch::Contains("exceeds the critical step") && Catch::Contains("force_dt"));
   s.set("run.force_dt=true");
-  CHECK(run_scene(s, o).status == RunResult::Status::dry_run);
+  CHECK(run_scene_with_twin_check(s, o).status == RunResult::Status::dry_run);
 }
 
 TEST_CASE("a growing instability stops with the failing point, step and time, after the last good "
@@ -233,7 +234,7 @@ TEST_CASE("an interrupted run resumes to bit-identical results") {
   };
   RunOptions whole;
   whole.output_dir = temp_dir("whole");
-  const RunResult a = run_scene(scene(), whole);
+  const RunResult a = run_scene_with_twin_check(scene(), whole);
   REQUIRE(a.status == RunResult::Status::finished);
 
   std::atomic<bool> stop{false};
@@ -243,12 +244,12 @@ TEST_CASE("an interrupted run resumes to bit-identical results") {
   part.progress = [&](double f) {
     if (f > 0.4) stop = true;
   };
-  const RunResult b1 = run_scene(scene(), part);
+  const RunResult b1 = run_scene_with_twin_check(scene(), part);
   REQUIRE(b1.status == RunResult::Status::interrupted);
   CHECK(std::filesystem::exists(part.output_dir + "/checkpoint.bin"));
   stop = false;
   part.progress = nullptr;
-  const RunResult b2 = run_scene(scene(), part);
+  const RunResult b2 = run_scene_with_twin_check(scene(), part);
   REQUIRE(b2.status == RunResult::Status::finished);
   CHECK_FALSE(std::filesystem::exists(part.output_dir + "/checkpoint.bin"));
   CHECK(slurp(whole.output_dir + "/time_series.csv") ==
@@ -267,14 +268,17 @@ TEST_CASE("scene errors name the key and what is allowed") {
   s.set("run.periodz=3");
   RunOptions o;
   o.dry_run = true;
-  CHECK_THROWS_WITH(run_scene(s, o), Catch::Contains("unknown key(s) run.periodz") &&
-                                         Catch::Contains("run.periods"));
+  CHECK_THROWS_WITH(run_scene_with_twin_check(s, o),
+                    Catch::Contains("unknown key(s) run.periodz") &&
+                        Catch::Contains("run.periods"));
   CHECK_THROWS_WITH(s.set("lambda1=2"), Catch::Contains("section.key"));
   CHECK_THROWS_WITH(Scene::from_string("[scene\nkind = 1"), Catch::Contains("<scene>:1"));
   Scene t = patch("lagrangian", -1.0, 0.9);
-  CHECK_THROWS_WITH(run_scene(t, o), Catch::Contains("state.lambda1 = -1: must be positive"));
+  CHECK_THROWS_WITH(run_scene_with_twin_check(t, o),
+                    Catch::Contains("state.lambda1 = -1: must be positive"));
   Scene u = patch("quadratic", 1.0, 1.0);
-  CHECK_THROWS_WITH(run_scene(u, o), Catch::Contains("allowed are lagrangian, eulerian"));
+  CHECK_THROWS_WITH(run_scene_with_twin_check(u, o),
+                    Catch::Contains("allowed are lagrangian, eulerian"));
 }
 
 TEST_CASE("solver results are bit-identical for any thread count") {

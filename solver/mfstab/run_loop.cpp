@@ -1,0 +1,194 @@
+#include "mfstab/run_loop.hpp"
+
+#include "mfstab/atomic_file.hpp"
+#include "mfstab/timing.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+
+namespace mfstab {
+
+template <int dim>
+RunLoop<dim>::RunLoop(SceneSetup<dim>& setup, const RunSettings& settings, std::string dir,
+                      std::string fingerprint, const RunOptions& options)
+    : setup_(setup), sys_(*setup.system), obs_(*setup.observer), settings_(settings),
+      options_(options), dir_(std::move(dir)), fingerprint_(std::move(fingerprint)),
+      checkpoint_path_(dir_ + "/checkpoint.bin"), integrator_(setup.dt), s_(setup.initial),
+      csv_("step,time_s,kinetic_J,stored_J,external_work_J,energy_balance_J" + obs_.csv_header() +
+           "\n") {}
+
+template <int dim>
+double RunLoop<dim>::kinetic() const {
+  return 0.5 * s_.v.cwiseProduct(sys_.mass()).dot(s_.v);
+}
+
+template <int dim>
+void RunLoop<dim>::start() {
+  integrator_.start(sys_, s_);
+  power_prev_ = sys_.external_power(s_.v);
+  energy0_ = kinetic() + sys_.stored_energy();
+  obs_.record(s_, sys_);
+  write_output();
+}
+
+template <int dim>
+void RunLoop<dim>::resume() {
+  const Checkpoint c = load_checkpoint(checkpoint_path_);
+  if (c.fingerprint != fingerprint_)
+    throw InvalidInput("checkpoint '" + checkpoint_path_ +
+                       "' belongs to a different scene or settings; remove it "
+                       "or choose another output folder");
+  s_.step = c.step, s_.t = c.t, s_.x = c.x, s_.v = c.v, s_.a = c.a;
+  work_ = c.scalars.at(0), power_prev_ = c.scalars.at(1), energy0_ = c.scalars.at(2);
+  max_energy_error_ = c.scalars.at(3), frame_ = static_cast<long>(c.scalars.at(4));
+  energy_scale_ = c.scalars.at(5);
+  csv_ = c.texts.at(0);
+  particle_series_ = split_series(c.texts.at(1));
+  stress_series_ = split_series(c.texts.at(2));
+  obs_.load(c);
+  Eigen::VectorXd a_check;
+  sys_.acceleration(s_.t, s_.x, a_check); // refresh the system's fields at x; a is kept as saved
+  if (options_.log)
+    options_.log("resumed from " + checkpoint_path_ + " at step " + std::to_string(s_.step));
+}
+
+template <int dim>
+void RunLoop<dim>::save_checkpoint() const {
+  Checkpoint c;
+  c.fingerprint = fingerprint_;
+  c.step = s_.step, c.t = s_.t, c.dt = setup_.dt, c.x = s_.x, c.v = s_.v, c.a = s_.a;
+  c.scalars = {work_, power_prev_, energy0_, max_energy_error_, double(frame_), energy_scale_};
+  c.texts = {csv_, join_series(particle_series_), join_series(stress_series_)};
+  obs_.save(c);
+  mfstab::save_checkpoint(checkpoint_path_, c);
+}
+
+template <int dim>
+void RunLoop<dim>::write_output() {
+  const double E = kinetic() + sys_.stored_energy() - work_;
+  max_energy_error_ = std::max(max_energy_error_, std::abs(E - energy0_));
+  energy_scale_ =
+      std::max({energy_scale_, kinetic(), std::abs(sys_.stored_energy()), std::abs(work_)});
+  csv_ += std::to_string(s_.step) + "," + fmt(s_.t) + "," + fmt(kinetic()) + "," +
+          fmt(sys_.stored_energy()) + "," + fmt(work_) + "," + fmt(E - energy0_) +
+          obs_.csv_row(s_, sys_) + "\n";
+  write_file_atomically(dir_ + "/time_series.csv", csv_);
+  if (settings_.vtk) write_vtk_frame<dim>(dir_, frame_, s_, sys_, particle_series_, stress_series_);
+  ++frame_;
+}
+
+template <int dim>
+std::string RunLoop<dim>::advance() {
+  try {
+    integrator_.advance(sys_, s_);
+    if (!s_.x.allFinite() || !s_.a.allFinite()) {
+      Eigen::Index bad = 0;
+      for (; bad < s_.a.size(); ++bad)
+        if (!std::isfinite(s_.a(bad)) || !std::isfinite(s_.x(bad))) break;
+      return "non-finite position or acceleration at particle " + std::to_string(bad / dim);
+    }
+  } catch (const DegenerateDiscretisation& e) {
+    return e.what();
+  }
+  return "";
+}
+
+template <int dim>
+void RunLoop<dim>::accumulate_work() {
+  const double power = sys_.external_power(s_.v);
+  work_ += 0.5 * setup_.dt * (power + power_prev_); // trapezoidal rule
+  power_prev_ = power;
+}
+
+template <int dim>
+RunResult RunLoop<dim>::run(nlohmann::json summary) {
+  if (options_.resume && std::filesystem::exists(checkpoint_path_))
+    resume();
+  else
+    start();
+
+  const auto t_start = Clock::now();
+  double t_step = 0.0, t_out = 0.0;
+  const long steps_at_start = s_.step;
+  const long last_step = std::min<long>(
+      settings_.max_steps, static_cast<long>(std::ceil(setup_.end_time / setup_.dt - 1e-9)));
+  RunResult result;
+  LeapfrogState good = s_;
+  while (s_.step < last_step && !obs_.done(s_)) {
+    if (options_.stop && options_.stop->load()) {
+      save_checkpoint();
+      result.status = RunResult::Status::interrupted;
+      result.message = "interrupted at step " + std::to_string(s_.step) + ", t = " + num(s_.t) +
+                       " s; checkpoint written to " + checkpoint_path_ + ": run again to resume";
+      summary["status"] = "interrupted";
+      result.summary = summary;
+      return result;
+    }
+    const auto t0 = Clock::now();
+    good.step = s_.step, good.t = s_.t, good.x = s_.x, good.v = s_.v, good.a = s_.a;
+    const std::string fault = advance();
+    if (!fault.empty()) { // roll back to the last good state, write it and stop
+      result.status = RunResult::Status::fault;
+      result.message = "fault at step " + std::to_string(good.step + 1) +
+                       ", t = " + num(good.t + setup_.dt) + " s: " + fault +
+                       "; the last good state (step " + std::to_string(good.step) + ") was written";
+      s_ = good;
+      sys_.acceleration(s_.t, s_.x, s_.a);
+      write_output();
+      save_checkpoint();
+      summary["status"] = "fault";
+      summary["fault"] = result.message;
+      break;
+    }
+    accumulate_work();
+    obs_.record(s_, sys_);
+    t_step += seconds_since(t0);
+    if (s_.step % settings_.output_every == 0 || s_.step == last_step || obs_.done(s_)) {
+      const auto t1 = Clock::now();
+      write_output();
+      t_out += seconds_since(t1);
+    }
+    if (s_.step % settings_.checkpoint_every == 0) save_checkpoint();
+    if (options_.progress && s_.step % 64 == 0)
+      options_.progress(double(s_.step) / double(last_step));
+  }
+  if (options_.progress) options_.progress(1.0);
+  summarise(result, summary, s_.step - steps_at_start, seconds_since(t_start), t_step, t_out);
+  return result;
+}
+
+template <int dim>
+void RunLoop<dim>::summarise(RunResult& result, nlohmann::json& summary, long steps, double wall,
+                             double t_step, double t_out) const {
+  const double n_particles = double(sys_.force().model().num_particles());
+  if (result.status != RunResult::Status::fault) {
+    result.status = RunResult::Status::finished;
+    summary["status"] = "finished";
+    std::filesystem::remove(checkpoint_path_);
+  }
+  summary["steps"] = s_.step;
+  summary["final_time_s"] = s_.t;
+  summary["energy"] = {
+      {"initial_J", energy0_},
+      {"largest_term_J", energy_scale_},
+      {"max_abs_balance_error_J", max_energy_error_},
+      {"relative_balance_error", energy_scale_ > 0.0 ? max_energy_error_ / energy_scale_ : 0.0}};
+  nlohmann::json measured = obs_.summary();
+  for (auto it = measured.begin(); it != measured.end(); ++it)
+    summary[it.key()] = it.value();
+  summary["timing"] = {{"wall_s_this_session", wall},
+                       {"integration_s", t_step},
+                       {"output_s", t_out},
+                       {"steps_this_session", steps},
+                       {"particle_steps_per_s", wall > 0 ? n_particles * steps / wall : 0.0}};
+  write_file_atomically(dir_ + "/summary.json", summary.dump(2) + "\n");
+  result.summary = summary;
+  result.growth = obs_.growth();
+}
+
+template class RunLoop<1>;
+template class RunLoop<2>;
+template class RunLoop<3>;
+
+} // namespace mfstab

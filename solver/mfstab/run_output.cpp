@@ -1,0 +1,103 @@
+#include "mfstab/run_output.hpp"
+
+#include "mfstab/vtk_writer.hpp"
+
+#include <algorithm>
+#include <cstdio>
+#include <sstream>
+
+namespace mfstab {
+
+template <int dim>
+void write_vtk_frame(const std::string& dir, long frame, const LeapfrogState& s,
+                     const ParticleSystem<dim>& sys, FrameSeries& particle_series,
+                     FrameSeries& stress_series) {
+  const ParticleModel<dim>& m = sys.force().model();
+  const Material& mat = sys.force().material();
+  auto to3 = [](const auto& v) {
+    Eigen::Vector3d p = Eigen::Vector3d::Zero();
+    for (int a = 0; a < dim; ++a)
+      p(a) = v(a);
+    return p;
+  };
+  const auto& Fq = sys.quadrature_F();
+  // per-quadrature-point fields: F (3x3), det F, Cauchy stress (3x3), energy density
+  auto qp_fields = [&](const std::vector<std::size_t>& qs) {
+    VtkField F{"F", 9, {}}, J{"detF", 1, {}}, S{"cauchy_stress_Pa", 9, {}},
+        W{"energy_density_J_m3", 1, {}};
+    for (std::size_t q : qs) {
+      const Mat3 F3 = embed_in_3d<dim, double>(Fq[q]);
+      const Mat3 P3 = first_piola(mat, F3);
+      const Mat3 sigma = P3 * F3.transpose() / F3.determinant();
+      for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j)
+          F.values.push_back(F3(i, j)), S.values.push_back(sigma(i, j));
+      J.values.push_back(F3.determinant());
+      W.values.push_back(strain_energy(mat, F3));
+    }
+    return std::vector<VtkField>{F, J, S, W};
+  };
+  std::vector<Eigen::Vector3d> pts;
+  std::vector<std::size_t> particle_q(m.num_particles(), std::size_t(-1)), stress_q;
+  for (std::size_t q = 0; q < m.quadrature.size(); ++q) {
+    if (m.quadrature[q].is_stress_point())
+      stress_q.push_back(q);
+    else
+      particle_q[m.quadrature[q].particle] = q;
+  }
+  VtkField u{"displacement_m", 3, {}}, v{"velocity_m_s", 3, {}};
+  for (std::size_t I = 0; I < m.num_particles(); ++I) {
+    const Vec<dim> x = s.x.template segment<dim>(I * dim);
+    pts.push_back(to3(x));
+    const Eigen::Vector3d d = to3(x - m.X[I]),
+                          w = to3(Vec<dim>(s.v.template segment<dim>(I * dim)));
+    for (int a = 0; a < 3; ++a)
+      u.values.push_back(d(a)), v.values.push_back(w(a));
+  }
+  std::vector<VtkField> pf{u, v};
+  if (std::find(particle_q.begin(), particle_q.end(), std::size_t(-1)) == particle_q.end())
+    for (auto& f : qp_fields(particle_q))
+      pf.push_back(f);
+  char name[64];
+  std::snprintf(name, sizeof name, "particles_%06ld.vtu", frame);
+  write_vtu(dir + "/" + name, pts, pf);
+  particle_series.emplace_back(s.t, name);
+  write_pvd(dir + "/particles.pvd", particle_series);
+  if (stress_q.empty()) return;
+  std::vector<Eigen::Vector3d> sp;
+  auto pos = [&](int J) -> Vec<dim> { return s.x.template segment<dim>(J * dim); };
+  const Mat<dim> cell_now = sys.cell_deformation() * m.box.cell;
+  for (std::size_t q : stress_q)
+    sp.push_back(to3(sys.force().template quadrature_position<double>(q, pos, cell_now)));
+  std::snprintf(name, sizeof name, "stress_points_%06ld.vtu", frame);
+  write_vtu(dir + "/" + name, sp, qp_fields(stress_q));
+  stress_series.emplace_back(s.t, name);
+  write_pvd(dir + "/stress_points.pvd", stress_series);
+}
+
+std::string join_series(const FrameSeries& s) {
+  std::ostringstream o;
+  o.precision(17);
+  for (const auto& [t, f] : s)
+    o << t << ' ' << f << '\n';
+  return o.str();
+}
+
+FrameSeries split_series(const std::string& text) {
+  FrameSeries s;
+  std::istringstream in(text);
+  double t;
+  std::string f;
+  while (in >> t >> f)
+    s.emplace_back(t, f);
+  return s;
+}
+
+template void write_vtk_frame<1>(const std::string&, long, const LeapfrogState&,
+                                 const ParticleSystem<1>&, FrameSeries&, FrameSeries&);
+template void write_vtk_frame<2>(const std::string&, long, const LeapfrogState&,
+                                 const ParticleSystem<2>&, FrameSeries&, FrameSeries&);
+template void write_vtk_frame<3>(const std::string&, long, const LeapfrogState&,
+                                 const ParticleSystem<3>&, FrameSeries&, FrameSeries&);
+
+} // namespace mfstab

@@ -1,0 +1,63 @@
+#include "mfstab/scene_settings.hpp"
+
+namespace mfstab {
+
+DiscretisationSpec read_discretisation(const Scene& s, int dim) {
+  DiscretisationSpec d;
+  d.dim = dim;
+  d.kernel.frame = kernel_frame_from_string(s.text("discretisation.kernel", "lagrangian"));
+  d.integration = integration_from_string(s.text("discretisation.integration", "stress-points"));
+  d.arrangement = arrangement_from_string(s.text("discretisation.arrangement", "centre"));
+  d.kernel.weight = weight_kind_from_string(s.text("discretisation.weight", "quartic"));
+  d.kernel.support_ratio = s.number("discretisation.support", 2.0);
+  d.kernel.gradient = gradient_kind_from_string(s.text("discretisation.gradient", "corrected"));
+  d.kernel.eulerian_support =
+      eulerian_support_from_string(s.text("discretisation.eulerian_support", "fixed"));
+  d.spacing = s.number("discretisation.spacing", 1e-3);
+  d.density = s.number("material.density", 1000.0);
+  d.kernel.validate();
+  if (!(d.spacing > 0.0))
+    throw InvalidInput("discretisation.spacing = " + num(d.spacing) + " m: must be > 0");
+  if (!(d.density > 0.0))
+    throw InvalidInput("material.density = " + num(d.density) + " kg/m^3: must be > 0");
+  return d;
+}
+
+Material read_material(const Scene& s) {
+  return make_material(s.text("material.name", "paper"), s.number("material.mu", 1.0) * 1e6,
+                       s.number("material.lame_lambda", 1.0) * 1e6);
+}
+
+RunSettings read_run(const Scene& s, const std::string& default_output) {
+  RunSettings r;
+  r.end_time = s.number("run.end_time", 0.0);
+  r.periods = s.number("run.periods", 100.0);
+  r.dt = s.number("run.dt", 0.0);
+  r.dt_safety = s.number("run.dt_safety", 0.5);
+  r.force_dt = s.boolean("run.force_dt", false);
+  r.vtk = s.boolean("run.vtk", true);
+  r.output_every = s.integer("run.output_every", 50);
+  r.checkpoint_every = s.integer("run.checkpoint_every", 5000);
+  r.max_steps = s.integer("run.max_steps", 5000000);
+  r.threads = s.integer("run.threads", 1);
+  if (r.threads < 1 || r.threads > 256)
+    throw InvalidInput("run.threads = " + std::to_string(r.threads) + ": allowed 1 to 256");
+  r.output = s.text("run.output", default_output);
+  if (r.end_time < 0.0)
+    throw InvalidInput("run.end_time = " + num(r.end_time) + " s: must be >= 0");
+  if (!(r.periods > 0.0)) throw InvalidInput("run.periods = " + num(r.periods) + ": must be > 0");
+  if (r.dt < 0.0)
+    throw InvalidInput("run.dt = " + num(r.dt) + " s: must be >= 0 (0: from the critical step)");
+  if (!(r.dt_safety > 0.0 && r.dt_safety <= 1.0))
+    throw InvalidInput("run.dt_safety = " + num(r.dt_safety) + ": allowed (0, 1]");
+  if (r.output_every < 1)
+    throw InvalidInput("run.output_every = " + std::to_string(r.output_every) + ": must be >= 1");
+  if (r.checkpoint_every < 1)
+    throw InvalidInput("run.checkpoint_every = " + std::to_string(r.checkpoint_every) +
+                       ": must be >= 1");
+  if (r.max_steps < 1)
+    throw InvalidInput("run.max_steps = " + std::to_string(r.max_steps) + ": must be >= 1");
+  return r;
+}
+
+} // namespace mfstab

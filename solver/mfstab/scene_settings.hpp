@@ -1,0 +1,29 @@
+// The sections every scene shares: [discretisation] and [material] (the same keys as `mfstab map`)
+// and [run] (duration, time step, output and checkpoint intervals). Each reader validates what it
+// reads and throws InvalidInput naming the key, the value and the allowed range.
+#pragma once
+
+#include "mfstab/discretisation.hpp"
+#include "mfstab/scene.hpp"
+
+#include <string>
+
+namespace mfstab {
+
+/// [discretisation] and material.density: dim from scene.dimension.
+DiscretisationSpec read_discretisation(const Scene& s, int dim);
+
+/// [material]: name, mu and lame_lambda (MPa).
+Material read_material(const Scene& s);
+
+/// [run]: how long, with which time step, what to write and how often.
+struct RunSettings {
+  double end_time = 0.0, periods = 100.0, dt = 0.0, dt_safety = 0.5;
+  bool force_dt = false, vtk = true;
+  long output_every = 50, checkpoint_every = 5000, max_steps = 5000000, threads = 1;
+  std::string output;
+};
+
+RunSettings read_run(const Scene& s, const std::string& default_output);
+
+} // namespace mfstab
