@@ -7,7 +7,9 @@ add_library(mfstab_analysis
   mfstab/stability.cpp
   mfstab/stability_map.cpp
   mfstab/swegle.cpp
-  mfstab/patch_prediction.cpp)
+  mfstab/patch_prediction.cpp
+  mfstab/band_path.cpp
+  mfstab/mode_output.cpp)
 add_library(mfstab::analysis ALIAS mfstab_analysis)
 target_include_directories(mfstab_analysis PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(mfstab_analysis PUBLIC mfstab::core

@@ -1,7 +1,11 @@
 #include "map_job.hpp"
 
+#include "options.hpp"
+
 #include "mfstab/timing.hpp"
 
+#include <algorithm>
+#include <fstream>
 #include <sstream>
 
 namespace mfstab::cli {
@@ -82,6 +86,89 @@ double finish_joined_map(StabilityMap& map, const std::string& csv, const Discre
   sidecar["boundary_segments"] = map.boundary.size();
   write_file_atomically(output + ".json", sidecar.dump(2) + "\n");
   return area;
+}
+
+void parse_tile(const std::string& text, MapRequest& request) {
+  const auto slash = text.find('/');
+  try {
+    if (slash == std::string::npos) throw std::invalid_argument("no slash");
+    std::size_t a = 0, b = 0;
+    request.tile_index = std::stoi(text.substr(0, slash), &a);
+    request.tile_count = std::stoi(text.substr(slash + 1), &b);
+    if (a != slash || b != text.size() - slash - 1) throw std::invalid_argument("trailing");
+  } catch (const std::exception&) {
+    throw InvalidInput("--tile = '" + text + "': expected i/n, e.g. 0/4");
+  }
+  request.validate();
+}
+
+JoinedTiles join_tiles(const std::vector<std::string>& paths, int threads) {
+  struct Tile {
+    std::string csv;
+    nlohmann::json sidecar;
+  };
+  std::vector<Tile> tiles;
+  for (const std::string& path : paths) {
+    std::ifstream in(path + ".json");
+    if (!in) throw InvalidInput("tile '" + path + "' has no sidecar '" + path + ".json'");
+    Tile t{path, nlohmann::json::parse(in, nullptr, false)};
+    if (t.sidecar.is_discarded() || !t.sidecar.contains("tile"))
+      throw InvalidInput("'" + path +
+                         ".json' is not the sidecar of a tile (mfstab map --tile i/n)");
+    tiles.push_back(std::move(t));
+  }
+  std::sort(tiles.begin(), tiles.end(), [](const Tile& a, const Tile& b) {
+    return a.sidecar["tile"]["index"].get<int>() < b.sidecar["tile"]["index"].get<int>();
+  });
+  JoinedTiles out;
+  out.first_sidecar = tiles[0].sidecar;
+  const nlohmann::json& first = out.first_sidecar;
+  const int count = first["tile"]["count"].get<int>();
+  if (static_cast<int>(tiles.size()) != count)
+    throw InvalidInput("got " + std::to_string(tiles.size()) + " tiles of a map split into " +
+                       std::to_string(count));
+  for (int i = 0; i < count; ++i) {
+    const nlohmann::json& s = tiles[i].sidecar;
+    if (s["tile"]["index"].get<int>() != i || s["tile"]["count"].get<int>() != count)
+      throw InvalidInput("tile " + std::to_string(i) + " of " + std::to_string(count) +
+                         " is missing or repeated");
+    for (const char* key : {"discretisation", "material", "analysis", "grid", "version"})
+      if (s[key] != first[key])
+        throw InvalidInput("tile '" + tiles[i].csv + "' differs from tile 0 in '" + key + "'");
+  }
+  out.count = count;
+  out.spec = spec_from_json(first["discretisation"]);
+  out.material = material_from_json(first["material"]);
+  out.options = options_from_json(first["analysis"]);
+  MapRequest request;
+  const auto& g = first["grid"];
+  request.lambda1 = {g["lambda1"]["lo"].get<double>(), g["lambda1"]["hi"].get<double>(),
+                     g["lambda1"]["n"].get<int>()};
+  request.lambda2 = {g["lambda2"]["lo"].get<double>(), g["lambda2"]["hi"].get<double>(),
+                     g["lambda2"]["n"].get<int>()};
+  request.boundary_tolerance = g["boundary_tolerance"].get<double>();
+  request.threads = threads;
+  request.validate();
+  // Join the rows; the verdicts are all the boundary needs.
+  StabilityMap& map = out.map;
+  map.request = request;
+  map.states.resize(static_cast<std::size_t>(request.lambda1.n) * request.lambda2.n);
+  std::size_t row = 0;
+  for (const Tile& t : tiles) {
+    std::ifstream in(t.csv);
+    if (!in) throw InvalidInput("cannot read tile '" + t.csv + "'");
+    std::string header, rows, line;
+    std::getline(in, header);
+    if (out.csv.empty()) out.csv = header + "\n";
+    while (std::getline(in, line))
+      rows += line + "\n";
+    row = read_verdicts(rows, map, row);
+    out.csv += rows;
+  }
+  if (row != map.states.size())
+    throw InvalidInput("tiles hold " + std::to_string(row) + " states, the grid " +
+                       std::to_string(map.states.size()));
+  return out;
 }
 
 } // namespace mfstab::cli

@@ -39,4 +39,24 @@ double finish_joined_map(StabilityMap& map, const std::string& csv, const Discre
                          const Material& material, const StabilityOptions& options,
                          nlohmann::json sidecar, const std::string& output);
 
+/// "i/n" into request.tile_index and tile_count, then request.validate(). Throws InvalidInput
+/// ("--tile = '...': expected i/n") for anything else.
+void parse_tile(const std::string& text, MapRequest& request);
+
+/// The tiles of one map (mfstab map --tile i/n), read and checked: every tile of the split once,
+/// each with a sidecar (<csv>.json) that agrees with tile 0's discretisation, material, analysis,
+/// grid and version. Holds the joined CSV (one header), the verdicts and tile 0's records.
+struct JoinedTiles {
+  std::string csv;
+  StabilityMap map; // request and verdicts of every state; no boundary yet
+  nlohmann::json first_sidecar;
+  DiscretisationSpec spec;
+  Material material;
+  StabilityOptions options;
+  int count = 0;
+};
+
+/// Throws InvalidInput naming the tile and what is wrong with it.
+JoinedTiles join_tiles(const std::vector<std::string>& paths, int threads);
+
 } // namespace mfstab::cli

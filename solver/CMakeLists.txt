@@ -7,7 +7,6 @@ add_library(mfstab_solver
   mfstab/particle_system.cpp
   mfstab/time_step.cpp
   mfstab/time_step_choice.cpp
-  mfstab/vtk_writer.cpp
   mfstab/checkpoint.cpp
   mfstab/scene.cpp
   mfstab/scene_settings.cpp

@@ -6,6 +6,7 @@
 // so it predicts the sign of the stress term, and the instability itself where that term dominates.
 #pragma once
 
+#include "mfstab/discretisation.hpp"
 #include "mfstab/weight_function.hpp"
 
 namespace mfstab {
@@ -20,5 +21,12 @@ struct SweglePrediction {
 /// r = stretch * h, R0 = support radius in the current frame.
 SweglePrediction swegle_prediction(WeightKind weight, double stretch, double spacing,
                                    double current_support_radius, double sigma);
+
+/// The criterion for a chain of `spec` under the uniaxial stretch: the Cauchy stress
+/// sigma = P_11 stretch / J of the material, and the support radius in the current frame,
+/// R0 = support_ratio h, times the stretch for the Lagrangian kernel (its support is fixed in X)
+/// and for the scaled Eulerian one.
+SweglePrediction swegle_check(const DiscretisationSpec& spec, const Material& material,
+                              double stretch);
 
 } // namespace mfstab

@@ -1,0 +1,61 @@
+// mfstab chain: a 1D chain's verdict, with Swegle's criterion as a cross-check.
+#include "command.hpp"
+#include "options.hpp"
+
+#include "mfstab/swegle.hpp"
+
+#include <iostream>
+
+namespace mfstab::cli {
+
+namespace {
+
+class ChainCommand : public Command {
+public:
+  ChainCommand(CLI::App& app, Invocation inv)
+      : Command(app.add_subcommand("chain",
+                                   "1D chain analysis with Swegle's criterion as a cross-check"),
+                inv) {
+    add_discretisation_options(*app_, disc_);
+    add_material_options(*app_, material_);
+    add_analysis_options(*app_, analysis_);
+    app_->add_option("--stretch", stretch_, "uniaxial stretch of the chain")->capture_default_str();
+  }
+
+  int run() override {
+    const DiscretisationSpec spec = disc_.to_spec(1);
+    const Material material = material_.to_material();
+    const StabilityOptions options = analysis_.to_options();
+    if (!(stretch_ > 0.0))
+      throw InvalidInput("--stretch = " + num(stretch_) + ": must be positive");
+    const StateResult<1> res =
+        StateAnalyser<1>(spec, material, options).analyse(Mat<1>::Constant(stretch_));
+    const SweglePrediction sw = swegle_check(spec, material, stretch_);
+    std::cout << "chain: stretch " << stretch_ << ", " << to_string(spec.kernel.frame)
+              << " kernel, " << to_string(spec.integration) << ", "
+              << to_string(spec.kernel.gradient) << " gradient\n"
+              << "verdict: " << to_string(res.verdict);
+    if (res.verdict == Verdict::degenerate) std::cout << " (" << res.reason << ")";
+    std::cout << "\nmin Re(mu)/(mu0 V0 k^2) = " << fmt(res.min_normalised) << ", growth rate "
+              << fmt(res.growth_rate)
+              << " 1/s at k h/pi = " << fmt(res.k_critical(0) * spec.spacing / M_PI)
+              << "\nSwegle: sigma = " << fmt(sw.stress) << " Pa, W''(r/R0 = " << fmt(sw.q)
+              << ") = " << fmt(sw.curvature) << ": stress term "
+              << (sw.destabilising ? "destabilising" : "stabilising") << "\n";
+    return 0;
+  }
+
+private:
+  DiscretisationOptions disc_;
+  MaterialOptions material_;
+  AnalysisOptions analysis_;
+  double stretch_ = 1.0;
+};
+
+} // namespace
+
+std::unique_ptr<Command> add_chain_command(CLI::App& app, Invocation inv) {
+  return std::make_unique<ChainCommand>(app, inv);
+}
+
+} // namespace mfstab::cli

@@ -1,0 +1,64 @@
+// mfstab exact: the material's own (PDE) stable domain over (lambda1, lambda2).
+#include "command.hpp"
+#include "map_job.hpp"
+#include "options.hpp"
+
+#include "mfstab/timing.hpp"
+
+#include <iostream>
+
+namespace mfstab::cli {
+
+namespace {
+
+class ExactCommand : public Command {
+public:
+  ExactCommand(CLI::App& app, Invocation inv)
+      : Command(app.add_subcommand("exact", "the material's own (PDE) stable domain: loss of "
+                                            "strong ellipticity of the acoustic tensor"),
+                inv) {
+    add_material_options(*app_, material_);
+    add_map_grid_options(*app_, map_grid_);
+    app_->add_option("--density", density_, "reference density rho0 in kg/m^3")
+        ->capture_default_str();
+    app_->add_option("--output", output_, "CSV file of states")->required();
+  }
+
+  int run() override {
+    require_output(output_);
+    const Material material = material_.to_material();
+    if (!(density_ > 0.0)) throw InvalidInput("density = " + num(density_) + ": must be > 0");
+    const MapRequest request = map_grid_.to_request();
+    const auto t0 = Clock::now();
+    const StabilityMap map = compute_map(
+        request, [&](const Mat<2>& F) { return exact_state<2>(material, density_, F); });
+    nlohmann::json j = provenance(invocation_.argc, invocation_.argv);
+    j["what"] =
+        "material (PDE) stable domain: least eigenvalue of the acoustic tensor over directions";
+    j["material"] = to_json(material);
+    j["density_kg_m3"] = density_;
+    j["grid"] = to_json(request);
+    j["columns"] = {{"min_omega2", "min over N of Q(N)/rho0, m^2/s^2 (omega^2 per kappa^2)"},
+                    {"growth_rate", "sqrt(-min Q/rho0), m/s (Im omega per kappa)"},
+                    {"k1,k2", "critical unit direction N"}};
+    j["seconds"] = seconds_since(t0);
+    write_map(output_, map, j);
+    std::cout << "exact: " << map.states.size() << " states, " << map.count(Verdict::unstable)
+              << " unstable; wrote " << output_ << "\n";
+    return 0;
+  }
+
+private:
+  MaterialOptions material_;
+  MapGridOptions map_grid_;
+  double density_ = DiscretisationOptions{}.density;
+  std::string output_;
+};
+
+} // namespace
+
+std::unique_ptr<Command> add_exact_command(CLI::App& app, Invocation inv) {
+  return std::make_unique<ExactCommand>(app, inv);
+}
+
+} // namespace mfstab::cli

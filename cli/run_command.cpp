@@ -1,0 +1,111 @@
+// mfstab run: explicit dynamics of a scene file; a periodic patch is checked against the
+// dispersion prediction (the twin check). SIGINT/SIGTERM write a checkpoint; a rerun resumes.
+#include "command.hpp"
+
+#include "mfstab/twin_check.hpp"
+
+#include <atomic>
+#include <csignal>
+#include <iostream>
+#include <unistd.h>
+
+namespace mfstab::cli {
+
+namespace {
+
+std::atomic<bool> stop_requested{false};
+extern "C" void request_stop(int) {
+  stop_requested.store(true);
+}
+
+class RunCommand : public Command {
+public:
+  RunCommand(CLI::App& app, Invocation inv)
+      : Command(app.add_subcommand("run", "explicit dynamics of a scene file (TOML) with the same "
+                                          "discretisation; SIGINT/SIGTERM checkpoint, a rerun "
+                                          "resumes"),
+                inv) {
+    app_->add_option("scene", scene_, "scene file, e.g. solver/scenes/periodic_patch.toml")
+        ->required();
+    app_->add_option("--set", sets_, "override a scene key: section.key=value (repeatable)");
+    app_->add_flag("--dry-run", dry_run_,
+                   "print the parsed set-up (every key with its value) and stop");
+    app_->add_option("--output", output_, "output folder (default: the scene's run.output)");
+    app_->add_flag("--no-resume", no_resume_, "ignore an existing checkpoint and start afresh");
+  }
+
+  int run() override {
+    Scene scene = Scene::from_file(scene_);
+    for (const std::string& a : sets_)
+      scene.set(a);
+    RunOptions opt;
+    opt.output_dir = output_;
+    opt.dry_run = dry_run_;
+    opt.resume = !no_resume_;
+    opt.stop = &stop_requested;
+    opt.log = [](const std::string& line) { std::cerr << "mfstab: " << line << "\n"; };
+    if (::isatty(2)) opt.progress = progress_bar;
+    std::signal(SIGINT, request_stop);
+    std::signal(SIGTERM, request_stop);
+    const RunResult r = run_scene_with_twin_check(std::move(scene), opt);
+    std::signal(SIGINT, SIG_DFL);
+    std::signal(SIGTERM, SIG_DFL);
+    if (r.status == RunResult::Status::dry_run) {
+      std::cout << r.summary.dump(2) << "\n";
+      return 0;
+    }
+    if (r.status == RunResult::Status::interrupted) {
+      std::cerr << "mfstab: " << r.message << "\n";
+      return 130;
+    }
+    print_summary(r.summary);
+    if (r.status == RunResult::Status::fault) {
+      std::cerr << "mfstab: " << r.message << "\n";
+      return 3;
+    }
+    return 0;
+  }
+
+private:
+  std::string scene_, output_;
+  std::vector<std::string> sets_;
+  bool dry_run_ = false, no_resume_ = false;
+
+  static void progress_bar(double f) {
+    const int width = 40, done = static_cast<int>(f * width + 0.5);
+    std::cerr << "\r[" << std::string(done, '#') << std::string(width - done, ' ') << "] "
+              << static_cast<int>(100 * f + 0.5) << "%" << std::flush;
+    if (f >= 1.0) std::cerr << "\n";
+  }
+
+  static void print_summary(const nlohmann::json& s) {
+    const auto& t = s["timing"];
+    std::cout << "run: " << s["steps"].get<long>()
+              << " steps to t = " << fmt(s["final_time_s"].get<double>()) << " s; "
+              << fmt(t["particle_steps_per_s"].get<double>()) << " particle-steps/s; wall "
+              << fmt(t["wall_s_this_session"].get<double>()) << " s (integration "
+              << fmt(t["integration_s"].get<double>()) << " s, output "
+              << fmt(t["output_s"].get<double>()) << " s)\n";
+    if (s.contains("twin_check"))
+      std::cout << "twin check: " << s["twin_check"].get<std::string>() << " (predicted "
+                << s["prediction"]["verdict"].get<std::string>() << ", growth "
+                << fmt(s["prediction"]["growth_rate_per_s"].get<double>()) << " 1/s; measured "
+                << s["measured"]["behaviour"].get<std::string>() << ", growth "
+                << fmt(s["measured"]["growth_rate_per_s"].get<double>()) << " 1/s)\n";
+    if (s.contains("measured_wave_speed_m_per_s"))
+      std::cout << "wave speed: measured " << fmt(s["measured_wave_speed_m_per_s"].get<double>())
+                << " m/s, continuum " << fmt(s["continuum_wave_speed_m_per_s"].get<double>())
+                << " m/s (relative error " << fmt(s["relative_error"].get<double>()) << ")\n";
+    std::cout << "energy balance: max |E - E0| / largest energy term = "
+              << fmt(s["energy"]["relative_balance_error"].get<double>()) << "\nwrote "
+              << s["output_dir"].get<std::string>() << "/summary.json\n";
+  }
+};
+
+} // namespace
+
+std::unique_ptr<Command> add_run_command(CLI::App& app, Invocation inv) {
+  return std::make_unique<RunCommand>(app, inv);
+}
+
+} // namespace mfstab::cli
