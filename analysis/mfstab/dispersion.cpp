@@ -33,19 +33,12 @@ namespace {
 // Minimal-image reference offset of particle J from particle 0.
 template <int dim>
 Vec<dim> reference_offset(const ParticleModel<dim>& m, int J) {
-  Vec<dim> d = m.X[J] - m.X[0];
-  Vec<dim> s = m.box.cell.inverse() * d;
-  for (int a = 0; a < dim; ++a)
-    s(a) -= std::round(s(a));
-  return m.box.cell * s;
+  return minimal_image<dim>(m.box.cell, m.X[J] - m.X[0]);
 }
 
 template <int dim>
 double periodic_distance(const Mat<dim>& cell, const Vec<dim>& d) {
-  Vec<dim> s = cell.inverse() * d;
-  for (int a = 0; a < dim; ++a)
-    s(a) -= std::round(s(a));
-  return (cell * s).norm();
+  return minimal_image<dim>(cell, d).norm();
 }
 
 } // namespace

@@ -1,6 +1,7 @@
 #include "mfstab/stability.hpp"
 
 #include "mfstab/eigenvalues.hpp"
+#include "mfstab/growth_rate.hpp"
 
 #include <cmath>
 
@@ -143,17 +144,16 @@ StateResult<dim> StateAnalyser<dim>::analyse(const Mat<dim>& F) const {
     const double s = mu0_ * V0_ * k.squaredNorm();
     Probe<dim> p;
     p.r = 1e300;
-    double max_abs = 0.0, growth_sq = 0.0; // |mu| and (|mu| - Re mu)/2, square roots taken once
+    double max_abs = 0.0; // |mu|, its square root taken once
     for (const std::complex<double>& m : mu) {
       const double r = m.real() / s;
       if (r < p.r) p.r = r, p.critical_mu = m;
       p.i = std::max(p.i, std::abs(m.imag()) / s);
       const double a = m.imag() == 0.0 ? std::abs(m.real()) : std::abs(m);
       max_abs = std::max(max_abs, a);
-      growth_sq = std::max(growth_sq, 0.5 * (a - m.real()));
+      p.growth = std::max(p.growth, growth_rate(m, mass_));
     }
     p.omega2 = p.critical_mu.real() / mass_;
-    p.growth = growth_sq > 0.0 ? std::sqrt(growth_sq / mass_) : 0.0;
     p.max_abs_omega2 = max_abs / mass_; // the square root is taken once, for the result
     return p;
   };

@@ -56,7 +56,6 @@ MappedQuadrature<dim> map_stress_points(const SimplexMesh<dim>& mesh) {
   const Mat<dim> parent_edges_inv = parent_edges.inverse();
   const double f_vertex = parent_vertex_fraction(dim), f_centroid = parent_centroid_fraction(dim);
   const bool periodic = mesh.box.any_periodic();
-  const Mat<dim> cell_inv = mesh.box.cell.inverse();
 
   // Orientation of the mesh: the sign of its total signed volume.
   std::vector<double> jac_det(mesh.elements.size());
@@ -69,13 +68,9 @@ MappedQuadrature<dim> map_stress_points(const SimplexMesh<dim>& mesh) {
         throw InvalidInput("element " + std::to_string(e) + " names node " + std::to_string(node) +
                            ": allowed are 0 to " + std::to_string(n) + " - 1");
       vertex[e][a] = mesh.nodes[node];
-      if (periodic && a > 0) { // minimal image relative to the first vertex
-        Vec<dim> d = vertex[e][a] - vertex[e][0];
-        Vec<dim> s = cell_inv * d;
-        for (int k = 0; k < dim; ++k)
-          if (mesh.box.periodic[k]) s(k) -= std::round(s(k));
-        vertex[e][a] = vertex[e][0] + mesh.box.cell * s;
-      }
+      if (periodic && a > 0) // minimal image relative to the first vertex
+        vertex[e][a] = vertex[e][0] + minimal_image<dim>(mesh.box.cell, vertex[e][a] - vertex[e][0],
+                                                         mesh.box.periodic);
     }
     Mat<dim> edges;
     for (int a = 0; a < dim; ++a)

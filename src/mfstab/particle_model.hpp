@@ -12,6 +12,7 @@
 #include "mfstab/types.hpp"
 
 #include <array>
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -33,6 +34,23 @@ struct PeriodicBox {
     return false;
   }
 };
+
+/// Minimal image of the offset d (m) in the lattice spanned by the columns of `cell`: with
+/// s = cell^-1 d, s_a -= round(s_a) along each axis flagged periodic (all by default); cell s.
+template <int dim>
+Vec<dim> minimal_image(const Mat<dim>& cell, const Vec<dim>& d,
+                       const std::array<bool, dim>& periodic) {
+  Vec<dim> s = cell.inverse() * d;
+  for (int a = 0; a < dim; ++a)
+    if (periodic[a]) s(a) -= std::round(s(a));
+  return cell * s;
+}
+template <int dim>
+Vec<dim> minimal_image(const Mat<dim>& cell, const Vec<dim>& d) {
+  std::array<bool, dim> all;
+  all.fill(true);
+  return minimal_image<dim>(cell, d, all);
+}
 
 template <int dim>
 struct QuadraturePoint {
