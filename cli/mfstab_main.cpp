@@ -1,15 +1,17 @@
 // mfstab: linearised (plane-wave) stability of meshfree particle discretisations of solids.
 //
 // Sample runs:
-//   mfstab figure1                                   # both panels of the paper's Figure 1 under
-//   figures/ mfstab map --kernel eulerian --lambda1 0.5:3:41 --lambda2 0.5:3:41 --output eul.csv
+//   mfstab figure1                     # both panels of the paper's Figure 1 under figures/
+//   mfstab map --kernel eulerian --lambda1 0.5:3:41 --lambda2 0.5:3:41 --output eul.csv
 //   mfstab exact --lambda1 0.5:3:101 --lambda2 0.5:3:101 --output exact.csv
-//   mfstab point --kernel eulerian --lambda1 1.2 --lambda2 1.0 --output branches.csv --plot
-//   branches mfstab chain --kernel eulerian --gradient shepard --stretch 1.1
+//   mfstab point --kernel eulerian --lambda1 1.2 --lambda2 1.0 --plot branches
+//   mfstab chain --kernel eulerian --gradient shepard --stretch 1.1
+//   mfstab run solver/scenes/periodic_patch.toml   # the dynamic twin of `mfstab point`
+//   mfstab modes --mesh analysis/meshes/plate_with_hole.msh --output modes
 //
-// Steps: (1) parse and validate the options, (2) call one library function, (3) write the results
-// atomically with a JSON sidecar that records every parameter. Errors go to stderr, exit code 2 for
-// bad input, 1 for anything else.
+// Steps (each subcommand, cli/<name>_command.cpp): (1) parse and validate the options, (2) call
+// one library function, (3) write the results atomically with a JSON sidecar that records every
+// parameter. Errors go to stderr, exit code 2 for bad input, 1 for anything else.
 #include "commands.hpp"
 
 #include "mfstab/types.hpp"

@@ -12,7 +12,8 @@
 
 namespace mfstab {
 
-/// gamma = sqrt((|mu| - Re mu) / (2 mass)) (1/s); mu in Pa m^(dim-2), mass in kg m^(dim-3).
+/// Eq. 9 solved for the growth: gamma = sqrt((|mu| - Re mu) / (2 mass)) (1/s); mu in Pa m^(dim-2),
+/// mass in kg m^(dim-3).
 inline double growth_rate(std::complex<double> mu, double mass = 1.0) {
   return std::sqrt(std::max(0.0, 0.5 * (std::abs(mu) - mu.real()) / mass));
 }

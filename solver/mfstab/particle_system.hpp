@@ -49,6 +49,8 @@ public:
   void add_load(NodalLoad l);
 
   int size() const override { return static_cast<int>(force_.model().num_particles()) * dim; }
+  /// Eq. 5: a_I = (f_ext,I - f_int,I) / (rho0 V^0_I) at positions x (m) and time t (s), in m/s^2,
+  /// prescribed unknowns' accelerations following their velocity conditions.
   void acceleration(double t, const Eigen::VectorXd& x, Eigen::VectorXd& a) override;
   void constrain_velocity(double t, Eigen::VectorXd& v) override;
 

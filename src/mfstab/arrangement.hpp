@@ -3,11 +3,10 @@
 //   chain          1D, particles at i h, stress points at the midpoints (i + 1/2) h;
 //                  V^M = V^S = h/2 (the Voronoi cells of the combined set), V^0 = h.
 //   square/centre  2D square lattice, stress points at the cell centres; the combined set is a
-//   square
-//                  lattice rotated by 45 degrees, so V^M = V^S = h^2/2, V^0 = h^2.
+//                  square lattice rotated by 45 degrees, so V^M = V^S = h^2/2, V^0 = h^2.
 //   triangles      2D square lattice, each cell split into two triangles along the diagonal from
-//                  (0,0) to (1,1); stress points and volumes by the finite-element mapping (eq.
-//                  11-12): V^S = h^2/3 at each centroid, V^M = h^2/3, V^0 = h^2.
+//                  (0,0) to (1,1); stress points and volumes by the finite-element mapping
+//                  (eq. 11-12): V^S = h^2/3 at each centroid, V^M = h^2/3, V^0 = h^2.
 // Nodal integration (eq. 7) keeps only the particles, with V^M = V^0. All arrangements can be
 // periodic (a cell of n1 x n2 lattice cells, n h wide) or free-standing blocks of n + 1 particles
 // per side.

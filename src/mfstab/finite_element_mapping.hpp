@@ -44,7 +44,7 @@ struct MappedQuadrature {
   std::vector<double> particle_mass_volume; // V^0 of each node
 };
 
-/// Applies eq. (11)-(12) to every element. Throws DegenerateDiscretisation for an inverted or
+/// Applies eq. (11)-(12) to every element: stress points at the centroids (m), volumes (m^dim). Throws DegenerateDiscretisation for an inverted or
 /// degenerate element (naming it, its vertices and its volume) and InvalidInput for a bad node
 /// index.
 template <int dim>

@@ -3,17 +3,17 @@
 // Every material here is isotropic, psi = psi(I1, I2, I3) with I1 = tr C, I2 = (I1^2 - tr C^2)/2,
 // I3 = det C. A material supplies psi and its first and second derivatives in (I1, I2, I3); the
 // stresses and tangents follow generically:
-//   S = 2 dpsi/dC = 2 (psi_1 + I1 psi_2) I - 2 psi_2 C + 2 I3 psi_3 C^-1      (second
-//   Piola-Kirchhoff) P = F S = dpsi/dF (first Piola-Kirchhoff) A_iJkL = dP_iJ/dF_kL = delta_ik S_JL
-//   + F_iI CC_IJLN F_kN,  CC = 4 d2psi/dC dC.
+//   S = 2 dpsi/dC = 2 (psi_1 + I1 psi_2) I - 2 psi_2 C + 2 I3 psi_3 C^-1   (second Piola-Kirchhoff)
+//   P = F S = dpsi/dF                                                       (first Piola-Kirchhoff)
+//   A_iJkL = dP_iJ/dF_kL = delta_ik S_JL + F_iI CC_IJLN F_kN,  CC = 4 d2psi/dC dC.
 // All stresses in Pa, psi in J/m^3 (= Pa), F dimensionless. Computations are 3D; a 1D or 2D model
 // embeds its F with identity in the remaining directions (uniaxial strain / plane strain).
 //
 // Materials:
-//   PaperHyperelastic   paper eq. (10): psi = c1/2 I1 + c2/2 I2 - [3/2 c1 I3^(1/3) + 3/2 c2
-//   I3^(2/3)
-//                       - lambda/4 (ln I3)^2]; c1 = 0.1256 MPa, c2 = 0.01012 MPa, lambda = 10.12
-//                       MPa.
+//   PaperHyperelastic   paper eq. (10):
+//                         psi = c1/2 I1 + c2/2 I2
+//                               - [3/2 c1 I3^(1/3) + 3/2 c2 I3^(2/3) - lambda/4 (ln I3)^2];
+//                       c1 = 0.1256 MPa, c2 = 0.01012 MPa, lambda = 10.12 MPa.
 //   NeoHookean          psi = mu/2 (I1 - 3) - mu ln J + lambda/2 (ln J)^2, J = sqrt(I3).
 //   StVenantKirchhoff   psi = lambda/2 (tr E)^2 + mu tr(E^2), E = (C - I)/2.
 // Example:
@@ -41,6 +41,7 @@ struct PaperHyperelastic {
   double c1 = 0.1256e6;    // Pa
   double c2 = 0.01012e6;   // Pa
   double lambda = 10.12e6; // Pa
+  /// Eq. 10: psi (J/m^3) and its derivatives in (I1, I2, I3) (Pa).
   template <class S>
   InvariantDerivatives<S> invariants(const S& I1, const S& I2, const S& I3) const;
   /// Small-strain Lame moduli (derived by expanding eq. 10 about C = I): mu = c1 + c2,

@@ -27,7 +27,8 @@ WeightKind weight_kind_from_string(const std::string& name);
 inline constexpr std::array<WeightKind, 3> all_weight_kinds{WeightKind::quartic, WeightKind::cubic,
                                                             WeightKind::wendland_c2};
 
-/// Value W(q). Zero for q >= 1. q must be >= 0.
+/// Value W(q), dimensionless, q = r / R0 (eq. 4 for the quartic spline). Zero for q >= 1. q must
+/// be >= 0.
 template <class S>
 S weight_value(WeightKind kind, const S& q);
 /// W'(q) / q, finite at q = 0 (all three weights have W'(0) = 0). Zero for q >= 1.
