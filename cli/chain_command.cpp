@@ -16,16 +16,14 @@ public:
       : Command(app.add_subcommand("chain",
                                    "1D chain analysis with Swegle's criterion as a cross-check"),
                 inv) {
-    add_discretisation_options(*app_, disc_);
-    add_material_options(*app_, material_);
-    add_analysis_options(*app_, analysis_);
+    add_method_options(*app_, method_);
     app_->add_option("--stretch", stretch_, "uniaxial stretch of the chain")->capture_default_str();
   }
 
   int run() override {
-    const DiscretisationSpec spec = disc_.to_spec(1);
-    const Material material = material_.to_material();
-    const StabilityOptions options = analysis_.to_options();
+    const DiscretisationSpec spec = method_.disc.to_spec(1);
+    const Material material = method_.material.to_material();
+    const StabilityOptions options = method_.analysis.to_options();
     if (!(stretch_ > 0.0))
       throw InvalidInput("--stretch = " + num(stretch_) + ": must be positive");
     const StateResult<1> res =
@@ -46,9 +44,7 @@ public:
   }
 
 private:
-  DiscretisationOptions disc_;
-  MaterialOptions material_;
-  AnalysisOptions analysis_;
+  MethodOptions method_;
   double stretch_ = 1.0;
 };
 

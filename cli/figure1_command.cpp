@@ -22,9 +22,7 @@ public:
                                    "both panels of the paper's Figure 1: stable domains "
                                    "with stress points, (a) Lagrangian, (b) Eulerian kernel"),
                 inv) {
-    add_discretisation_options(*app_, disc_);
-    add_material_options(*app_, material_);
-    add_analysis_options(*app_, analysis_);
+    add_method_options(*app_, method_);
     app_->add_option("--lambda1", lambda1_, "stretch range lo:hi (n from --resolution)")
         ->capture_default_str();
     app_->add_option("--output-dir", dir_, "folder for figures and data")->capture_default_str();
@@ -40,10 +38,10 @@ public:
   }
 
   int run() override {
-    DiscretisationSpec spec = disc_.to_spec(2);
+    DiscretisationSpec spec = method_.disc.to_spec(2);
     spec.integration = Integration::stress_points; // Figure 1 is the stress-point method
-    const Material material = material_.to_material();
-    const StabilityOptions options = analysis_.to_options();
+    const Material material = method_.material.to_material();
+    const StabilityOptions options = method_.analysis.to_options();
     if (resolution_ < 3 || resolution_ > 2001 || eulerian_resolution_ < 3 ||
         eulerian_resolution_ > 2001)
       throw InvalidInput("resolutions " + std::to_string(resolution_) + ", " +
@@ -107,9 +105,7 @@ public:
   }
 
 private:
-  DiscretisationOptions disc_;
-  MaterialOptions material_;
-  AnalysisOptions analysis_;
+  MethodOptions method_;
   std::string lambda1_ = "0.5:3:51"; // its lo:hi (n from --resolution)
   std::string dir_ = "figures";
   int resolution_ = 201, eulerian_resolution_ = 81;

@@ -15,9 +15,7 @@ public:
       : Command(app.add_subcommand("map", "stable-domain map of a discretisation over (lambda1, "
                                           "lambda2), lambda3 = 1 (plane strain)"),
                 inv) {
-    add_discretisation_options(*app_, disc_);
-    add_material_options(*app_, material_);
-    add_analysis_options(*app_, analysis_);
+    add_method_options(*app_, method_);
     add_map_grid_options(*app_, map_grid_);
     app_->add_option("--output", output_,
                      "CSV file of states (also writes <stem>_boundary.csv and "
@@ -31,9 +29,9 @@ public:
 
   int run() override {
     require_output(output_);
-    const DiscretisationSpec spec = disc_.to_spec(2);
-    const Material material = material_.to_material();
-    const StabilityOptions options = analysis_.to_options();
+    const DiscretisationSpec spec = method_.disc.to_spec(2);
+    const Material material = method_.material.to_material();
+    const StabilityOptions options = method_.analysis.to_options();
     MapRequest request = map_grid_.to_request();
     request.locate_boundary = !no_boundary_;
     if (!tile_.empty()) parse_tile(tile_, request);
@@ -69,9 +67,7 @@ public:
   }
 
 private:
-  DiscretisationOptions disc_;
-  MaterialOptions material_;
-  AnalysisOptions analysis_;
+  MethodOptions method_;
   MapGridOptions map_grid_;
   std::string output_, tile_;
   bool no_boundary_ = false;

@@ -35,6 +35,12 @@ StabilityOptions AnalysisOptions::to_options() const {
   return o;
 }
 
+void add_method_options(CLI::App& app, MethodOptions& o) {
+  add_discretisation_options(app, o.disc);
+  add_material_options(app, o.material);
+  add_analysis_options(app, o.analysis);
+}
+
 void add_discretisation_options(CLI::App& app, DiscretisationOptions& o) {
   app.add_option("--kernel", o.kernel, "lagrangian (reference frame) | eulerian (current frame)")
       ->capture_default_str();

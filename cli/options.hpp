@@ -50,6 +50,14 @@ struct MapGridOptions {
   MapRequest to_request() const;
 };
 
+/// What every analysis of a discretisation takes: the discretisation, the material, the analysis.
+struct MethodOptions {
+  DiscretisationOptions disc;
+  MaterialOptions material;
+  AnalysisOptions analysis;
+};
+
+void add_method_options(CLI::App& app, MethodOptions& o);
 void add_discretisation_options(CLI::App& app, DiscretisationOptions& o);
 void add_map_grid_options(CLI::App& app, MapGridOptions& o);
 void add_material_options(CLI::App& app, MaterialOptions& o);

@@ -19,9 +19,7 @@ public:
       : Command(app.add_subcommand("point", "dispersion branches of one state along G-X-M-Y-G, "
                                             "its verdict and critical mode"),
                 inv) {
-    add_discretisation_options(*app_, disc_);
-    add_material_options(*app_, material_);
-    add_analysis_options(*app_, analysis_);
+    add_method_options(*app_, method_);
     app_->add_option("--lambda1", l1_, "stretch lambda1")->capture_default_str();
     app_->add_option("--lambda2", l2_, "stretch lambda2")->capture_default_str();
     app_->add_option("--points-per-leg", path_points_, "samples per leg of the path")
@@ -32,9 +30,9 @@ public:
   }
 
   int run() override {
-    const DiscretisationSpec spec = disc_.to_spec(2);
-    const Material material = material_.to_material();
-    const StabilityOptions options = analysis_.to_options();
+    const DiscretisationSpec spec = method_.disc.to_spec(2);
+    const Material material = method_.material.to_material();
+    const StabilityOptions options = method_.analysis.to_options();
     if (!(l1_ > 0.0) || !(l2_ > 0.0))
       throw InvalidInput("stretches (" + num(l1_) + ", " + num(l2_) + "): must be positive");
     if (path_points_ < 2 || path_points_ > 100000)
@@ -79,9 +77,7 @@ public:
   }
 
 private:
-  DiscretisationOptions disc_;
-  MaterialOptions material_;
-  AnalysisOptions analysis_;
+  MethodOptions method_;
   double l1_ = 1.0, l2_ = 1.0;
   int path_points_ = 60;
   std::string output_, plot_;
