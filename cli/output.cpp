@@ -9,12 +9,6 @@
 
 namespace mfstab::cli {
 
-std::string fmt(double v) {
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.12g", v);
-  return buf;
-}
-
 std::string map_csv(const StabilityMap& map) {
   std::ostringstream s;
   s << map.request.axis_name(0) << ',' << map.request.axis_name(1)

@@ -1,6 +1,7 @@
 # Core library: weights, kernels, materials, arrangements, finite-element mapping, internal force.
 add_library(mfstab_core
   mfstab/atomic_file.cpp
+  mfstab/vtk_writer.cpp
   mfstab/weight_function.cpp
   mfstab/material.cpp
   mfstab/material_stability.cpp
@@ -9,6 +10,7 @@ add_library(mfstab_core
   mfstab/finite_element_mapping.cpp
   mfstab/gmsh_reader.cpp
   mfstab/arrangement.cpp
+  mfstab/discretisation.cpp
   mfstab/internal_force.cpp)
 add_library(mfstab::core ALIAS mfstab_core)
 target_include_directories(mfstab_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -13,7 +13,7 @@ add_executable(mfstab_tests
   test_solver.cpp
   test_finite_body.cpp
   test_gmsh_reader.cpp)
-target_link_libraries(mfstab_tests PRIVATE mfstab::analysis mfstab::solver Catch2::Catch2 mfstab_warnings)
+target_link_libraries(mfstab_tests PRIVATE mfstab::analysis mfstab::solver mfstab::twin Catch2::Catch2 mfstab_warnings)
 target_compile_definitions(mfstab_tests PRIVATE MFSTAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 catch_discover_tests(mfstab_tests)
 
@@ -25,3 +25,4 @@ add_test(NAME readme_commands
 set_tests_properties(readme_commands PROPERTIES TIMEOUT 300)
 add_subdirectory(bench)
 add_test(NAME clang_format COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_format.sh ${PROJECT_SOURCE_DIR})
+add_test(NAME architecture COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_architecture.sh ${PROJECT_SOURCE_DIR})

@@ -8,36 +8,6 @@
 
 namespace mfstab {
 
-void DiscretisationSpec::validate() const {
-  if (dim < 1 || dim > 3)
-    throw InvalidInput("dimension " + std::to_string(dim) + ": allowed 1, 2, 3");
-  if (dim == 2 && arrangement == Arrangement::tetrahedra)
-    throw InvalidInput("arrangement 'tetrahedra' is 3D: in 2D allowed are centre, triangles");
-  if (dim == 3 && arrangement == Arrangement::triangles)
-    throw InvalidInput("arrangement 'triangles' is 2D: in 3D allowed are centre, tetrahedra");
-  if (!(spacing > 0.0) || !std::isfinite(spacing))
-    throw InvalidInput("particle spacing h = " + num(spacing) + " m: must be positive");
-  if (!(density > 0.0) || !std::isfinite(density))
-    throw InvalidInput("density rho0 = " + num(density) + " kg/m^3: must be positive");
-  kernel.validate();
-}
-
-double particle_mass(const DiscretisationSpec& spec) {
-  return spec.density * std::pow(spec.spacing, spec.dim);
-}
-
-template <int dim>
-ParticleModel<dim> periodic_patch(const DiscretisationSpec& spec, int cells) {
-  if constexpr (dim == 1) {
-    return make_chain(cells, spec.spacing, spec.integration, true);
-  } else if constexpr (dim == 2) {
-    return make_lattice(spec.arrangement, cells, cells, spec.spacing, spec.integration, true);
-  } else {
-    return make_lattice(spec.arrangement, cells, cells, cells, spec.spacing, spec.integration,
-                        true);
-  }
-}
-
 template <int dim>
 int patch_cells_needed(const DiscretisationSpec& spec, const Mat<dim>& F) {
   const double alpha = spec.kernel.support_ratio;
@@ -63,19 +33,12 @@ namespace {
 // Minimal-image reference offset of particle J from particle 0.
 template <int dim>
 Vec<dim> reference_offset(const ParticleModel<dim>& m, int J) {
-  Vec<dim> d = m.X[J] - m.X[0];
-  Vec<dim> s = m.box.cell.inverse() * d;
-  for (int a = 0; a < dim; ++a)
-    s(a) -= std::round(s(a));
-  return m.box.cell * s;
+  return minimal_image<dim>(m.box.cell, m.X[J] - m.X[0]);
 }
 
 template <int dim>
 double periodic_distance(const Mat<dim>& cell, const Vec<dim>& d) {
-  Vec<dim> s = cell.inverse() * d;
-  for (int a = 0; a < dim; ++a)
-    s(a) -= std::round(s(a));
-  return (cell * s).norm();
+  return minimal_image<dim>(cell, d).norm();
 }
 
 // Whether reference position X lies in the patch's first lattice cell [0, h)^dim.
@@ -269,9 +232,6 @@ ComplexMat<dim> LagrangianSymbol<dim>::matrix(const std::vector<Tensor4<3>>& A,
   return D;
 }
 
-template ParticleModel<1> periodic_patch<1>(const DiscretisationSpec&, int);
-template ParticleModel<2> periodic_patch<2>(const DiscretisationSpec&, int);
-template ParticleModel<3> periodic_patch<3>(const DiscretisationSpec&, int);
 template int patch_cells_needed<1>(const DiscretisationSpec&, const Mat<1>&);
 template int patch_cells_needed<2>(const DiscretisationSpec&, const Mat<2>&);
 template int patch_cells_needed<3>(const DiscretisationSpec&, const Mat<3>&);
