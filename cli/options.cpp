@@ -79,7 +79,15 @@ double parse_number(const std::string& text, const std::string& name) {
   }
 }
 
-constexpr double degree = M_PI / 180.0;
+// --rotation in degrees, checked, as radians.
+double rotation_radians(double degrees) {
+  if (!std::isfinite(degrees) || std::abs(degrees) > 360.0)
+    throw InvalidInput("--rotation = " + num(degrees) + " degrees: allowed -360 to 360");
+  return degrees * M_PI / 180.0;
+}
+
+constexpr const char* rotation_help =
+    "angle of the stretch axes to the lattice axes, degrees (anticlockwise)";
 
 } // namespace
 
@@ -95,9 +103,7 @@ MapRequest MapGridOptions::to_request() const {
     r.fixed_lambda2 =
         lambda2 == MapGridOptions{}.lambda2 ? 1.0 : parse_number(lambda2, "--lambda2");
   }
-  if (!std::isfinite(rotation_deg) || std::abs(rotation_deg) > 360.0)
-    throw InvalidInput("--rotation = " + num(rotation_deg) + " degrees: allowed -360 to 360");
-  r.rotation = rotation_deg * degree;
+  r.rotation = rotation_radians(rotation_deg);
   r.lambda3 = lambda3;
   r.boundary_tolerance = boundary_tolerance;
   r.threads = threads;
@@ -128,11 +134,9 @@ Mat<3> StateOptions::to_F3() const {
       for (int j = 0; j < 3; ++j)
         M(i, j) = v[3 * i + j];
   } else {
-    if (!std::isfinite(rotation_deg) || std::abs(rotation_deg) > 360.0)
-      throw InvalidInput("--rotation = " + num(rotation_deg) + " degrees: allowed -360 to 360");
     if (!(lambda3 > 0.0) || !std::isfinite(lambda3))
       throw InvalidInput("--lambda3 = " + num(lambda3) + ": must be positive and finite");
-    M.topLeftCorner<2, 2>() = plane_state(lambda1, lambda2, shear, rotation_deg * degree);
+    M.topLeftCorner<2, 2>() = plane_state(lambda1, lambda2, shear, rotation_radians(rotation_deg));
     M(2, 2) = lambda3;
   }
   if (!(M.determinant() > 0.0))
@@ -156,9 +160,7 @@ Mat<2> StateOptions::to_F() const {
                          ", must be positive");
     return M;
   }
-  if (!std::isfinite(rotation_deg) || std::abs(rotation_deg) > 360.0)
-    throw InvalidInput("--rotation = " + num(rotation_deg) + " degrees: allowed -360 to 360");
-  return plane_state(lambda1, lambda2, shear, rotation_deg * degree);
+  return plane_state(lambda1, lambda2, shear, rotation_radians(rotation_deg));
 }
 
 void add_state_options(CLI::App& app, StateOptions& o) {
@@ -166,9 +168,7 @@ void add_state_options(CLI::App& app, StateOptions& o) {
   app.add_option("--lambda2", o.lambda2, "stretch lambda2")->capture_default_str();
   app.add_option("--shear", o.shear, "simple shear gamma superposed on the stretch (F12)")
       ->capture_default_str();
-  app.add_option("--rotation", o.rotation_deg,
-                 "angle of the stretch axes to the lattice axes, degrees (anticlockwise)")
-      ->capture_default_str();
+  app.add_option("--rotation", o.rotation_deg, rotation_help)->capture_default_str();
   app.add_option("--lambda3", o.lambda3, "out-of-plane stretch (--dimension 3)")
       ->capture_default_str();
   app.add_option("--F", o.F,
@@ -187,9 +187,7 @@ void add_map_grid_options(CLI::App& app, MapGridOptions& o) {
       ->capture_default_str();
   app.add_option("--gamma", o.gamma, "shear range lo:hi:n (--axes lambda1:gamma)")
       ->capture_default_str();
-  app.add_option("--rotation", o.rotation_deg,
-                 "angle of the stretch axes to the lattice axes, degrees (anticlockwise)")
-      ->capture_default_str();
+  app.add_option("--rotation", o.rotation_deg, rotation_help)->capture_default_str();
   app.add_option("--lambda3", o.lambda3, "out-of-plane stretch of a 3D map (--dimension 3)")
       ->capture_default_str();
   app.add_option("--boundary-tolerance", o.boundary_tolerance, "bisection tolerance on lambda")

@@ -1,4 +1,5 @@
-// Finite-body modes: the assembled tangent against the dispersion analysis on a periodic lattice,
+// Finite-body modes (the periodic spectrum against the dispersion analysis is in
+// test_option_combinations.cpp, for every option),
 // ARPACK against dense LAPACK, spurious zero modes of nodal integration against stress points, and
 // irregular and cracked patches analysed.
 #include "mfstab/dispersion.hpp"
@@ -22,49 +23,8 @@ DiscretisationSpec spec2(KernelFrame frame, Integration integ, Arrangement arr) 
 
 } // namespace
 
-TEST_CASE(
-    "periodic finite-body spectrum equals omega(k) of the dispersion module at commensurate k") {
-  const Material mat = PaperHyperelastic{};
-  const int cells = 6;
-  for (KernelFrame frame : {KernelFrame::lagrangian, KernelFrame::eulerian}) {
-    const DiscretisationSpec s = spec2(frame, Integration::stress_points, Arrangement::triangles);
-    const Mat<2> F = plane_stretch(1.15, 0.95);
-    const InternalForce<2> force(periodic_patch<2>(s, cells), s.kernel, mat);
-    ModesOptions o;
-    o.modes = 2 * cells * cells;
-    o.solver = ModesOptions::Solver::dense;
-    const ModesResult<2> body =
-        lowest_modes<2>(force, homogeneous_configuration(force.model(), F), s.density, {}, o);
-    // the dispersion module's eigenvalues at k = 2 pi m / (cells h)
-    const auto blocks = stiffness_blocks<2>(s, mat, F);
-    const double mass = particle_mass(s);
-    std::vector<std::complex<double>> predicted;
-    for (int i = 0; i < cells; ++i)
-      for (int j = 0; j < cells; ++j) {
-        const Vec<2> k(2 * M_PI * i / (cells * s.spacing), 2 * M_PI * j / (cells * s.spacing));
-        for (auto mu :
-             lapack_eigenvalues(dispersion_matrix<2>(blocks, k), frame == KernelFrame::lagrangian))
-          predicted.push_back(mu / mass);
-      }
-    REQUIRE(body.modes.size() == predicted.size());
-    double worst = 0, scale = 0;
-    std::vector<char> used(body.modes.size(), 0);
-    for (const auto& p : predicted) { // nearest unused finite-body eigenvalue
-      std::size_t best = 0;
-      double d = 1e300;
-      for (std::size_t b = 0; b < body.modes.size(); ++b)
-        if (!used[b] && std::abs(body.modes[b].omega2 - p) < d)
-          d = std::abs(body.modes[b].omega2 - p), best = b;
-      used[best] = 1;
-      worst = std::max(worst, d);
-      scale = std::max(scale, std::abs(p));
-    }
-    INFO(to_string(frame) << ": max |omega^2_body - omega^2(k)| = " << worst << " of " << scale
-                          << " rad^2/s^2");
-    CHECK(worst < 1e-8 * scale);
-    CHECK(body.expected_rigid == 2);
-  }
-}
+// The periodic finite-body spectrum against D(k) at commensurate k is checked for every option in
+// test_option_combinations.cpp.
 
 TEST_CASE("ARPACK's lowest modes equal a dense LAPACK solve") {
   const Material mat = NeoHookean{1e6, 2e6};
