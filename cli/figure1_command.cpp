@@ -108,7 +108,7 @@ private:
   MethodOptions method_;
   std::string lambda1_ = "0.5:3:51"; // its lo:hi (n from --resolution)
   std::string dir_ = "figures";
-  int resolution_ = 201, eulerian_resolution_ = 81;
+  int resolution_ = 201, eulerian_resolution_ = 201;
   double boundary_tolerance_ = 1e-3;
   int threads_ = 0;
 };

@@ -14,5 +14,5 @@ set key outside bottom center horizontal
 code(s) = s eq 'stable' ? 0 : s eq 'neutral' ? 1 : s eq 'unstable' ? 2 : 3
 plot 'figures/data/figure1_eulerian.csv' every ::1 using 1:2:(code(strcol(3))) with image notitle, \
      'figures/data/figure1_eulerian_boundary.csv' every ::1 using 1:2:($3-$1):($4-$2) with vectors nohead lw 3 lc rgb '#1b5e20' title 'method boundary', \
-     'figures/data/figure1_exact_81_boundary.csv' every ::1 using 1:2:($3-$1):($4-$2) with vectors nohead lw 2 dt 2 lc rgb '#000000' title 'exact (material) boundary'
+     'figures/data/figure1_exact_201_boundary.csv' every ::1 using 1:2:($3-$1):($4-$2) with vectors nohead lw 2 dt 2 lc rgb '#000000' title 'exact (material) boundary'
 

@@ -57,10 +57,17 @@ std::vector<StiffnessBlock<dim>> stiffness_blocks(const DiscretisationSpec& spec
   spec.validate();
   const int cells = patch_cells_needed<dim>(spec, F);
   const InternalForce<dim> force(periodic_patch<dim>(spec, cells), spec.kernel, material);
+  return stiffness_blocks<dim>(force, F);
+}
+
+template <int dim>
+std::vector<StiffnessBlock<dim>> stiffness_blocks(const InternalForce<dim>& force,
+                                                  const Mat<dim>& F) {
   const ParticleModel<dim>& m = force.model();
+  const double h = m.spacing;
   const Configuration<dim> cfg = homogeneous_configuration(m, F);
   std::optional<NeighbourSearch<dim>> search;
-  const bool eulerian = spec.kernel.frame == KernelFrame::eulerian;
+  const bool eulerian = force.settings().frame == KernelFrame::eulerian;
   if (eulerian) search.emplace(force.current_search(cfg));
   const Mat<dim> cell_now = F * m.box.cell;
   const double Rc = force.current_support_radius(F);
@@ -89,7 +96,7 @@ std::vector<StiffnessBlock<dim>> stiffness_blocks(const DiscretisationSpec& spec
   for (std::size_t J = 0; J < np; ++J)
     if (K[J].cwiseAbs().maxCoeff() > 0.0) {
       const Vec<dim> d = reference_offset(m, int(J));
-      const Eigen::Matrix<int, dim, 1> n = (d / spec.spacing).array().round().template cast<int>();
+      const Eigen::Matrix<int, dim, 1> n = (d / h).array().round().template cast<int>();
       blocks.push_back({d, n, K[J]});
     }
   return blocks;
@@ -241,6 +248,9 @@ template std::vector<StiffnessBlock<2>> stiffness_blocks<2>(const Discretisation
                                                             const Material&, const Mat<2>&);
 template std::vector<StiffnessBlock<3>> stiffness_blocks<3>(const DiscretisationSpec&,
                                                             const Material&, const Mat<3>&);
+template std::vector<StiffnessBlock<1>> stiffness_blocks<1>(const InternalForce<1>&, const Mat<1>&);
+template std::vector<StiffnessBlock<2>> stiffness_blocks<2>(const InternalForce<2>&, const Mat<2>&);
+template std::vector<StiffnessBlock<3>> stiffness_blocks<3>(const InternalForce<3>&, const Mat<3>&);
 template Vec<1> base_state_residual<1>(const DiscretisationSpec&, const Material&, const Mat<1>&);
 template Vec<2> base_state_residual<2>(const DiscretisationSpec&, const Material&, const Mat<2>&);
 template Vec<3> base_state_residual<3>(const DiscretisationSpec&, const Material&, const Mat<3>&);

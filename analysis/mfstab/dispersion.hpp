@@ -48,6 +48,11 @@ int patch_cells_needed(const DiscretisationSpec& spec, const Mat<dim>& F);
 template <int dim>
 std::vector<StiffnessBlock<dim>> stiffness_blocks(const DiscretisationSpec& spec,
                                                   const Material& material, const Mat<dim>& F);
+/// The same on a periodic patch built beforehand (periodic_patch with patch_cells_needed(spec, F)
+/// cells, or more): a state analyser reuses one patch for many states.
+template <int dim>
+std::vector<StiffnessBlock<dim>> stiffness_blocks(const InternalForce<dim>& patch,
+                                                  const Mat<dim>& F);
 
 /// Internal force on particle 0 of the patch at state F (zero at a homogeneous state; a check).
 template <int dim>

@@ -129,9 +129,31 @@ bool StateAnalyser<dim>::closed_form() const {
 }
 
 template <int dim>
+std::shared_ptr<const InternalForce<dim>> StateAnalyser<dim>::patch(const Mat<dim>& F) const {
+  const int cells = patch_cells_needed<dim>(spec_, F);
+  {
+    const std::lock_guard<std::mutex> lock(patches_->mutex);
+    const auto it = patches_->patches.find(cells);
+    if (it != patches_->patches.end()) return it->second;
+  }
+  // built outside the lock (another thread may build the same one: the first stored wins)
+  auto built = std::make_shared<const InternalForce<dim>>(periodic_patch<dim>(spec_, cells),
+                                                          spec_.kernel, material_);
+  const std::lock_guard<std::mutex> lock(patches_->mutex);
+  return patches_->patches.emplace(cells, std::move(built)).first->second;
+}
+
+template <int dim>
+std::vector<StiffnessBlock<dim>> StateAnalyser<dim>::blocks(const Mat<dim>& F) const {
+  if (!(F.determinant() > 0.0))
+    throw DegenerateDiscretisation("det F = " + num(F.determinant()) + ": must be positive");
+  return stiffness_blocks<dim>(*patch(F), F);
+}
+
+template <int dim>
 ComplexMat<dim> StateAnalyser<dim>::matrix(const Mat<dim>& F, const Vec<dim>& k) const {
   if (closed_form()) return symbol_->matrix(symbol_->tangents(material_, F), k);
-  return dispersion_matrix<dim>(stiffness_blocks<dim>(spec_, material_, F), k);
+  return dispersion_matrix<dim>(this->blocks(F), k);
 }
 
 namespace {
@@ -158,7 +180,7 @@ StateResult<dim> StateAnalyser<dim>::analyse(const Mat<dim>& F) const {
     if (closed_form())
       A = symbol_->tangents(material_, F);
     else
-      blocks = stiffness_blocks<dim>(spec_, material_, F);
+      blocks = this->blocks(F);
   } catch (const DegenerateDiscretisation& e) {
     res.verdict = Verdict::degenerate;
     res.reason = e.what();

@@ -21,7 +21,9 @@
 #include "mfstab/dispersion.hpp"
 #include "mfstab/material_stability.hpp"
 
+#include <map>
 #include <memory>
+#include <mutex>
 #include <optional>
 #include <string>
 
@@ -103,6 +105,15 @@ private:
   std::vector<std::size_t> quarter_; // samples with k1 >= 0
   std::optional<LagrangianSymbol<dim>> symbol_;
   std::vector<std::vector<ComplexMat<dim>>> moment_; // B_g(k) of the symbol at the samples
+  /// The general path's periodic patches by cell count, built once and shared by the threads of
+  /// a map (an InternalForce is immutable once built).
+  struct PatchCache {
+    std::mutex mutex;
+    std::map<int, std::shared_ptr<const InternalForce<dim>>> patches;
+  };
+  std::shared_ptr<PatchCache> patches_ = std::make_shared<PatchCache>();
+  std::shared_ptr<const InternalForce<dim>> patch(const Mat<dim>& F) const;
+  std::vector<StiffnessBlock<dim>> blocks(const Mat<dim>& F) const;
 };
 
 /// Material (PDE) verdict at F: stable iff min_N Q(N) > zero_tolerance * mu0. min_omega2 holds
