@@ -17,9 +17,7 @@ int patch_cells_needed(const DiscretisationSpec& spec, const Mat<dim>& F) {
     // smallest singular value of F: sqrt of the least eigenvalue of F^T F
     const Mat<dim> C = F.transpose() * F;
     const double smin = std::sqrt(Eigen::SelfAdjointEigenSolver<Mat<dim>>(C).eigenvalues()(0));
-    double Rc = alpha;
-    if (spec.kernel.eulerian_support == EulerianSupport::scaled)
-      Rc *= std::pow(F.determinant(), 1.0 / dim);
+    const double Rc = current_support_ratio<dim>(spec.kernel, F);
     reach = Rc / smin + std::max(Rc / smin, alpha) + 1.0;
     current_width_needed = 2.0 * Rc / smin;
   }

@@ -149,10 +149,7 @@ InternalForce<dim>::InternalForce(ParticleModel<dim> model, KernelSettings setti
 
 template <int dim>
 double InternalForce<dim>::current_support_radius(const Mat<dim>& cell_deformation) const {
-  double R0 = support_radius();
-  if (settings_.eulerian_support == EulerianSupport::scaled)
-    R0 *= std::pow(cell_deformation.determinant(), 1.0 / dim);
-  return R0;
+  return current_support_ratio<dim>(settings_, cell_deformation) * model_.spacing;
 }
 
 template <int dim>

@@ -79,6 +79,16 @@ struct KernelSettings {
   void validate() const;
 };
 
+/// The Eulerian support radius in the current frame in units of h: the support ratio R0/h, times
+/// det(F_box)^(1/dim) when the support is scaled (fixed: the ratio itself).
+template <int dim>
+double current_support_ratio(const KernelSettings& settings, const Mat<dim>& cell_deformation) {
+  double ratio = settings.support_ratio;
+  if (settings.eulerian_support == EulerianSupport::scaled)
+    ratio *= std::pow(cell_deformation.determinant(), 1.0 / dim);
+  return ratio;
+}
+
 /// The current state: particle positions and the deformation of the periodic cell.
 template <int dim>
 struct Configuration {
@@ -177,6 +187,22 @@ private:
   Mat<dim> cell_inverse_;
 
   std::string describe(std::size_t q) const;
+
+  /// eq. 15, Lagrangian kernel: F_q of point q for positions pos(J) (x: the same as doubles).
+  template <class S, class Positions>
+  Mat<dim, S> lagrangian_deformation_gradient(std::size_t q, const Positions& pos,
+                                              const std::vector<Vec<dim>>& x,
+                                              const Mat<dim>& cell_now) const;
+  /// eq. 15 in the current frame, Eulerian kernel: F_q^-1 from the current neighbours nb (images
+  /// img, offsets d_J = x_J - x_q) and their gradients gamma_J.
+  template <class S>
+  Mat<dim, S> eulerian_inverse_deformation_gradient(
+      std::size_t q, const std::vector<int>& nb, const std::vector<Eigen::Matrix<int, dim, 1>>& img,
+      const std::vector<Vec<dim, S>>& offsets, const std::vector<Vec<dim, S>>& gamma) const;
+  /// eq. 8 for one quadrature point: f_J = G g_J for each gradient g_J.
+  template <class S, class Gradient>
+  static void quadrature_forces(const Mat<dim, S>& G, const std::vector<Gradient>& grad,
+                                std::vector<Vec<dim, S>>& force);
 };
 
 // ---- implementation of the templated parts
@@ -213,26 +239,16 @@ void InternalForce<dim>::contribution(std::size_t q, const Positions& pos,
   const Mat<dim> cell_now = Fbox * model_.box.cell;
   if (settings_.frame == KernelFrame::lagrangian) {
     const ReferenceStencil<dim>& st = stencil_[q];
-    // F = I + sum_J (u_J - u_q) (x) g_J = sum_J (x_J + image - c) (x) g_J + C_q (eq. 15): c (any
-    // constant, here the first neighbour) drops out since sum_J g_J = 0, and keeps round-off
-    // independent of the distance to the origin.
-    const Vec<dim> c = cfg.x[st.particle[0]] + cell_now * st.image[0].template cast<double>();
-    out.F = st.deformation_offset.template cast<S>();
-    for (std::size_t k = 0; k < st.particle.size(); ++k) {
-      const Vec<dim> shift = cell_now * st.image[k].template cast<double>() - c;
-      out.F += (pos(st.particle[k]) + shift.template cast<S>()) *
-               st.grad[k].template cast<S>().transpose();
-    }
+    out.F = lagrangian_deformation_gradient<S>(q, pos, cfg.x, cell_now);
     if (!(value_of(out.F.determinant()) > 0.0))
       throw DegenerateDiscretisation("det F = " + num(value_of(out.F.determinant())) + " at " +
                                      describe(q) + ": must be positive");
     const Mat<3, S> P3 = first_piola(material_, embed_in_3d<dim, S>(out.F));
     out.P = P3.template topLeftCorner<dim, dim>();
     out.particle.assign(st.particle.begin(), st.particle.end());
-    out.force.resize(st.particle.size());
+    // eq. 8 with the first Piola-Kirchhoff stress on the reference volume: G = V_q P_q
     const Mat<dim, S> G = out.P * S(qp.volume);
-    for (std::size_t k = 0; k < st.particle.size(); ++k)
-      out.force[k] = G * st.grad[k].template cast<S>();
+    quadrature_forces<S>(G, st.grad, out.force);
     return;
   }
 
@@ -261,31 +277,69 @@ void InternalForce<dim>::contribution(std::size_t q, const Positions& pos,
     throw DegenerateDiscretisation(std::string(e.what()) + ", at " + describe(q) +
                                    " (current x = " + format_point(xq_value) + ")");
   }
-  // F^-1 = I - sum_J (u_J - u_q) (x) gamma_J = I + sum_J (dX_J - d_J) (x) gamma_J, with
-  // dX_J = X_J + reference image - X_q and d_J = x_J - x_q; for corrected gradients
-  // sum_J d_J (x) gamma_J = I, leaving F^-1 = sum_J dX_J (x) gamma_J.
-  const bool corrected = settings_.gradient == GradientKind::corrected;
-  Mat<dim, S> Finv = Mat<dim, S>::Constant(S(0.0));
-  if (!corrected) Finv = Mat<dim, S>::Identity();
-  for (std::size_t k = 0; k < nb.size(); ++k) {
-    const Vec<dim> dX = model_.X[nb[k]] + model_.box.cell * img[k].template cast<double>() - qp.X;
-    if (corrected)
-      Finv += dX.template cast<S>() * kern.grad[k].transpose();
-    else
-      Finv += (dX.template cast<S>() - offsets[k]) * kern.grad[k].transpose();
-  }
+  const Mat<dim, S> Finv = eulerian_inverse_deformation_gradient<S>(q, nb, img, offsets, kern.grad);
   if (!(value_of(Finv.determinant()) > 0.0))
     throw DegenerateDiscretisation("det F^-1 = " + num(value_of(Finv.determinant())) + " at " +
                                    describe(q) + ": must be positive");
   out.F = Finv.inverse();
   const Mat<3, S> P3 = first_piola(material_, embed_in_3d<dim, S>(out.F));
   out.P = P3.template topLeftCorner<dim, dim>();
-  // v sigma gamma_I = J V (P F^T / J) gamma_I = V P F^T gamma_I
+  // eq. 8 with the Cauchy stress on the current volume: v sigma = J V (P F^T / J) = V P F^T
   const Mat<dim, S> G = (out.P * out.F.transpose()) * S(qp.volume);
   out.particle = nb;
-  out.force.resize(nb.size());
-  for (std::size_t k = 0; k < nb.size(); ++k)
-    out.force[k] = G * kern.grad[k];
+  quadrature_forces<S>(G, kern.grad, out.force);
+}
+
+template <int dim>
+template <class S, class Positions>
+Mat<dim, S> InternalForce<dim>::lagrangian_deformation_gradient(std::size_t q, const Positions& pos,
+                                                                const std::vector<Vec<dim>>& x,
+                                                                const Mat<dim>& cell_now) const {
+  const ReferenceStencil<dim>& st = stencil_[q];
+  // F = I + sum_J (u_J - u_q) (x) g_J = sum_J (x_J + image - c) (x) g_J + C_q (eq. 15): c (any
+  // constant, here the first neighbour) drops out since sum_J g_J = 0, and keeps round-off
+  // independent of the distance to the origin.
+  const Vec<dim> c = x[st.particle[0]] + cell_now * st.image[0].template cast<double>();
+  Mat<dim, S> F = st.deformation_offset.template cast<S>();
+  for (std::size_t k = 0; k < st.particle.size(); ++k) {
+    const Vec<dim> shift = cell_now * st.image[k].template cast<double>() - c;
+    F += (pos(st.particle[k]) + shift.template cast<S>()) *
+         st.grad[k].template cast<S>().transpose();
+  }
+  return F;
+}
+
+template <int dim>
+template <class S>
+Mat<dim, S> InternalForce<dim>::eulerian_inverse_deformation_gradient(
+    std::size_t q, const std::vector<int>& nb, const std::vector<Eigen::Matrix<int, dim, 1>>& img,
+    const std::vector<Vec<dim, S>>& offsets, const std::vector<Vec<dim, S>>& gamma) const {
+  // F^-1 = I - sum_J (u_J - u_q) (x) gamma_J = I + sum_J (dX_J - d_J) (x) gamma_J (eq. 15 in the
+  // current frame), with dX_J = X_J + reference image - X_q and d_J = x_J - x_q; for corrected
+  // gradients sum_J d_J (x) gamma_J = I, leaving F^-1 = sum_J dX_J (x) gamma_J.
+  const QuadraturePoint<dim>& qp = model_.quadrature[q];
+  const bool corrected = settings_.gradient == GradientKind::corrected;
+  Mat<dim, S> Finv = Mat<dim, S>::Constant(S(0.0));
+  if (!corrected) Finv = Mat<dim, S>::Identity();
+  for (std::size_t k = 0; k < nb.size(); ++k) {
+    const Vec<dim> dX = model_.X[nb[k]] + model_.box.cell * img[k].template cast<double>() - qp.X;
+    if (corrected)
+      Finv += dX.template cast<S>() * gamma[k].transpose();
+    else
+      Finv += (dX.template cast<S>() - offsets[k]) * gamma[k].transpose();
+  }
+  return Finv;
+}
+
+template <int dim>
+template <class S, class Gradient>
+void InternalForce<dim>::quadrature_forces(const Mat<dim, S>& G, const std::vector<Gradient>& grad,
+                                           std::vector<Vec<dim, S>>& force) {
+  // eq. 8 for one quadrature point: f_J = G g_J, G = V_q P_q (Lagrangian) or V_q P_q F_q^T
+  // (Eulerian), N per m^(3-dim)
+  force.resize(grad.size());
+  for (std::size_t k = 0; k < grad.size(); ++k)
+    force[k] = G * grad[k].template cast<S>();
 }
 
 extern template class InternalForce<1>;
