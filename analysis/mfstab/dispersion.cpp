@@ -34,11 +34,6 @@ Vec<dim> reference_offset(const ParticleModel<dim>& m, int J) {
   return minimal_image<dim>(m.box.cell, m.X[J] - m.X[0]);
 }
 
-template <int dim>
-double periodic_distance(const Mat<dim>& cell, const Vec<dim>& d) {
-  return minimal_image<dim>(cell, d).norm();
-}
-
 // Whether reference position X lies in the patch's first lattice cell [0, h)^dim.
 template <int dim>
 bool in_first_cell(const Vec<dim>& X, double h) {
@@ -61,34 +56,46 @@ std::vector<StiffnessBlock<dim>> stiffness_blocks(const DiscretisationSpec& spec
 template <int dim>
 std::vector<StiffnessBlock<dim>> stiffness_blocks(const InternalForce<dim>& force,
                                                   const Mat<dim>& F) {
+  // By the lattice's translation symmetry (one particle per cell, homogeneous state), the block
+  // d f_r / d x_s that a quadrature point of any cell contributes is that of the translated point
+  // in the first cell: K_0J = sum over the first cell's points q and their (receiver r, source s)
+  // pairs with X_s - X_r = X_J - X_0 (minimal image). Only the first cell's points are
+  // differentiated, each for all its receivers.
   const ParticleModel<dim>& m = force.model();
   const double h = m.spacing;
   const Configuration<dim> cfg = homogeneous_configuration(m, F);
   std::optional<NeighbourSearch<dim>> search;
   const bool eulerian = force.settings().frame == KernelFrame::eulerian;
   if (eulerian) search.emplace(force.current_search(cfg));
-  const Mat<dim> cell_now = F * m.box.cell;
-  const double Rc = force.current_support_radius(F);
 
+  // particle index by lattice coordinate (mod the patch's cells)
+  std::array<int, dim> cells{};
+  for (int a = 0; a < dim; ++a)
+    cells[a] = static_cast<int>(std::lround(m.box.cell(a, a) / h));
+  auto wrap = [&](const Eigen::Matrix<int, dim, 1>& n) {
+    long flat = 0;
+    for (int a = dim - 1; a >= 0; --a)
+      flat = flat * cells[a] + ((n(a) % cells[a]) + cells[a]) % cells[a];
+    return flat;
+  };
   const std::size_t np = m.num_particles();
+  std::vector<int> particle_at(np, -1);
+  for (std::size_t J = 0; J < np; ++J) {
+    const Eigen::Matrix<int, dim, 1> n = (m.X[J] / h).array().round().template cast<int>();
+    particle_at[wrap(n)] = static_cast<int>(J);
+  }
   std::vector<Mat<dim>> K(np, Mat<dim>::Zero());
   TangentScratch scratch;
-  auto value_pos = [&](int J) -> const Vec<dim>& { return cfg.x[J]; };
   for (std::size_t q = 0; q < m.quadrature.size(); ++q) {
-    // only quadrature points that push on particle 0
-    if (!eulerian) {
-      const ReferenceStencil<dim>& st = force.stencil(q);
-      if (std::find(st.particle.begin(), st.particle.end(), 0) == st.particle.end()) continue;
-    } else {
-      const Vec<dim> xq = force.template quadrature_position<double>(q, value_pos, cell_now);
-      if (!(periodic_distance<dim>(cell_now, xq - cfg.x[0]) < Rc)) continue;
-    }
+    if (!in_first_cell<dim>(m.quadrature[q].X, h)) continue;
     const LocalTangent<dim> t =
-        quadrature_tangent<dim>(force, q, cfg, eulerian ? &*search : nullptr, scratch, 0);
+        quadrature_tangent<dim>(force, q, cfg, eulerian ? &*search : nullptr, scratch, -1);
     for (std::size_t r = 0; r < t.receivers.size(); ++r)
-      if (t.receivers[r] == 0)
-        for (std::size_t s = 0; s < t.sources.size(); ++s)
-          K[t.sources[s]] += t.blocks[r * t.sources.size() + s];
+      for (std::size_t s = 0; s < t.sources.size(); ++s) {
+        const Vec<dim> d = minimal_image<dim>(m.box.cell, m.X[t.sources[s]] - m.X[t.receivers[r]]);
+        const Eigen::Matrix<int, dim, 1> n = (d / h).array().round().template cast<int>();
+        K[particle_at[wrap(n)]] += t.blocks[r * t.sources.size() + s];
+      }
   }
   std::vector<StiffnessBlock<dim>> blocks;
   for (std::size_t J = 0; J < np; ++J)
