@@ -5,6 +5,7 @@ set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+include(GNUInstallDirs) # CMAKE_INSTALL_INCLUDEDIR etc., used by the libraries' INSTALL_INTERFACE
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
@@ -40,8 +41,35 @@ add_subdirectory(solver)
 add_subdirectory(twin)
 add_subdirectory(figures)
 add_subdirectory(cli)
-# `cmake --install build` puts both programs into <prefix>/bin (default /usr/local/bin, on PATH).
-install(TARGETS mfstab mfstab-mpi RUNTIME DESTINATION bin)
+# `cmake --install build [--prefix P]` puts both programs into P/bin (default /usr/local/bin, on
+# PATH), the libraries into P/lib, their headers into P/include/mfstab/, and two ways to link them:
+# the CMake package (find_package(mfstab) -> mfstab::core, ::analysis, ::solver, ::twin) and
+# pkg-config's mfstab.pc. tests/consumer/ builds a program outside this tree against both.
+install(TARGETS mfstab mfstab-mpi RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+# mfstab_cholmod rides along: the static analysis library needs it at the consumer's link.
+set_target_properties(mfstab_cholmod PROPERTIES EXPORT_NAME cholmod)
+install(TARGETS mfstab_core mfstab_analysis mfstab_solver mfstab_twin mfstab_cholmod
+        EXPORT mfstabTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+foreach(room src analysis solver twin)
+  install(DIRECTORY ${room}/mfstab DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
+          FILES_MATCHING PATTERN "*.hpp")
+endforeach()
+set(mfstab_cmake_dir ${CMAKE_INSTALL_LIBDIR}/cmake/mfstab)
+install(EXPORT mfstabTargets NAMESPACE mfstab:: DESTINATION ${mfstab_cmake_dir})
+include(CMakePackageConfigHelpers)
+configure_package_config_file(cmake/mfstabConfig.cmake.in mfstabConfig.cmake
+                              INSTALL_DESTINATION ${mfstab_cmake_dir})
+# 0.x: a new minor version may break the interface
+write_basic_package_version_file(mfstabConfigVersion.cmake COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/mfstabConfig.cmake ${PROJECT_BINARY_DIR}/mfstabConfigVersion.cmake
+        DESTINATION ${mfstab_cmake_dir})
+# mfstab.pc finds its prefix from its own folder (${pcfiledir}), so `--prefix P` at install time works
+file(RELATIVE_PATH mfstab_pc_to_prefix /${CMAKE_INSTALL_LIBDIR}/pkgconfig /)
+configure_file(cmake/mfstab.pc.in mfstab.pc @ONLY)
+install(FILES ${PROJECT_BINARY_DIR}/mfstab.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
 
 if(MFSTAB_BUILD_TESTS)
   find_package(Catch2 REQUIRED)

@@ -11,6 +11,8 @@ add_library(mfstab_analysis
   mfstab/band_path.cpp
   mfstab/mode_output.cpp)
 add_library(mfstab::analysis ALIAS mfstab_analysis)
-target_include_directories(mfstab_analysis PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+set_target_properties(mfstab_analysis PROPERTIES EXPORT_NAME analysis) # mfstab::analysis when installed
+target_include_directories(mfstab_analysis PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
+                           $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(mfstab_analysis PUBLIC mfstab::core
-                      PRIVATE PkgConfig::LAPACKE PkgConfig::ARPACK mfstab_cholmod LAPACK::LAPACK Threads::Threads mfstab_warnings)
+                      PRIVATE PkgConfig::LAPACKE PkgConfig::ARPACK mfstab_cholmod LAPACK::LAPACK Threads::Threads $<BUILD_INTERFACE:mfstab_warnings>)

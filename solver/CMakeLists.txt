@@ -18,6 +18,8 @@ add_library(mfstab_solver
   mfstab/plate_scene.cpp
   mfstab/run.cpp)
 add_library(mfstab::solver ALIAS mfstab_solver)
-target_include_directories(mfstab_solver PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+set_target_properties(mfstab_solver PROPERTIES EXPORT_NAME solver) # mfstab::solver when installed
+target_include_directories(mfstab_solver PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
+                           $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(mfstab_solver PUBLIC mfstab::core PkgConfig::TOMLPP
-                      nlohmann_json::nlohmann_json PRIVATE mfstab_warnings)
+                      nlohmann_json::nlohmann_json PRIVATE $<BUILD_INTERFACE:mfstab_warnings>)

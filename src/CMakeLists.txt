@@ -13,5 +13,7 @@ add_library(mfstab_core
   mfstab/discretisation.cpp
   mfstab/internal_force.cpp)
 add_library(mfstab::core ALIAS mfstab_core)
-target_include_directories(mfstab_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(mfstab_core PUBLIC Eigen3::Eigen PRIVATE OpenMP::OpenMP_CXX mfstab_warnings)
+set_target_properties(mfstab_core PROPERTIES EXPORT_NAME core) # mfstab::core when installed
+target_include_directories(mfstab_core PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
+                           $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(mfstab_core PUBLIC Eigen3::Eigen PRIVATE OpenMP::OpenMP_CXX $<BUILD_INTERFACE:mfstab_warnings>)

@@ -18,6 +18,11 @@ target_compile_definitions(mfstab_tests PRIVATE MFSTAB_SOURCE_DIR="${PROJECT_SOU
 catch_discover_tests(mfstab_tests)
 
 add_test(NAME cli_behaviour COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli.sh $<TARGET_FILE:mfstab>)
+# The installed tree: `cmake --install` of this build into a temporary prefix, then a project
+# outside it built with find_package(mfstab) and with pkg-config (builds only the consumer).
+add_test(NAME install_consumer
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/consumer/test_consumer.sh ${PROJECT_BINARY_DIR})
+set_tests_properties(install_consumer PROPERTIES TIMEOUT 180)
 # Every shell command of README.md, run in a temporary folder with build/cli on PATH.
 add_test(NAME readme_commands
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_readme.sh ${PROJECT_SOURCE_DIR}/README.md

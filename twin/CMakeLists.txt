@@ -2,5 +2,7 @@
 # The one place that depends on both analysis/ and solver/.
 add_library(mfstab_twin mfstab/twin_check.cpp)
 add_library(mfstab::twin ALIAS mfstab_twin)
-target_include_directories(mfstab_twin PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(mfstab_twin PUBLIC mfstab::analysis mfstab::solver PRIVATE mfstab_warnings)
+set_target_properties(mfstab_twin PROPERTIES EXPORT_NAME twin) # mfstab::twin when installed
+target_include_directories(mfstab_twin PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
+                           $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(mfstab_twin PUBLIC mfstab::analysis mfstab::solver PRIVATE $<BUILD_INTERFACE:mfstab_warnings>)
