@@ -9,6 +9,7 @@ add_custom_target(mfstab_version
   COMMENT "Recording the git revision")
 
 add_library(mfstab_cli STATIC options.cpp output.cpp map_job.cpp charts.cpp commands.cpp
+  did_you_mean.cpp usage_error.cpp
   map_command.cpp merge_command.cpp charts_command.cpp exact_command.cpp point_command.cpp
   figure1_command.cpp chain_command.cpp run_command.cpp modes_command.cpp)
 add_dependencies(mfstab_cli mfstab_version)

@@ -11,8 +11,10 @@
 //
 // Steps (each subcommand, cli/<name>_command.cpp): (1) parse and validate the options, (2) call
 // one library function, (3) write the results atomically with a JSON sidecar that records every
-// parameter. Errors go to stderr, exit code 2 for bad input, 1 for anything else.
+// parameter. Errors go to stderr, exit code 2 for bad input (a usage error included: an unknown
+// subcommand or option is named with the nearest known one, usage_error.hpp), 1 for anything else.
 #include "commands.hpp"
+#include "usage_error.hpp"
 
 #include "mfstab/types.hpp"
 
@@ -30,7 +32,7 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+    return mfstab::cli::report_parse_error("mfstab", app, e);
   }
   try {
     return commands.run();

@@ -10,6 +10,7 @@
 // serial command, byte for byte the same CSV and boundary.
 #include "map_job.hpp"
 #include "options.hpp"
+#include "usage_error.hpp"
 #include "version.hpp"
 
 #include <CLI/CLI.hpp>
@@ -40,7 +41,7 @@ int run(int argc, char** argv, int rank, int size) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return rank == 0 ? app.exit(e) : (e.get_exit_code() == 0 ? 0 : 2);
+    return rank == 0 ? report_parse_error("mfstab-mpi", app, e) : (e.get_exit_code() == 0 ? 0 : 2);
   }
   try {
     const DiscretisationSpec spec = disc.to_spec(2);

@@ -12,12 +12,18 @@ add_executable(mfstab_tests
   test_dispersion_3d.cpp
   test_solver.cpp
   test_finite_body.cpp
-  test_gmsh_reader.cpp)
-target_link_libraries(mfstab_tests PRIVATE mfstab::analysis mfstab::solver mfstab::twin Catch2::Catch2 mfstab_warnings)
+  test_gmsh_reader.cpp
+  test_did_you_mean.cpp)
+target_link_libraries(mfstab_tests PRIVATE mfstab::analysis mfstab::solver mfstab::twin mfstab_cli Catch2::Catch2
+                      mfstab_warnings)
 target_compile_definitions(mfstab_tests PRIVATE MFSTAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 catch_discover_tests(mfstab_tests)
 
 add_test(NAME cli_behaviour COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli.sh $<TARGET_FILE:mfstab>)
+# Usage errors: exit code 2, the unknown name named, with the nearest known one.
+add_test(NAME cli_usage_errors
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_usage_errors.sh $<TARGET_FILE:mfstab>
+                 $<TARGET_FILE:mfstab-mpi>)
 # The installed tree: `cmake --install` of this build into a temporary prefix, then a project
 # outside it built with find_package(mfstab) and with pkg-config (builds only the consumer).
 add_test(NAME install_consumer
