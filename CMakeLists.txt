@@ -68,6 +68,7 @@ install(FILES ${PROJECT_BINARY_DIR}/mfstabConfig.cmake ${PROJECT_BINARY_DIR}/mfs
         DESTINATION ${mfstab_cmake_dir})
 # mfstab.pc finds its prefix from its own folder (${pcfiledir}), so `--prefix P` at install time works
 file(RELATIVE_PATH mfstab_pc_to_prefix /${CMAKE_INSTALL_LIBDIR}/pkgconfig /)
+string(REGEX REPLACE "/$" "" mfstab_pc_to_prefix ${mfstab_pc_to_prefix}) # ../.. (lib/pkgconfig)
 configure_file(cmake/mfstab.pc.in mfstab.pc @ONLY)
 install(FILES ${PROJECT_BINARY_DIR}/mfstab.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
 
