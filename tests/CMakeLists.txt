@@ -17,7 +17,12 @@ add_executable(mfstab_tests
 target_link_libraries(mfstab_tests PRIVATE mfstab::analysis mfstab::solver mfstab::twin mfstab_cli Catch2::Catch2
                       mfstab_warnings)
 target_compile_definitions(mfstab_tests PRIVATE MFSTAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-catch_discover_tests(mfstab_tests)
+# Debian 12's OpenBLAS 0.3.21 crashes now and then in its AVX-512 zgemv kernel (inside
+# LAPACKE_zheev) on this kind of virtual machine while its idle worker threads spin: 1 run in 25 of
+# two concurrent `mfstab modes --lattice 10`, backtrace zgemv_n_SKYLAKEX <- zlatrd <- zhetrd; none
+# in 80 with OPENBLAS_NUM_THREADS=1, which OpenBLAS reads when it loads. Every test runs so.
+set(MFSTAB_TEST_ENVIRONMENT "OPENBLAS_NUM_THREADS=1")
+catch_discover_tests(mfstab_tests PROPERTIES ENVIRONMENT "${MFSTAB_TEST_ENVIRONMENT}")
 
 add_test(NAME cli_behaviour COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli.sh $<TARGET_FILE:mfstab>)
 # Usage errors: exit code 2, the unknown name named, with the nearest known one.
@@ -37,3 +42,6 @@ set_tests_properties(readme_commands PROPERTIES TIMEOUT 300)
 add_subdirectory(bench)
 add_test(NAME clang_format COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_format.sh ${PROJECT_SOURCE_DIR})
 add_test(NAME architecture COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_architecture.sh ${PROJECT_SOURCE_DIR})
+# every test of this folder added above (the Catch2 cases carry it through catch_discover_tests)
+get_property(mfstab_folder_tests DIRECTORY PROPERTY TESTS)
+set_tests_properties(${mfstab_folder_tests} PROPERTIES ENVIRONMENT "${MFSTAB_TEST_ENVIRONMENT}")
