@@ -2,6 +2,7 @@
 #include "command.hpp"
 #include "options.hpp"
 
+#include "mfstab/input_checks.hpp"
 #include "mfstab/swegle.hpp"
 
 #include <iostream>
@@ -24,8 +25,7 @@ public:
     const DiscretisationSpec spec = method_.disc.to_spec(1);
     const Material material = method_.material.to_material();
     const StabilityOptions options = method_.analysis.to_options();
-    if (!(stretch_ > 0.0))
-      throw InvalidInput("--stretch = " + num(stretch_) + ": must be positive");
+    require_stretch(stretch_, "--stretch");
     const StateResult<1> res =
         StateAnalyser<1>(spec, material, options).analyse(Mat<1>::Constant(stretch_));
     const SweglePrediction sw = swegle_check(spec, material, stretch_);

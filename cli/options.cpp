@@ -1,5 +1,7 @@
 #include "options.hpp"
 
+#include "mfstab/input_checks.hpp"
+
 #include <cmath>
 #include <sstream>
 #include <variant>
@@ -100,12 +102,13 @@ MapRequest MapGridOptions::to_request() const {
   } else {
     r.lambda2 = GridRange::parse(gamma, "--gamma", false);
     // lambda2 is held: one value, or the default range taken as lambda2 = 1
-    r.fixed_lambda2 =
-        lambda2 == MapGridOptions{}.lambda2 ? 1.0 : parse_number(lambda2, "--lambda2");
+    r.fixed_lambda2 = lambda2 == MapGridOptions{}.lambda2
+                          ? 1.0
+                          : require_stretch(parse_number(lambda2, "--lambda2"), "--lambda2");
   }
   r.rotation = rotation_radians(rotation_deg);
-  r.lambda3 = lambda3;
-  r.boundary_tolerance = boundary_tolerance;
+  r.lambda3 = require_stretch(lambda3, "--lambda3");
+  r.boundary_tolerance = require_in(boundary_tolerance, 1e-15, 1.0, "--boundary-tolerance");
   r.threads = threads;
   r.validate();
   return r;
@@ -118,7 +121,7 @@ std::vector<double> parse_list(const std::string& text, const std::string& name)
   std::string item;
   std::vector<double> v;
   while (std::getline(ss, item, ','))
-    v.push_back(parse_number(item, name + " entry"));
+    v.push_back(require_shear(parse_number(item, name + " entry"), name + " entry"));
   return v;
 }
 
@@ -134,9 +137,10 @@ Mat<3> StateOptions::to_F3() const {
       for (int j = 0; j < 3; ++j)
         M(i, j) = v[3 * i + j];
   } else {
-    if (!(lambda3 > 0.0) || !std::isfinite(lambda3))
-      throw InvalidInput("--lambda3 = " + num(lambda3) + ": must be positive and finite");
-    M.topLeftCorner<2, 2>() = plane_state(lambda1, lambda2, shear, rotation_radians(rotation_deg));
+    require_stretch(lambda3, "--lambda3");
+    M.topLeftCorner<2, 2>() =
+        plane_state(require_stretch(lambda1, "--lambda1"), require_stretch(lambda2, "--lambda2"),
+                    require_shear(shear, "--shear"), rotation_radians(rotation_deg));
     M(2, 2) = lambda3;
   }
   if (!(M.determinant() > 0.0))
@@ -160,7 +164,8 @@ Mat<2> StateOptions::to_F() const {
                          ", must be positive");
     return M;
   }
-  return plane_state(lambda1, lambda2, shear, rotation_radians(rotation_deg));
+  return plane_state(require_stretch(lambda1, "--lambda1"), require_stretch(lambda2, "--lambda2"),
+                     require_shear(shear, "--shear"), rotation_radians(rotation_deg));
 }
 
 void add_state_options(CLI::App& app, StateOptions& o) {

@@ -1,6 +1,7 @@
 # Core library: weights, kernels, materials, arrangements, finite-element mapping, internal force.
 add_library(mfstab_core
   mfstab/atomic_file.cpp
+  mfstab/input_checks.cpp
   mfstab/vtk_writer.cpp
   mfstab/weight_function.cpp
   mfstab/material.cpp

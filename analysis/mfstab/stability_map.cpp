@@ -1,5 +1,7 @@
 #include "mfstab/stability_map.hpp"
 
+#include "mfstab/input_checks.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <exception>
@@ -30,10 +32,15 @@ GridRange GridRange::parse(const std::string& text, const std::string& name, boo
 }
 
 void GridRange::validate(const std::string& name, bool stretch) const {
-  if (!std::isfinite(lo) || !std::isfinite(hi))
-    throw InvalidInput(name + " = " + num(lo) + ":" + num(hi) + ": both ends must be finite");
-  if (stretch && !(lo > 0.0))
-    throw InvalidInput(name + " lower end " + num(lo) + ": stretches must be positive and finite");
+  for (const auto& [v, which] : {std::pair{lo, "lower"}, std::pair{hi, "upper"}}) {
+    const bool ok = stretch ? (std::isfinite(v) && v > 0.0 && v <= max_stretch)
+                            : (std::isfinite(v) && std::abs(v) <= max_stretch);
+    if (!ok)
+      throw InvalidInput(name + " " + which + " end " + num(v) +
+                         (stretch ? ": stretches must be positive and finite, at most "
+                                  : ": shears must be finite, |gamma| at most ") +
+                         num(max_stretch));
+  }
   if (n < 1 || n > 100000)
     throw InvalidInput(name + " with n = " + std::to_string(n) + " points: allowed 1 to 100000");
   if (n > 1 && !(hi > lo))
@@ -83,14 +90,20 @@ StateFunction in_plane(std::function<StateResult<3>(const Mat<3>&)> state, doubl
 void MapRequest::validate() const {
   lambda1.validate("lambda1");
   lambda2.validate(axis_name(1), axes == MapAxes::stretches);
-  if (axes == MapAxes::stretch_shear && (!(fixed_lambda2 > 0.0) || !std::isfinite(fixed_lambda2)))
-    throw InvalidInput("fixed lambda2 = " + num(fixed_lambda2) + ": must be positive and finite");
+  // the states of the tile, their CSV rows and the boundary search, before any is allocated
+  const double states = double(lambda1.n) * double(lambda2.n);
+  require_memory(states * (sizeof(StateResult<2>) + 200.0),
+                 "the lambda1 x " + axis_name(1) + " grid of " + std::to_string(lambda1.n) + " x " +
+                     std::to_string(lambda2.n) + " states");
+  if (states > 2147483647.0)
+    throw InvalidInput("a map of " + std::to_string(lambda1.n) + " x " + std::to_string(lambda2.n) +
+                       " states: allowed up to 2^31 - 1 states");
+  if (axes == MapAxes::stretch_shear) require_stretch(fixed_lambda2, "fixed lambda2");
   if (!std::isfinite(rotation))
     throw InvalidInput("rotation = " + num(rotation) + ": must be finite");
-  if (!(lambda3 > 0.0) || !std::isfinite(lambda3))
-    throw InvalidInput("lambda3 = " + num(lambda3) + ": must be positive and finite");
-  if (!(boundary_tolerance > 0.0))
-    throw InvalidInput("boundary tolerance = " + num(boundary_tolerance) + ": must be > 0");
+  require_stretch(lambda3, "lambda3");
+  if (!(boundary_tolerance > 0.0 && boundary_tolerance <= 1.0))
+    throw InvalidInput("boundary tolerance = " + num(boundary_tolerance) + ": allowed (0, 1]");
   if (threads < 0 || threads > 1024)
     throw InvalidInput("threads = " + std::to_string(threads) + ": allowed 0 (all) to 1024");
   if (tile_count < 1 || tile_count > lambda2.n || tile_index < 0 || tile_index >= tile_count)

@@ -1,5 +1,6 @@
 #include "mfstab/bar_scene.hpp"
 
+#include "mfstab/input_checks.hpp"
 #include "mfstab/time_step_choice.hpp"
 
 #include <cmath>
@@ -9,11 +10,11 @@ namespace mfstab {
 SceneSetup<1> setup_bar(const Scene& s, const RunSettings& rs, nlohmann::json& info) {
   const DiscretisationSpec spec = read_discretisation(s, 1);
   const Material mat = read_material(s);
-  const long cells = s.integer("bar.cells", 400);
+  const long cells = s.integer("bar.cells", 400, 20, 2000000000L);
   const double v0 = s.number("pulse.velocity", 1e-3);
   const double width = s.number("pulse.width", 12.0) * spec.spacing;
   const double centre = s.number("pulse.centre", 0.2);
-  if (cells < 20) throw InvalidInput("bar.cells = " + std::to_string(cells) + ": must be >= 20");
+  require_memory(double(cells) * bytes_per_particle(1), "bar.cells = " + std::to_string(cells));
   if (!(width > 0.0)) throw InvalidInput("pulse.width must be > 0");
   if (!(centre > 0.0 && centre < 1.0))
     throw InvalidInput("pulse.centre = " + num(centre) + ": allowed (0, 1) of the length");

@@ -2,6 +2,10 @@
 
 #include "mfstab/atomic_file.hpp"
 
+#include "mfstab/types.hpp"
+
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <fstream>
 #include <sstream>
@@ -28,32 +32,55 @@ void put_vec(std::ostream& o, const double* p, std::size_t n) {
   o.write(reinterpret_cast<const char*>(p), static_cast<std::streamsize>(n * sizeof(double)));
 }
 
-std::uint64_t get_u64(std::istream& i) {
+// A checkpoint being read: every announced size is checked against the bytes left in the file
+// before anything is allocated for it, and every failure names the file and the byte offset.
+struct Source {
+  std::ifstream in;
+  std::string path;
+  std::uint64_t size = 0;
+  [[noreturn]] void fail(const std::string& what) {
+    in.clear();
+    throw InvalidInput("checkpoint '" + path + "', byte " + std::to_string(offset()) + ": " + what);
+  }
+  std::uint64_t offset() {
+    const auto p = in.tellg();
+    return p < 0 ? size : static_cast<std::uint64_t>(p);
+  }
+  std::uint64_t left() { return size - std::min(size, offset()); }
+};
+
+std::uint64_t get_u64(Source& s) {
   std::uint64_t v = 0;
-  i.read(reinterpret_cast<char*>(&v), sizeof v);
-  if (!i) throw std::runtime_error("truncated checkpoint");
+  s.in.read(reinterpret_cast<char*>(&v), sizeof v);
+  if (!s.in) s.fail("truncated (expected an 8-byte count)");
   return v;
 }
-double get_f64(std::istream& i) {
+double get_f64(Source& s) {
   double v = 0;
-  i.read(reinterpret_cast<char*>(&v), sizeof v);
-  if (!i) throw std::runtime_error("truncated checkpoint");
+  s.in.read(reinterpret_cast<char*>(&v), sizeof v);
+  if (!s.in) s.fail("truncated (expected an 8-byte number)");
   return v;
 }
-std::string get_str(std::istream& i) {
-  const std::uint64_t n = get_u64(i);
-  if (n > (1ull << 32)) throw std::runtime_error("corrupt checkpoint");
-  std::string s(n, '\0');
-  i.read(s.data(), static_cast<std::streamsize>(n));
-  if (!i) throw std::runtime_error("truncated checkpoint");
-  return s;
+// An announced count of `width`-byte items, at most what the rest of the file can hold.
+std::uint64_t get_count(Source& s, std::uint64_t width, const char* what) {
+  const std::uint64_t n = get_u64(s);
+  if (n > s.left() / width)
+    s.fail("announces " + std::to_string(n) + " " + what + ", but only " +
+           std::to_string(s.left()) + " bytes follow");
+  return n;
 }
-std::vector<double> get_vec(std::istream& i) {
-  const std::uint64_t n = get_u64(i);
-  if (n > (1ull << 32)) throw std::runtime_error("corrupt checkpoint");
+std::string get_str(Source& s) {
+  const std::uint64_t n = get_count(s, 1, "characters");
+  std::string str(n, '\0');
+  s.in.read(str.data(), static_cast<std::streamsize>(n));
+  if (!s.in) s.fail("truncated text");
+  return str;
+}
+std::vector<double> get_vec(Source& s) {
+  const std::uint64_t n = get_count(s, sizeof(double), "values");
   std::vector<double> v(n);
-  i.read(reinterpret_cast<char*>(v.data()), static_cast<std::streamsize>(n * sizeof(double)));
-  if (!i) throw std::runtime_error("truncated checkpoint");
+  s.in.read(reinterpret_cast<char*>(v.data()), static_cast<std::streamsize>(n * sizeof(double)));
+  if (!s.in) s.fail("truncated values");
   return v;
 }
 Eigen::VectorXd to_eigen(const std::vector<double>& v) {
@@ -83,25 +110,32 @@ void save_checkpoint(const std::string& path, const Checkpoint& c) {
 }
 
 Checkpoint load_checkpoint(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error("cannot read checkpoint '" + path + "'");
+  Source in{std::ifstream(path, std::ios::binary), path, 0};
+  if (!in.in) throw std::runtime_error("cannot read checkpoint '" + path + "'");
+  in.in.seekg(0, std::ios::end);
+  in.size = static_cast<std::uint64_t>(std::max<std::streamoff>(0, in.in.tellg()));
+  in.in.seekg(0, std::ios::beg);
   char m[8];
-  in.read(m, sizeof m);
-  if (!in || std::string(m, 8) != std::string(magic, 8))
-    throw std::runtime_error("'" + path + "' is not an mfstab checkpoint");
+  in.in.read(m, sizeof m);
+  if (!in.in || std::string(m, 8) != std::string(magic, 8))
+    throw InvalidInput("'" + path + "' is not an mfstab checkpoint (no MFSTCK01 header)");
   Checkpoint c;
   c.fingerprint = get_str(in);
-  c.step = static_cast<long>(get_u64(in));
+  const std::uint64_t step = get_u64(in);
+  if (step > (1ull << 62)) in.fail("step " + std::to_string(step) + " out of range");
+  c.step = static_cast<long>(step);
   c.t = get_f64(in);
   c.dt = get_f64(in);
+  if (!std::isfinite(c.t) || !std::isfinite(c.dt) || !(c.dt > 0.0))
+    in.fail("time " + num(c.t) + " s, step " + num(c.dt) + " s: must be finite, the step > 0");
   c.x = to_eigen(get_vec(in));
   c.v = to_eigen(get_vec(in));
   c.a = to_eigen(get_vec(in));
   c.scalars = get_vec(in);
-  const std::uint64_t ns = get_u64(in);
+  const std::uint64_t ns = get_count(in, 8, "series");
   for (std::uint64_t k = 0; k < ns; ++k)
     c.series.push_back(get_vec(in));
-  const std::uint64_t nt = get_u64(in);
+  const std::uint64_t nt = get_count(in, 8, "texts");
   for (std::uint64_t k = 0; k < nt; ++k)
     c.texts.push_back(get_str(in));
   return c;

@@ -21,7 +21,8 @@ struct Checkpoint {
 };
 
 void save_checkpoint(const std::string& path, const Checkpoint& c);
-/// Throws std::runtime_error if the file is not a checkpoint of this format.
+/// Throws InvalidInput naming the file and byte offset if it is not a checkpoint of this format
+/// (a size announced beyond the end of the file is refused before anything is allocated).
 Checkpoint load_checkpoint(const std::string& path);
 
 } // namespace mfstab

@@ -1,5 +1,6 @@
 #include "mfstab/patch_scene.hpp"
 
+#include "mfstab/input_checks.hpp"
 #include "mfstab/time_step_choice.hpp"
 
 #include <cmath>
@@ -18,6 +19,8 @@ Mat<dim> patch_deformation(const Scene& s) {
     if (!(F(a, a) > 0.0))
       throw InvalidInput("state.lambda" + std::to_string(a + 1) + " = " + num(F(a, a)) +
                          ": must be positive");
+    else
+      require_stretch(F(a, a), "state.lambda" + std::to_string(a + 1));
   return F;
 }
 
@@ -29,16 +32,16 @@ PatchSettings<dim> read_patch_settings(const Scene& s) {
   p.spec = read_discretisation(s, dim);
   p.material = read_material(s);
   p.F = patch_deformation<dim>(s);
-  p.cells = s.integer("patch.cells", 8);
+  p.cells = s.integer("patch.cells", 8, 2, 512);
   p.kind = s.text("perturbation.kind", "bloch");
   p.mode = s.text("perturbation.mode", "fastest");
-  p.m1 = s.integer("perturbation.m1", 1);
-  p.m2 = dim >= 2 ? s.integer("perturbation.m2", 0) : 0;
+  p.m1 = s.integer("perturbation.m1", 1, -512, 512);
+  p.m2 = dim >= 2 ? s.integer("perturbation.m2", 0, -512, 512) : 0;
   p.amplitude = s.number("perturbation.amplitude", 1e-9) * p.spec.spacing;
-  p.noise_seed = s.integer("perturbation.seed", 1);
+  p.noise_seed = s.integer("perturbation.seed", 1, 0, 4294967295L);
   p.stop_amplitude = s.number("run.stop_amplitude", 1e-4) * p.spec.spacing;
-  if (p.cells < 2 || p.cells > 512)
-    throw InvalidInput("patch.cells = " + std::to_string(p.cells) + ": allowed 2 to 512");
+  require_memory(std::pow(double(p.cells), dim) * bytes_per_particle(dim),
+                 "patch.cells = " + std::to_string(p.cells));
   if (p.kind != "bloch" && p.kind != "noise")
     throw InvalidInput("perturbation.kind = '" + p.kind + "': allowed are bloch, noise");
   if (p.mode != "fastest" && p.mode != "index")

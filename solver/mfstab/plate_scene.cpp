@@ -1,5 +1,6 @@
 #include "mfstab/plate_scene.hpp"
 
+#include "mfstab/input_checks.hpp"
 #include "mfstab/time_step_choice.hpp"
 
 #include <array>
@@ -10,13 +11,20 @@ PlateSettings read_plate_settings(const Scene& s, int dim) {
   PlateSettings p;
   p.spec = read_discretisation(s, dim);
   p.material = read_material(s);
-  p.n1 = s.integer("plate.cells1", 20), p.n2 = s.integer("plate.cells2", 10);
-  p.n3 = dim == 3 ? s.integer("plate.cells3", 4) : 1;
+  constexpr long most = 2000000000L; // the lattice builders count in int
+  p.n1 = s.integer("plate.cells1", 20, 2, most), p.n2 = s.integer("plate.cells2", 10, 2, most);
+  p.n3 = dim == 3 ? s.integer("plate.cells3", 4, 1, most) : 1;
   p.pull = s.number("plate.pull_velocity", 0.05);
   p.traction = s.number("plate.traction", 0.0) * 1e6;
   p.ramp = s.number("plate.ramp_time", 2e-4);
-  if (p.n1 < 2 || p.n2 < 2 || p.n3 < 1)
-    throw InvalidInput("plate.cells1, plate.cells2 must be >= 2 (plate.cells3 >= 1)");
+  const double particles = double(p.n1 + 1) * double(p.n2 + 1) * double(dim == 3 ? p.n3 + 1 : 1);
+  require_memory(particles * bytes_per_particle(dim),
+                 "plate.cells1 x cells2" + std::string(dim == 3 ? " x cells3" : "") + " = " +
+                     std::to_string(p.n1) + " x " + std::to_string(p.n2) +
+                     (dim == 3 ? " x " + std::to_string(p.n3) : ""));
+  if (particles > 2e9)
+    throw InvalidInput("plate.cells1 x cells2 (x cells3): " + num(particles) +
+                       " particles, allowed up to 2e9");
   return p;
 }
 

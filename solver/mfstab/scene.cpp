@@ -2,6 +2,8 @@
 
 #include "mfstab/types.hpp"
 
+#include <cmath>
+#include <cstdint>
 #include <sstream>
 
 namespace mfstab {
@@ -89,22 +91,33 @@ double Scene::number(const std::string& key, double fallback) const {
       v = *d;
     else
       throw InvalidInput(name_ + ": " + key + " must be a number");
+    if (!std::isfinite(v))
+      throw InvalidInput(name_ + ": " + key + " = " + num(v) + ": must be a finite number");
   }
   used_[key] = num(v);
   return v;
 }
 
-long Scene::integer(const std::string& key, long fallback) const {
-  const toml::node* n = find(key);
-  long v = fallback;
-  if (n) {
-    if (n->is_integer())
-      v = static_cast<long>(*n->value<int64_t>());
-    else
-      throw InvalidInput(name_ + ": " + key + " must be an integer");
-  }
-  used_[key] = std::to_string(v);
+double Scene::number(const std::string& key, double fallback, double lo, double hi) const {
+  const double v = number(key, fallback);
+  if (!(v >= lo && v <= hi))
+    throw InvalidInput(name_ + ": " + key + " = " + num(v) + ": allowed " + num(lo) + " to " +
+                       num(hi));
   return v;
+}
+
+long Scene::integer(const std::string& key, long fallback, long lo, long hi) const {
+  const toml::node* n = find(key);
+  std::int64_t v = fallback;
+  const std::string allowed = ": allowed " + std::to_string(lo) + " to " + std::to_string(hi);
+  if (n) {
+    if (!n->is_integer()) throw InvalidInput(name_ + ": " + key + " must be an integer" + allowed);
+    v = n->as_integer()->get();
+  }
+  if (v < lo || v > hi)
+    throw InvalidInput(name_ + ": " + key + " = " + std::to_string(v) + allowed);
+  used_[key] = std::to_string(v);
+  return static_cast<long>(v);
 }
 
 bool Scene::boolean(const std::string& key, bool fallback) const {

@@ -25,8 +25,14 @@ public:
   /// Applies "section.key=value"; throws InvalidInput on a malformed override.
   void set(const std::string& assignment);
 
+  /// A finite number (an integer is taken as a number); throws InvalidInput naming the key for
+  /// anything else (inf, nan, a string).
   double number(const std::string& key, double fallback) const;
-  long integer(const std::string& key, long fallback) const;
+  /// A finite number in [lo, hi]; throws InvalidInput naming the key and the interval.
+  double number(const std::string& key, double fallback, double lo, double hi) const;
+  /// An integer in [lo, hi], never truncated or wrapped; throws InvalidInput naming the key and
+  /// the interval for a float, a string or a value outside it.
+  long integer(const std::string& key, long fallback, long lo, long hi) const;
   bool boolean(const std::string& key, bool fallback) const;
   std::string text(const std::string& key, const std::string& fallback) const;
 

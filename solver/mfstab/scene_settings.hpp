@@ -26,4 +26,9 @@ struct RunSettings {
 
 RunSettings read_run(const Scene& s, const std::string& default_output);
 
+/// A lower estimate of the memory a particle of a scene takes (positions, velocities, masses,
+/// neighbour lists, stress points, workspaces), in bytes: what the model-size budget multiplies
+/// by the particle count before anything is allocated (measured: see the README's run section).
+double bytes_per_particle(int dim);
+
 } // namespace mfstab

@@ -20,6 +20,17 @@ class Reader {
 public:
   explicit Reader(const std::string& path) : path_(path), in_(path) {
     if (!in_) throw InvalidInput("cannot open mesh file '" + path + "'");
+    in_.seekg(0, std::ios::end);
+    bytes_ = static_cast<long>(in_.tellg());
+    in_.seekg(0, std::ios::beg);
+  }
+  /// An announced count: each entry takes at least one line of two bytes, so a count above half
+  /// the file's size (or below zero) is refused before anything is allocated for it.
+  long count(long n, const std::string& what) const {
+    if (n < 0 || n > bytes_ / 2)
+      fail("announces " + std::to_string(n) + " " + what + ": allowed 0 to " +
+           std::to_string(bytes_ / 2) + " for a file of " + std::to_string(bytes_) + " bytes");
+    return n;
   }
   bool next(std::string& line) {
     while (std::getline(in_, line)) {
@@ -41,7 +52,7 @@ public:
 private:
   std::string path_;
   std::ifstream in_;
-  long line_ = 0;
+  long line_ = 0, bytes_ = 0;
 };
 
 RawMesh read_raw(const std::string& path) {
@@ -108,7 +119,8 @@ RawMesh read_raw(const std::string& path) {
       if (version == 0.0) r.fail("$Nodes before $MeshFormat");
       if (version < 3.0) {
         long n = 0;
-        r.fields() >> n;
+        if (!(r.fields() >> n)) r.fail("expected the number of nodes");
+        r.count(n, "nodes");
         for (long i = 0; i < n; ++i) {
           long tag;
           std::array<double, 3> x{};
@@ -118,12 +130,15 @@ RawMesh read_raw(const std::string& path) {
         }
       } else {
         long blocks = 0, total = 0, lo = 0, hi = 0;
-        r.fields() >> blocks >> total >> lo >> hi;
+        if (!(r.fields() >> blocks >> total >> lo >> hi))
+          r.fail("expected: numEntityBlocks numNodes minNodeTag maxNodeTag");
+        r.count(blocks, "node blocks"), r.count(total, "nodes");
         for (long b = 0; b < blocks; ++b) {
           int edim, etag, parametric;
           long count;
           std::istringstream f = r.fields();
           if (!(f >> edim >> etag >> parametric >> count)) r.fail("expected a node block header");
+          r.count(count, "nodes in a block");
           if (parametric) r.fail("parametric nodes are not supported");
           std::vector<long> tags(count);
           for (long i = 0; i < count; ++i)
@@ -139,7 +154,8 @@ RawMesh read_raw(const std::string& path) {
     } else if (line == "$Elements") {
       if (version < 3.0) {
         long n = 0;
-        r.fields() >> n;
+        if (!(r.fields() >> n)) r.fail("expected the number of elements");
+        r.count(n, "elements");
         for (long i = 0; i < n; ++i) {
           std::istringstream f = r.fields();
           long tag;
@@ -153,12 +169,15 @@ RawMesh read_raw(const std::string& path) {
         }
       } else {
         long blocks = 0, total = 0, lo = 0, hi = 0;
-        r.fields() >> blocks >> total >> lo >> hi;
+        if (!(r.fields() >> blocks >> total >> lo >> hi))
+          r.fail("expected: numEntityBlocks numElements minElementTag maxElementTag");
+        r.count(blocks, "element blocks"), r.count(total, "elements");
         for (long b = 0; b < blocks; ++b) {
           int edim, etag, type;
           long count;
           std::istringstream f = r.fields();
           if (!(f >> edim >> etag >> type >> count)) r.fail("expected an element block header");
+          r.count(count, "elements in a block");
           for (long i = 0; i < count; ++i) {
             std::istringstream g = r.fields();
             long tag;

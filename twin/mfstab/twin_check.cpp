@@ -70,7 +70,7 @@ RunResult run_patch(Scene scene, const RunOptions& options) {
 
 RunResult run_scene_with_twin_check(Scene scene, const RunOptions& options) {
   if (scene.text("scene.kind", "") == "periodic_patch") {
-    const long dim = scene.integer("scene.dimension", 2);
+    const long dim = scene.integer("scene.dimension", 2, 1, 3);
     if (dim == 1) return run_patch<1>(std::move(scene), options);
     if (dim == 2) return run_patch<2>(std::move(scene), options);
   }
