@@ -5,7 +5,9 @@
 #include "mfstab/timing.hpp"
 
 #include <algorithm>
+#include <cstdlib>
 #include <fstream>
+#include <initializer_list>
 #include <memory>
 #include <sstream>
 
@@ -97,18 +99,50 @@ void write_map(const std::string& csv, const StabilityMap& map, nlohmann::json s
   write_file_atomically(csv + ".json", sidecar.dump(2) + "\n");
 }
 
-std::size_t read_verdicts(const std::string& rows, StabilityMap& map, std::size_t row) {
+std::size_t read_verdicts(const std::string& rows, StabilityMap& map, std::size_t row,
+                          const std::string& file, long first_line) {
   std::istringstream in(rows);
   std::string line;
+  const std::string header = map_csv_header(map.request);
+  const int n1 = map.request.lambda1.n;
+  long line_no = first_line - 1;
   while (std::getline(in, line)) {
+    ++line_no;
     if (line.empty()) continue;
+    auto fail = [&](const std::string& what) {
+      throw InvalidInput(file + ", line " + std::to_string(line_no) + ": " + what);
+    };
     if (row >= map.states.size())
-      throw InvalidInput("the tiles hold more rows than the grid has states");
-    const auto c1 = line.find(','), c2 = line.find(',', c1 + 1), c3 = line.find(',', c2 + 1);
-    const std::string v = line.substr(c2 + 1, c3 - c2 - 1);
+      fail("the tiles hold more rows than the grid has states (" +
+           std::to_string(map.states.size()) + ")");
+    std::vector<std::string> cells;
+    std::istringstream fields(line);
+    for (std::string c; std::getline(fields, c, ',');)
+      cells.push_back(c);
+    if (line.back() == ',') cells.emplace_back();
+    if (cells.size() != 13)
+      fail("expected the 13 columns " + header + ", found " + std::to_string(cells.size()));
+    for (std::size_t k = 0; k < cells.size(); ++k) {
+      if (k == 2) continue;
+      char* end = nullptr;
+      std::strtod(cells[k].c_str(), &end);
+      if (cells[k].empty() || end != cells[k].c_str() + cells[k].size())
+        fail("column " + std::to_string(k + 1) + " = '" + cells[k].substr(0, 40) +
+             "': expected a number");
+    }
     Verdict verdict = Verdict::degenerate;
+    bool known = false;
     for (Verdict w : {Verdict::stable, Verdict::neutral, Verdict::unstable, Verdict::degenerate})
-      if (to_string(w) == v) verdict = w;
+      if (to_string(w) == cells[2]) verdict = w, known = true;
+    if (!known)
+      fail("verdict '" + cells[2].substr(0, 40) +
+           "': expected stable, neutral, unstable or degenerate");
+    const int i1 = static_cast<int>(row % n1), i2 = static_cast<int>(row / n1);
+    const std::string a = fmt(map.request.lambda1.value(i1)),
+                      b = fmt(map.request.lambda2.value(i2));
+    if (cells[0] != a || cells[1] != b)
+      fail("state (" + cells[0] + ", " + cells[1] + "): the grid's state " + std::to_string(row) +
+           " is (" + a + ", " + b + ")");
     map.states[row++].verdict = verdict;
   }
   return row;
@@ -145,61 +179,116 @@ void parse_tile(const std::string& text, MapRequest& request) {
   request.validate();
 }
 
+namespace {
+
+// A value of a sidecar, by its path of keys; a missing key or a wrong type names the file.
+template <class T>
+T field(const nlohmann::json& j, std::initializer_list<const char*> keys, const std::string& file) {
+  const nlohmann::json* p = &j;
+  std::string name;
+  for (const char* k : keys) {
+    name += (name.empty() ? "" : ".") + std::string(k);
+    if (!p->is_object() || !p->contains(k))
+      throw InvalidInput("sidecar '" + file + "': missing key '" + name + "'");
+    p = &p->at(k);
+  }
+  try {
+    return p->get<T>();
+  } catch (const nlohmann::json::exception&) {
+    throw InvalidInput("sidecar '" + file + "': key '" + name + "' = " + p->dump().substr(0, 60) +
+                       ": wrong type");
+  }
+}
+
+// One of the sidecar's records read by `read`; its InvalidInput or JSON error names the file.
+template <class F>
+auto record(const nlohmann::json& j, const char* key, const std::string& file, F read) {
+  if (!j.is_object() || !j.contains(key))
+    throw InvalidInput("sidecar '" + file + "': missing key '" + key + "'");
+  try {
+    return read(j.at(key));
+  } catch (const nlohmann::json::exception& e) {
+    throw InvalidInput("sidecar '" + file + "': record '" + key + "': " + e.what());
+  } catch (const InvalidInput& e) {
+    throw InvalidInput("sidecar '" + file + "': " + e.what());
+  }
+}
+
+} // namespace
+
 JoinedTiles join_tiles(const std::vector<std::string>& paths, int threads) {
   struct Tile {
-    std::string csv;
+    std::string csv, json;
     nlohmann::json sidecar;
+    int index = 0, count = 0;
   };
   std::vector<Tile> tiles;
   for (const std::string& path : paths) {
-    std::ifstream in(path + ".json");
-    if (!in) throw InvalidInput("tile '" + path + "' has no sidecar '" + path + ".json'");
-    Tile t{path, nlohmann::json::parse(in, nullptr, false)};
-    if (t.sidecar.is_discarded() || !t.sidecar.contains("tile"))
-      throw InvalidInput("'" + path +
-                         ".json' is not the sidecar of a tile (mfstab map --tile i/n)");
+    Tile t{path, path + ".json", {}};
+    std::ifstream in(t.json);
+    if (!in) throw InvalidInput("tile '" + path + "' has no sidecar '" + t.json + "'");
+    try {
+      t.sidecar = nlohmann::json::parse(in);
+    } catch (const nlohmann::json::parse_error& e) {
+      throw InvalidInput("sidecar '" + t.json + "' is not valid JSON (byte " +
+                         std::to_string(e.byte) + ")");
+    }
+    if (!t.sidecar.is_object() || !t.sidecar.contains("tile"))
+      throw InvalidInput("'" + t.json + "' is not the sidecar of a tile (mfstab map --tile i/n)");
+    t.index = field<int>(t.sidecar, {"tile", "index"}, t.json);
+    t.count = field<int>(t.sidecar, {"tile", "count"}, t.json);
+    for (const char* key : {"discretisation", "material", "analysis", "grid", "version"})
+      if (!t.sidecar.contains(key))
+        throw InvalidInput("sidecar '" + t.json + "': missing key '" + key + "'");
     tiles.push_back(std::move(t));
   }
-  std::sort(tiles.begin(), tiles.end(), [](const Tile& a, const Tile& b) {
-    return a.sidecar["tile"]["index"].get<int>() < b.sidecar["tile"]["index"].get<int>();
-  });
+  std::sort(tiles.begin(), tiles.end(),
+            [](const Tile& a, const Tile& b) { return a.index < b.index; });
   JoinedTiles out;
   out.first_sidecar = tiles[0].sidecar;
   const nlohmann::json& first = out.first_sidecar;
-  const int count = first["tile"]["count"].get<int>();
+  const std::string& first_json = tiles[0].json;
+  const int count = tiles[0].count;
   if (static_cast<int>(tiles.size()) != count)
     throw InvalidInput("got " + std::to_string(tiles.size()) + " tiles of a map split into " +
-                       std::to_string(count));
+                       std::to_string(count) + " ('" + first_json + "')");
   for (int i = 0; i < count; ++i) {
-    const nlohmann::json& s = tiles[i].sidecar;
-    if (s["tile"]["index"].get<int>() != i || s["tile"]["count"].get<int>() != count)
+    const Tile& t = tiles[i];
+    if (t.index != i || t.count != count)
       throw InvalidInput("tile " + std::to_string(i) + " of " + std::to_string(count) +
-                         " is missing or repeated");
+                         " is missing or repeated ('" + t.json + "' is tile " +
+                         std::to_string(t.index) + " of " + std::to_string(t.count) + ")");
     for (const char* key : {"discretisation", "material", "analysis", "grid", "version"})
-      if (s[key] != first[key])
-        throw InvalidInput("tile '" + tiles[i].csv + "' differs from tile 0 in '" + key + "'");
+      if (t.sidecar.at(key) != first.at(key))
+        throw InvalidInput("tile '" + t.csv + "' differs from tile 0 in '" + key + "'");
   }
   out.count = count;
-  out.spec = spec_from_json(first["discretisation"]);
-  out.material = material_from_json(first["material"]);
-  out.options = options_from_json(first["analysis"]);
-  MapRequest request = request_from_json(first["grid"]);
-  request.threads = threads;
-  request.validate();
-  // Join the rows; the verdicts are all the boundary needs.
+  out.spec = record(first, "discretisation", first_json, spec_from_json);
+  out.material = record(first, "material", first_json, material_from_json);
+  out.options = record(first, "analysis", first_json, options_from_json);
+  MapRequest request = record(first, "grid", first_json, [&](const nlohmann::json& g) {
+    MapRequest r = request_from_json(g);
+    r.threads = threads;
+    r.validate();
+    return r;
+  });
+  // Join the rows, each checked against the grid; the verdicts are all the boundary needs.
   StabilityMap& map = out.map;
   map.request = request;
   map.states.resize(static_cast<std::size_t>(request.lambda1.n) * request.lambda2.n);
+  const std::string header = map_csv_header(request);
   std::size_t row = 0;
   for (const Tile& t : tiles) {
     std::ifstream in(t.csv);
     if (!in) throw InvalidInput("cannot read tile '" + t.csv + "'");
-    std::string header, rows, line;
-    std::getline(in, header);
+    std::string head, rows, line;
+    std::getline(in, head);
+    if (head != header)
+      throw InvalidInput("tile '" + t.csv + "', line 1: expected the header " + header);
     if (out.csv.empty()) out.csv = header + "\n";
     while (std::getline(in, line))
       rows += line + "\n";
-    row = read_verdicts(rows, map, row);
+    row = read_verdicts(rows, map, row, "tile '" + t.csv + "'", 2);
     out.csv += rows;
   }
   if (row != map.states.size())

@@ -38,8 +38,12 @@ MapRun run_method_map(const DiscretisationSpec& spec, const Material& material,
 void write_map(const std::string& csv, const StabilityMap& map, nlohmann::json sidecar);
 
 /// Reads the verdicts of CSV state rows (no header) into map.states from index `row` on; returns
-/// the index after the last. Throws InvalidInput if there are more rows than states.
-std::size_t read_verdicts(const std::string& rows, StabilityMap& map, std::size_t row);
+/// the index after the last. Each row must be a row of map_csv for the grid state at its index:
+/// 13 columns, numbers but the verdict, a known verdict, the grid's coordinates. Throws
+/// InvalidInput naming `file` and the line (`first_line` is the line of the first row) for a row
+/// that is not, or for more rows than states.
+std::size_t read_verdicts(const std::string& rows, StabilityMap& map, std::size_t row,
+                          const std::string& file = "the tile rows", long first_line = 1);
 
 /// A map joined from tiles (their CSV rows in order, header included, and their verdicts in `map`):
 /// locates its boundary, compares with the exact domain, writes the CSV, boundary and sidecar,

@@ -9,11 +9,15 @@
 
 namespace mfstab::cli {
 
+std::string map_csv_header(const MapRequest& request) {
+  return request.axis_name(0) + ',' + request.axis_name(1) +
+         ",verdict,min_omega2,growth_rate,k1,k2,min_normalised,max_omega,"
+         "pol1_re,pol1_im,pol2_re,pol2_im";
+}
+
 std::string map_csv(const StabilityMap& map) {
   std::ostringstream s;
-  s << map.request.axis_name(0) << ',' << map.request.axis_name(1)
-    << ",verdict,min_omega2,growth_rate,k1,k2,min_normalised,max_omega,"
-       "pol1_re,pol1_im,pol2_re,pol2_im\n";
+  s << map_csv_header(map.request) << '\n';
   const int n1 = map.request.lambda1.n;
   const auto [row0, row1] = map.request.tile_rows();
   for (int i2 = row0; i2 < row1; ++i2)

@@ -14,6 +14,8 @@ using mfstab::write_file_atomically;
 
 /// CSV of a map: header row, then one row per state of its tile (lambda1 fastest).
 std::string map_csv(const StabilityMap& map);
+/// The header line of map_csv (without the newline): 13 columns, the verdict third.
+std::string map_csv_header(const MapRequest& request);
 /// CSV of boundary segments: lambda1_a,lambda2_a,lambda1_b,lambda2_b.
 std::string boundary_csv(const StabilityMap& map);
 
