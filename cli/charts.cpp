@@ -179,6 +179,7 @@ void solver_chart(const std::string& dir, bool quick, nlohmann::json base) {
         RunOptions o;
         o.output_dir = (std::filesystem::temp_directory_path() / "mfstab_chart_bar").string();
         o.resume = false;
+        o.overwrite = true; // one scratch folder for every bar of the chart
         const Timer t;
         const RunResult r = run_scene(s, o);
         Point p;

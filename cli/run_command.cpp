@@ -31,7 +31,12 @@ public:
     app_->add_flag("--dry-run", dry_run_,
                    "print the parsed set-up (every key with its value) and stop");
     app_->add_option("--output", output_, "output folder (default: the scene's run.output)");
-    app_->add_flag("--no-resume", no_resume_, "ignore an existing checkpoint and start afresh");
+    app_->add_flag("--no-resume", no_resume_,
+                   "ignore an existing checkpoint and start afresh (with --overwrite)");
+    app_->add_flag("--overwrite", overwrite_,
+                   "replace the run in the output folder: its summary, time series, checkpoint "
+                   "and VTK frames are removed first (without it, a folder holding a run is "
+                   "refused unless its checkpoint is resumed)");
   }
 
   int run() override {
@@ -42,6 +47,7 @@ public:
     opt.output_dir = output_;
     opt.dry_run = dry_run_;
     opt.resume = !no_resume_;
+    opt.overwrite = overwrite_;
     opt.stop = &stop_requested;
     opt.log = [](const std::string& line) { std::cerr << "mfstab: " << line << "\n"; };
     if (::isatty(2)) opt.progress = progress_bar;
@@ -69,7 +75,7 @@ public:
 private:
   std::string scene_, output_;
   std::vector<std::string> sets_;
-  bool dry_run_ = false, no_resume_ = false;
+  bool dry_run_ = false, no_resume_ = false, overwrite_ = false;
 
   static void progress_bar(double f) {
     const int width = 40, done = static_cast<int>(f * width + 0.5);

@@ -9,6 +9,39 @@ namespace mfstab {
 
 namespace {
 
+// The files a run writes into its folder.
+bool is_run_file(const std::string& name) {
+  auto frame = [&](const std::string& stem) {
+    return name.rfind(stem + "_", 0) == 0 && name.size() > 4 &&
+           name.compare(name.size() - 4, 4, ".vtu") == 0;
+  };
+  return name == "summary.json" || name == "time_series.csv" || name == "checkpoint.bin" ||
+         name == "particles.pvd" || name == "stress_points.pvd" || frame("particles") ||
+         frame("stress_points");
+}
+
+// A folder holding another run (no checkpoint to resume) is refused unless opt.overwrite, which
+// removes that run's files first, so that no stale frame or summary sits beside the new run.
+void prepare_output_dir(const std::string& dir, const RunOptions& opt) {
+  namespace fs = std::filesystem;
+  fs::create_directories(dir);
+  if (!opt.overwrite && opt.resume && fs::exists(dir + "/checkpoint.bin"))
+    return; // resumed (a checkpoint of another scene is refused by the run loop)
+  std::vector<fs::path> old;
+  for (const fs::directory_entry& e : fs::directory_iterator(dir))
+    if (e.is_regular_file() && is_run_file(e.path().filename().string())) old.push_back(e.path());
+  if (old.empty()) return;
+  if (!opt.overwrite)
+    throw InvalidInput("output folder '" + dir + "' holds another run (" +
+                       old.front().filename().string() + " and " + std::to_string(old.size() - 1) +
+                       " more files" +
+                       (fs::exists(dir + "/checkpoint.bin") ? ", a checkpoint not resumed"
+                                                            : ", no checkpoint to resume") +
+                       "): pass --overwrite to replace it, or choose another --output");
+  for (const fs::path& p : old)
+    fs::remove(p);
+}
+
 // The scene's values as the checkpoint fingerprint, a dry run's answer, or the run.
 template <int dim>
 RunResult finish(SceneSetup<dim> setup, const Scene& scene, const RunSettings& rs,
@@ -25,8 +58,10 @@ RunResult finish(SceneSetup<dim> setup, const Scene& scene, const RunSettings& r
     r.summary = info;
     return r;
   }
+  setup.system->set_threads(int(rs.threads)); // the force assembly of every step
+  info["threads"] = setup.system->threads();
   const std::string dir = opt.output_dir.empty() ? rs.output : opt.output_dir;
-  std::filesystem::create_directories(dir);
+  prepare_output_dir(dir, opt);
   info["output_dir"] = dir;
   return RunLoop<dim>(setup, rs, dir, fingerprint, opt).run(info);
 }
@@ -35,7 +70,7 @@ RunResult finish(SceneSetup<dim> setup, const Scene& scene, const RunSettings& r
 
 SceneSystem2D scene_system_2d(Scene scene) {
   const std::string kind = scene.text("scene.kind", "");
-  const long dim = scene.integer("scene.dimension", 2);
+  const long dim = scene.integer("scene.dimension", 2, 1, 3);
   if (dim != 2 || (kind != "periodic_patch" && kind != "plate"))
     throw InvalidInput("scene " + scene.name() + " (kind '" + kind + "', dimension " +
                        std::to_string(dim) + "): modes take 2D periodic_patch or plate scenes");
@@ -53,7 +88,7 @@ SceneSystem2D scene_system_2d(Scene scene) {
 
 RunResult run_scene(Scene scene, const RunOptions& opt, const PatchSeed& seed) {
   const std::string kind = scene.text("scene.kind", "");
-  const long dim = scene.integer("scene.dimension", kind == "bar" ? 1 : 2);
+  const long dim = scene.integer("scene.dimension", kind == "bar" ? 1 : 2, 1, 3);
   std::string stem = std::filesystem::path(scene.name()).stem().string();
   if (stem.empty() || stem[0] == '<') stem = kind;
   const RunSettings rs = read_run(scene, "out/" + stem);

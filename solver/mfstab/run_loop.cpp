@@ -39,6 +39,12 @@ void RunLoop<dim>::resume() {
     throw InvalidInput("checkpoint '" + checkpoint_path_ +
                        "' belongs to a different scene or settings; remove it "
                        "or choose another output folder");
+  if (c.x.size() != s_.x.size() || c.v.size() != s_.x.size() || c.a.size() != s_.x.size() ||
+      c.scalars.size() < 6 || c.texts.size() < 3)
+    throw InvalidInput("checkpoint '" + checkpoint_path_ + "' holds " + std::to_string(c.x.size()) +
+                       " coordinates, " + std::to_string(c.scalars.size()) + " scalars and " +
+                       std::to_string(c.texts.size()) + " texts; this scene expects " +
+                       std::to_string(s_.x.size()) + ", 6 and 3");
   s_.step = c.step, s_.t = c.t, s_.x = c.x, s_.v = c.v, s_.a = c.a;
   work_ = c.scalars.at(0), power_prev_ = c.scalars.at(1), energy0_ = c.scalars.at(2);
   max_energy_error_ = c.scalars.at(3), frame_ = static_cast<long>(c.scalars.at(4));
@@ -111,8 +117,9 @@ RunResult RunLoop<dim>::run(nlohmann::json summary) {
   const auto t_start = Clock::now();
   double t_step = 0.0, t_out = 0.0;
   const long steps_at_start = s_.step;
-  const long last_step = std::min<long>(
-      settings_.max_steps, static_cast<long>(std::ceil(setup_.end_time / setup_.dt - 1e-9)));
+  // in double first: a long end time over a short step must not overflow the cast
+  const long last_step = static_cast<long>(
+      std::min<double>(double(settings_.max_steps), std::ceil(setup_.end_time / setup_.dt - 1e-9)));
   RunResult result;
   LeapfrogState good = s_;
   while (s_.step < last_step && !obs_.done(s_)) {

@@ -26,9 +26,10 @@
 namespace mfstab {
 
 struct RunOptions {
-  std::string output_dir;                  // overrides run.output when not empty
-  bool dry_run = false;                    // parse and set up, print, do not integrate
-  bool resume = true;                      // continue from output_dir/checkpoint.bin if present
+  std::string output_dir; // overrides run.output when not empty
+  bool dry_run = false;   // parse and set up, print, do not integrate
+  bool resume = true;     // continue from output_dir/checkpoint.bin if present
+  bool overwrite = false; // replace the files of another run in output_dir (else refused)
   const std::atomic<bool>* stop = nullptr; // set asynchronously to request a checkpoint and stop
   std::function<void(double)> progress;    // fraction of the run done
   std::function<void(const std::string&)> log; // one line of information
