@@ -12,12 +12,16 @@ add_executable(mfstab_tests
   test_dispersion_3d.cpp
   test_solver.cpp
   test_finite_body.cpp
-  test_gmsh_reader.cpp)
+  test_gmsh_reader.cpp
+  test_input_checks.cpp)
 target_link_libraries(mfstab_tests PRIVATE mfstab::analysis mfstab::solver mfstab::twin Catch2::Catch2 mfstab_warnings)
 target_compile_definitions(mfstab_tests PRIVATE MFSTAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 catch_discover_tests(mfstab_tests)
 
 add_test(NAME cli_behaviour COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli.sh $<TARGET_FILE:mfstab>)
+# A corpus of bad inputs (issue 15): exit 2, the value named, no file written.
+add_test(NAME cli_bad_inputs COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_bad_inputs.sh $<TARGET_FILE:mfstab>)
+set_tests_properties(cli_bad_inputs PROPERTIES TIMEOUT 120)
 # Every shell command of README.md, run in a temporary folder with build/cli on PATH.
 add_test(NAME readme_commands
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_readme.sh ${PROJECT_SOURCE_DIR}/README.md

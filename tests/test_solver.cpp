@@ -292,4 +292,6 @@ TEST_CASE("solver results are bit-identical for any thread count") {
   CHECK(slurp(a.summary["output_dir"].get<std::string>() + "/time_series.csv") ==
         slurp(b.summary["output_dir"].get<std::string>() + "/time_series.csv"));
   CHECK(a.summary["measured"] == b.summary["measured"]);
+  CHECK(a.summary["threads"] == 1); // run.threads reaches the force assembly
+  CHECK(b.summary["threads"] == 2);
 }
