@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <initializer_list>
 #include <memory>
@@ -89,14 +90,48 @@ MapRun run_method_map(const DiscretisationSpec& spec, const Material& material,
   return r;
 }
 
-// Writes <csv>, <csv stem>_boundary.csv and <csv>.json.
+namespace {
+
+// The files of one output, all or none: each written to <path>.part first (a failure removes the
+// parts), then renamed; a failed rename removes the files renamed so far and the other parts, so
+// no CSV is left without its boundary and sidecar.
+void write_all_or_nothing(const std::vector<std::pair<std::string, std::string>>& files) {
+  namespace fs = std::filesystem;
+  std::vector<std::string> parts;
+  try {
+    for (const auto& [path, content] : files) {
+      if (fs::is_directory(path))
+        throw std::runtime_error("cannot write '" + path + "': it is a folder");
+      write_file_atomically(path + ".part", content);
+      parts.push_back(path + ".part");
+    }
+  } catch (...) {
+    for (const std::string& p : parts)
+      fs::remove(p);
+    throw;
+  }
+  for (std::size_t i = 0; i < files.size(); ++i) {
+    std::error_code ec;
+    fs::rename(parts[i], files[i].first, ec);
+    if (ec) {
+      for (std::size_t k = 0; k < files.size(); ++k)
+        fs::remove(k < i ? files[k].first : parts[k], ec);
+      throw std::runtime_error("cannot write '" + files[i].first + "': " + ec.message() +
+                               "; none of its outputs was written");
+    }
+  }
+}
+
+} // namespace
+
+// Writes <csv>, <csv stem>_boundary.csv and <csv>.json, all or none.
 void write_map(const std::string& csv, const StabilityMap& map, nlohmann::json sidecar) {
-  write_file_atomically(csv, map_csv(map));
-  write_file_atomically(boundary_path(csv), boundary_csv(map));
   sidecar["outputs"] = {{"states", csv}, {"boundary", boundary_path(csv)}};
   sidecar["verdict_counts"] = verdict_counts(map);
   sidecar["boundary_segments"] = map.boundary.size();
-  write_file_atomically(csv + ".json", sidecar.dump(2) + "\n");
+  write_all_or_nothing({{csv, map_csv(map)},
+                        {boundary_path(csv), boundary_csv(map)},
+                        {csv + ".json", sidecar.dump(2) + "\n"}});
 }
 
 std::size_t read_verdicts(const std::string& rows, StabilityMap& map, std::size_t row,
@@ -156,12 +191,12 @@ double finish_joined_map(StabilityMap& map, const std::string& csv, const Discre
   const StabilityMap exact = compute_map(map.request, states.exact);
   const double area = misclassified_area(map, exact);
   sidecar["misclassified_area_vs_exact"] = area;
-  write_file_atomically(output, csv);
-  write_file_atomically(boundary_path(output), boundary_csv(map));
   sidecar["outputs"] = {{"states", output}, {"boundary", boundary_path(output)}};
   sidecar["verdict_counts"] = verdict_counts(map);
   sidecar["boundary_segments"] = map.boundary.size();
-  write_file_atomically(output + ".json", sidecar.dump(2) + "\n");
+  write_all_or_nothing({{output, csv},
+                        {boundary_path(output), boundary_csv(map)},
+                        {output + ".json", sidecar.dump(2) + "\n"}});
   return area;
 }
 

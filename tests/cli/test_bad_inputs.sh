@@ -158,6 +158,17 @@ else
   echo "FAILED (exit $rc): rerun into a finished run folder"; cat "$work/stderr.txt"; fail=1
 fi
 
+# A map whose sidecar cannot be written leaves none of its files behind (all or nothing)
+mkdir -p "$work/half" "$work/half/m.csv.json"
+"$mfstab" map --lambda1 1:2:3 --lambda2 1:2:3 --no-boundary --output "$work/half/m.csv" > /dev/null 2> "$work/stderr.txt"
+rc=$?
+if [ "$rc" -ne 0 ] && grep -qF "m.csv.json" "$work/stderr.txt" &&
+   [ "$(find "$work/half" -type f | wc -l)" -eq 0 ]; then
+  echo "ok: a map whose sidecar cannot be written writes none of its files"
+else
+  echo "FAILED (exit $rc): half-written map"; cat "$work/stderr.txt"; find "$work/half"; fail=1
+fi
+
 # merge: tiles and sidecars that are not what mfstab map --tile writes
 "$mfstab" map --kernel eulerian --lambda1 0.9:1.1:3 --lambda2 0.9:1.1:2 --tile 0/2 --output "$work/t0.csv" > /dev/null
 "$mfstab" map --kernel eulerian --lambda1 0.9:1.1:3 --lambda2 0.9:1.1:2 --tile 1/2 --output "$work/t1.csv" > /dev/null
