@@ -11,6 +11,14 @@ endif()
 
 option(MFSTAB_WERROR "Treat warnings as errors (developer option)" OFF)
 option(MFSTAB_BUILD_TESTS "Build the Catch2 test suite" ON)
+set(MFSTAB_SANITIZE "" CACHE STRING
+    "Sanitizers for every target, e.g. address,undefined (scripts/run_sanitizers.sh); empty: none")
+if(MFSTAB_SANITIZE)
+  # global on purpose: every object and the link must agree on the sanitizer runtime
+  add_compile_options(-fsanitize=${MFSTAB_SANITIZE} -fno-omit-frame-pointer
+                      -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=${MFSTAB_SANITIZE})
+endif()
 
 # --- dependencies: Debian 12 packages only (see scripts/install_dependencies.sh) -----------------
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
