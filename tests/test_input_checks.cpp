@@ -152,3 +152,23 @@ TEST_CASE("a run folder holding a finished run is refused unless overwrite") {
   CHECK(!std::filesystem::exists(dir + "/particles_000099.vtu"));
   std::filesystem::remove_all(dir);
 }
+
+TEST_CASE("a checkpoint carries a version and a checksum") {
+  const std::string p = temp_path("sum") + ".bin";
+  Checkpoint c;
+  c.fingerprint = "scene";
+  c.step = 7, c.t = 1e-3, c.dt = 1e-6;
+  c.x = Eigen::VectorXd::LinSpaced(5, 0.0, 1.0), c.v = c.x, c.a = c.x;
+  c.scalars = {1.0, 2.0};
+  c.texts = {"a,b\n"};
+  save_checkpoint(p, c);
+  const Checkpoint back = load_checkpoint(p);
+  CHECK(back.x == c.x);
+  CHECK(back.texts == c.texts);
+  CHECK(slurp(p).substr(0, 8) == "MFSTCK02");
+  std::string bytes = slurp(p);
+  bytes[60] ^= 1; // one bit of x
+  std::ofstream(p, std::ios::binary) << bytes;
+  CHECK_THROWS_WITH(load_checkpoint(p), Catch::Contains("checksum mismatch"));
+  std::filesystem::remove(p);
+}

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdint>
 #include <fstream>
+#include <iterator>
 #include <sstream>
 #include <stdexcept>
 
@@ -15,7 +16,16 @@ namespace mfstab {
 
 namespace {
 
-constexpr char magic[8] = {'M', 'F', 'S', 'T', 'C', 'K', '0', '1'};
+// Format version 02: "MFSTCK02", the payload, then the FNV-1a 64-bit hash of everything after
+// the magic. Version 01 (no hash) is still read, so an interrupted run of an older build resumes.
+constexpr char magic[8] = {'M', 'F', 'S', 'T', 'C', 'K', '0', '2'};
+
+std::uint64_t fnv1a(const char* p, std::size_t n) {
+  std::uint64_t h = 1469598103934665603ull;
+  for (std::size_t i = 0; i < n; ++i)
+    h = (h ^ static_cast<unsigned char>(p[i])) * 1099511628211ull;
+  return h;
+}
 
 void put_u64(std::ostream& o, std::uint64_t v) {
   o.write(reinterpret_cast<const char*>(&v), sizeof v);
@@ -35,7 +45,7 @@ void put_vec(std::ostream& o, const double* p, std::size_t n) {
 // A checkpoint being read: every announced size is checked against the bytes left in the file
 // before anything is allocated for it, and every failure names the file and the byte offset.
 struct Source {
-  std::ifstream in;
+  std::istringstream in;
   std::string path;
   std::uint64_t size = 0;
   [[noreturn]] void fail(const std::string& what) {
@@ -106,19 +116,30 @@ void save_checkpoint(const std::string& path, const Checkpoint& c) {
   put_u64(o, c.texts.size());
   for (const auto& s : c.texts)
     put_str(o, s);
-  write_file_atomically(path, o.str());
+  std::string bytes = o.str();
+  const std::uint64_t h = fnv1a(bytes.data() + sizeof magic, bytes.size() - sizeof magic);
+  bytes.append(reinterpret_cast<const char*>(&h), sizeof h);
+  write_file_atomically(path, bytes);
 }
 
 Checkpoint load_checkpoint(const std::string& path) {
-  Source in{std::ifstream(path, std::ios::binary), path, 0};
-  if (!in.in) throw std::runtime_error("cannot read checkpoint '" + path + "'");
-  in.in.seekg(0, std::ios::end);
-  in.size = static_cast<std::uint64_t>(std::max<std::streamoff>(0, in.in.tellg()));
-  in.in.seekg(0, std::ios::beg);
-  char m[8];
-  in.in.read(m, sizeof m);
-  if (!in.in || std::string(m, 8) != std::string(magic, 8))
-    throw InvalidInput("'" + path + "' is not an mfstab checkpoint (no MFSTCK01 header)");
+  std::ifstream file(path, std::ios::binary);
+  if (!file) throw std::runtime_error("cannot read checkpoint '" + path + "'");
+  std::string bytes((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
+  const std::string head = bytes.substr(0, 8);
+  if (head != std::string(magic, 8) && head != "MFSTCK01")
+    throw InvalidInput("'" + path + "' is not an mfstab checkpoint (no MFSTCK01/02 header)");
+  if (head == std::string(magic, 8)) {
+    std::uint64_t h = 0;
+    if (bytes.size() < 16) throw InvalidInput("checkpoint '" + path + "' is truncated");
+    std::copy_n(bytes.data() + bytes.size() - 8, 8, reinterpret_cast<char*>(&h));
+    bytes.resize(bytes.size() - 8);
+    if (fnv1a(bytes.data() + 8, bytes.size() - 8) != h)
+      throw InvalidInput("checkpoint '" + path +
+                         "': checksum mismatch, the file is damaged; remove it to start afresh");
+  }
+  Source in{std::istringstream(bytes, std::ios::binary), path, bytes.size()};
+  in.in.seekg(8);
   Checkpoint c;
   c.fingerprint = get_str(in);
   const std::uint64_t step = get_u64(in);

@@ -21,7 +21,9 @@ struct Checkpoint {
 };
 
 void save_checkpoint(const std::string& path, const Checkpoint& c);
-/// Throws InvalidInput naming the file and byte offset if it is not a checkpoint of this format
+/// Format version 02 ends in an FNV-1a checksum of its contents; version 01 (no checksum) is read.
+/// Throws InvalidInput naming the file and byte offset if it is not a checkpoint of this format,
+/// or its checksum does not match
 /// (a size announced beyond the end of the file is refused before anything is allocated).
 Checkpoint load_checkpoint(const std::string& path);
 
