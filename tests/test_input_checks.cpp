@@ -81,7 +81,7 @@ TEST_CASE("a scene beyond the machine's memory is refused before it is built") {
   CHECK_THROWS_WITH(require_memory(1e30, "huge"), Catch::Contains("huge: the model needs"));
 }
 
-TEST_CASE("map ranges name the end at fault; a map grid is budgeted") {
+TEST_CASE("map ranges name the end at fault, and a map grid is budgeted") {
   CHECK_THROWS_WITH(GridRange::parse("1:nan:3", "--lambda1"),
                     Catch::Contains("--lambda1 upper end nan"));
   CHECK_THROWS_WITH(GridRange::parse("1:1e300:3", "--lambda1"),
