@@ -3,7 +3,8 @@
 //
 // Sampling: k_a = (pi/h) i/n on the reference lattice's zone (-pi/h, pi/h]^dim, corners and edges
 // included; only the half k_dim >= 0 is scanned, because K is real and so D(-k) = conj D(k) has the
-// same eigenvalues (and only k1 >= 0 when the arrangement and F are mirror-symmetric). Refinement:
+// same eigenvalues (and only k1 >= 0, in 3D k1, k2 >= 0, when the arrangement is mirror-symmetric in
+// those axes and F is diagonal). Refinement:
 // a compass search from the best sample (steps halved from the grid spacing down to 1e-2 of it) on
 // the quantity that decides the verdict, whenever the sampled minimum of Re(mu)/s is below
 // refine_margin or the state is unstable.
@@ -101,8 +102,8 @@ private:
   StabilityOptions options_;
   double mass_, mu0_, V0_;
   std::vector<Vec<dim>> k_;
-  bool mirror_ = false;              // the arrangement is symmetric under X1 -> -X1
-  std::vector<std::size_t> quarter_; // samples with k1 >= 0
+  bool mirror_ = false;              // symmetric under X_a -> -X_a for every axis a < dim - 1
+  std::vector<std::size_t> quarter_; // samples with k_a >= 0 for those axes
   std::optional<LagrangianSymbol<dim>> symbol_;
   std::vector<std::vector<ComplexMat<dim>>> moment_; // B_g(k) of the symbol at the samples
   /// The general path's periodic patches by cell count, built once and shared by the threads of

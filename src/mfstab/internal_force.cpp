@@ -130,9 +130,10 @@ InternalForce<dim>::InternalForce(ParticleModel<dim> model, KernelSettings setti
                              st.image.push_back(n);
                              st.offset.push_back(d);
                            });
-    std::vector<double> volumes;
-    for (int j : st.particle)
-      volumes.push_back(model_.mass_volume[j]);
+    std::vector<double> volumes; // the neighbours' V^0, needed by the SPH gradient only
+    if (settings_.gradient == GradientKind::sph)
+      for (int j : st.particle)
+        volumes.push_back(model_.mass_volume[j]);
     try {
       KernelAtPoint<dim, double> k = evaluate_kernel<dim, double>(st.offset, settings_.weight, R0,
                                                                   settings_.gradient, &volumes);
