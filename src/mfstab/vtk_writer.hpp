@@ -16,9 +16,14 @@ struct VtkField {
   std::vector<double> values; // points x components
 };
 
-/// Writes points (3D coordinates, m) with point data.
+/// Writes points (3D coordinates, m) with point data, and optional field data (one number per
+/// name, e.g. the legend of an integer code: "verdict_2_unstable" = 2). `binary`: the arrays as
+/// VTK's inline base64 binary (exact, several times faster to write and to load; ParaView reads
+/// both) instead of ASCII text with 12 significant digits.
 void write_vtu(const std::string& path, const std::vector<Eigen::Vector3d>& points,
-               const std::vector<VtkField>& fields);
+               const std::vector<VtkField>& fields,
+               const std::vector<std::pair<std::string, double>>& field_data = {},
+               bool binary = false);
 
 /// Writes a .pvd collection: (time in s, file name relative to the .pvd).
 void write_pvd(const std::string& path, const std::vector<std::pair<double, std::string>>& steps);
