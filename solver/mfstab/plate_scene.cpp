@@ -1,5 +1,7 @@
 #include "mfstab/plate_scene.hpp"
 
+#include <random>
+
 #include "mfstab/input_checks.hpp"
 #include "mfstab/time_step_choice.hpp"
 
@@ -17,6 +19,8 @@ PlateSettings read_plate_settings(const Scene& s, int dim) {
   p.pull = s.number("plate.pull_velocity", 0.05);
   p.traction = s.number("plate.traction", 0.0) * 1e6;
   p.ramp = s.number("plate.ramp_time", 2e-4);
+  p.velocity_noise = s.number("plate.velocity_noise", 0.0, 0.0, 1e3);
+  p.seed = s.integer("plate.seed", 1, 0, 4294967295L);
   const double particles = double(p.n1 + 1) * double(p.n2 + 1) * double(dim == 3 ? p.n3 + 1 : 1);
   require_memory(particles * bytes_per_particle(dim),
                  "plate.cells1 x cells2" + std::string(dim == 3 ? " x cells3" : "") + " = " +
@@ -86,6 +90,15 @@ SceneSetup<dim> setup_plate(const PlateSettings& p, const RunSettings& rs, nlohm
   SceneSetup<dim> st = build_plate<dim>(p);
   st.initial.x = st.system->homogeneous_positions();
   st.initial.v = Eigen::VectorXd::Zero(st.initial.x.size());
+  if (p.velocity_noise > 0.0) {
+    // the irregularity of a real run: uniform in [-a, a] on every free unknown, a fixed seed
+    std::mt19937_64 rng(static_cast<std::uint64_t>(p.seed));
+    std::uniform_real_distribution<double> u(-p.velocity_noise, p.velocity_noise);
+    for (Eigen::Index i = 0; i < st.initial.v.size(); ++i) {
+      const double r = u(rng);
+      if (!st.system->prescribed()[i]) st.initial.v[i] = r;
+    }
+  }
   st.dt = choose_time_step<dim>(*st.system, st.initial.x, p.spec.density, rs, 0.0, 0.0, info);
   st.end_time = rs.end_time > 0.0 ? rs.end_time : 4.0 * p.ramp;
   info["plate"] = {

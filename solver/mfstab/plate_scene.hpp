@@ -2,7 +2,8 @@
 // symmetry planes X_a = 0 for every a (the left face and, for a >= 1, the bottom faces), pulled at
 // pull_velocity (m/s) or loaded by traction (MPa, times each particle's tributary face area) on the
 // right face X_1 = L, both ramped up over ramp_time (s). The observer reports the mean
-// displacement of the right face.
+// displacement of the right face. plate.velocity_noise (m/s, seed plate.seed) starts the free
+// particles with random velocities, the irregularity that seeds an instability in a real run.
 #pragma once
 
 #include "mfstab/scene_settings.hpp"
@@ -20,6 +21,8 @@ struct PlateSettings {
   double pull = 0.05;            // m/s
   double traction = 0.0;         // Pa; non-zero replaces the pull
   double ramp = 2e-4;            // s
+  double velocity_noise = 0.0;   // m/s: initial velocities uniform in [-a, a] (0: at rest)
+  long seed = 1;                 // of the noise
 };
 
 /// Reads and validates the plate's keys for dim 2 (plate) or 3 (block).

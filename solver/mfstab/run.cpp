@@ -86,6 +86,49 @@ SceneSystem2D scene_system_2d(Scene scene) {
   return out;
 }
 
+namespace {
+
+template <int dim>
+void collect_states(ParticleSystem<dim>& sys, SceneStates& out) {
+  const Eigen::VectorXd x = sys.homogeneous_positions();
+  Eigen::VectorXd a(x.size());
+  sys.acceleration(0.0, x, a); // fills the quadrature points' F
+  const auto& qps = sys.force().model().quadrature;
+  for (std::size_t q = 0; q < qps.size(); ++q) {
+    out.F.push_back(embed_in_3d<dim, double>(sys.quadrature_F()[q]));
+    out.volume.push_back(qps[q].volume);
+  }
+}
+
+} // namespace
+
+SceneStates scene_initial_states(Scene scene) {
+  const std::string kind = scene.text("scene.kind", "");
+  const long dim = scene.integer("scene.dimension", kind == "bar" ? 1 : 2, 1, 3);
+  const RunSettings rs = read_run(scene, "out");
+  SceneStates out;
+  out.dim = int(dim);
+  nlohmann::json info;
+  if (kind == "periodic_patch" && dim == 1) {
+    collect_states<1>(*build_patch_system<1>(read_patch_settings<1>(scene)), out);
+  } else if (kind == "periodic_patch" && dim == 2) {
+    collect_states<2>(*build_patch_system<2>(read_patch_settings<2>(scene)), out);
+  } else if (kind == "bar" && dim == 1) {
+    collect_states<1>(*setup_bar(scene, rs, info).system, out);
+  } else if (kind == "plate" && dim == 2) {
+    collect_states<2>(*build_plate<2>(read_plate_settings(scene, 2)).system, out);
+  } else if (kind == "plate" && dim == 3) {
+    collect_states<3>(*build_plate<3>(read_plate_settings(scene, 3)).system, out);
+  } else {
+    throw InvalidInput("scene.kind = '" + kind + "' with scene.dimension = " + std::to_string(dim) +
+                       ": allowed are periodic_patch (1, 2), bar (1), plate (2, 3)");
+  }
+  out.spec = read_discretisation(scene, int(dim));
+  out.material = read_material(scene);
+  scene.reject_unused();
+  return out;
+}
+
 RunResult run_scene(Scene scene, const RunOptions& opt, const PatchSeed& seed) {
   const std::string kind = scene.text("scene.kind", "");
   const long dim = scene.integer("scene.dimension", kind == "bar" ? 1 : 2, 1, 3);
@@ -93,7 +136,10 @@ RunResult run_scene(Scene scene, const RunOptions& opt, const PatchSeed& seed) {
   if (stem.empty() || stem[0] == '<') stem = kind;
   const RunSettings rs = read_run(scene, "out/" + stem);
   nlohmann::json info;
-  info["scene"] = {{"file", scene.name()}, {"kind", kind}, {"dimension", dim}};
+  info["scene"] = {
+      {"file", scene.name()}, {"kind", kind}, {"dimension", dim}, {"overrides", opt.overrides}};
+  if (std::filesystem::exists(scene.name()))
+    info["scene"]["absolute_path"] = std::filesystem::absolute(scene.name()).string();
   // (each setup fills `info` before finish() takes it)
   if (kind == "periodic_patch") {
     if (dim == 1) {

@@ -43,4 +43,16 @@ struct SceneSystem2D {
 };
 SceneSystem2D scene_system_2d(Scene scene);
 
+/// A scene's discretisation, material and the deformation gradient (embedded in 3D) and reference
+/// volume (m^dim) of every quadrature point at its initial state, without running it: what the
+/// preflight audit analyses. Every scene key must be known (InvalidInput otherwise).
+struct SceneStates {
+  int dim = 2;
+  DiscretisationSpec spec;
+  Material material;
+  std::vector<Mat3> F;
+  std::vector<double> volume;
+};
+SceneStates scene_initial_states(Scene scene);
+
 } // namespace mfstab

@@ -81,6 +81,17 @@ void RunLoop<dim>::write_output() {
           obs_.csv_row(s_, sys_) + "\n";
   write_file_atomically(dir_ + "/time_series.csv", csv_);
   if (settings_.vtk) write_vtk_frame<dim>(dir_, frame_, s_, sys_, particle_series_, stress_series_);
+  if (options_.frame_hook) {
+    const auto& qps = sys_.force().model().quadrature;
+    std::vector<Mat3> F;
+    std::vector<double> volume;
+    F.reserve(qps.size());
+    for (std::size_t q = 0; q < qps.size(); ++q) {
+      F.push_back(embed_in_3d<dim, double>(sys_.quadrature_F()[q]));
+      volume.push_back(qps[q].volume);
+    }
+    options_.frame_hook(frame_, s_.t, F, volume);
+  }
   ++frame_;
 }
 
@@ -129,6 +140,9 @@ RunResult RunLoop<dim>::run(nlohmann::json summary) {
       result.message = "interrupted at step " + std::to_string(s_.step) + ", t = " + num(s_.t) +
                        " s; checkpoint written to " + checkpoint_path_ + ": run again to resume";
       summary["status"] = "interrupted";
+      summary["steps"] = s_.step;
+      summary["final_time_s"] = s_.t;
+      write_file_atomically(dir_ + "/summary.json", summary.dump(2) + "\n");
       result.summary = summary;
       return result;
     }

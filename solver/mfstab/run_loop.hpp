@@ -22,6 +22,7 @@
 #include <functional>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace mfstab {
 
@@ -33,6 +34,13 @@ struct RunOptions {
   const std::atomic<bool>* stop = nullptr; // set asynchronously to request a checkpoint and stop
   std::function<void(double)> progress;    // fraction of the run done
   std::function<void(const std::string&)> log; // one line of information
+  /// The --set overrides applied to the scene file, recorded in summary.json (scene.overrides) so
+  /// that the run can be rebuilt from its file (mfstab audit).
+  std::vector<std::string> overrides;
+  /// Called at every output frame (frame index, time s) with the deformation gradient of every
+  /// quadrature point (embedded in 3D) and its reference volume (m^dim): the in-run audit.
+  std::function<void(long, double, const std::vector<Mat3>&, const std::vector<double>&)>
+      frame_hook;
 };
 
 struct RunResult {

@@ -21,11 +21,13 @@ void write_vtk_frame(const std::string& dir, long frame, const LeapfrogState& s,
     return p;
   };
   const auto& Fq = sys.quadrature_F();
-  // per-quadrature-point fields: F (3x3), det F, Cauchy stress (3x3), energy density
+  // per-quadrature-point fields: F (3x3), det F, Cauchy stress (3x3), energy density, and the
+  // reference volume (m^dim), which the stability audit weighs the points by
   auto qp_fields = [&](const std::vector<std::size_t>& qs) {
     VtkField F{"F", 9, {}}, J{"detF", 1, {}}, S{"cauchy_stress_Pa", 9, {}},
-        W{"energy_density_J_m3", 1, {}};
+        W{"energy_density_J_m3", 1, {}}, V{"reference_volume", 1, {}};
     for (std::size_t q : qs) {
+      V.values.push_back(m.quadrature[q].volume);
       const Mat3 F3 = embed_in_3d<dim, double>(Fq[q]);
       const Mat3 P3 = first_piola(mat, F3);
       const Mat3 sigma = P3 * F3.transpose() / F3.determinant();
@@ -35,7 +37,7 @@ void write_vtk_frame(const std::string& dir, long frame, const LeapfrogState& s,
       J.values.push_back(F3.determinant());
       W.values.push_back(strain_energy(mat, F3));
     }
-    return std::vector<VtkField>{F, J, S, W};
+    return std::vector<VtkField>{F, J, S, W, V};
   };
   std::vector<Eigen::Vector3d> pts;
   std::vector<std::size_t> particle_q(m.num_particles(), std::size_t(-1)), stress_q;

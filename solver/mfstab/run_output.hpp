@@ -1,8 +1,8 @@
 // The files a run writes besides time_series.csv and summary.json: one VTK XML frame per output
 // step, particles_NNNNNN.vtu (displacement, velocity and, with nodal integration, the particles'
-// F, det F, Cauchy stress and energy density) and, with stress points, stress_points_NNNNNN.vtu
-// (the same fields at the stress points' current positions, eq. 2), each listed with its time in
-// particles.pvd and stress_points.pvd for ParaView.
+// F, det F, Cauchy stress, energy density and reference volume) and, with stress points,
+// stress_points_NNNNNN.vtu (the same fields at the stress points' current positions, eq. 2), each
+// listed with its time in particles.pvd and stress_points.pvd for ParaView.
 #pragma once
 
 #include "mfstab/leapfrog.hpp"
