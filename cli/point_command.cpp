@@ -6,6 +6,7 @@
 #include "output.hpp"
 #include "plots.hpp"
 
+#include "mfstab/audit.hpp"
 #include "mfstab/band_path.hpp"
 
 #include "mfstab/timing.hpp"
@@ -35,9 +36,13 @@ public:
     app_->add_option("--output", output_, "CSV file of the branches (optional)");
     app_->add_option("--plot", plot_,
                      "file stem for a PNG and SVG plot of the branches (optional)");
+    app_->add_option("--fail-on", fail_on_,
+                     "exit with code 4 when the discretisation is unstable (unstable) or also "
+                     "neutral (neutral) at a state where the material is stable");
   }
 
   int run() override {
+    fail_on_from_string(fail_on_); // a bad value is refused before any work
     if (dimension_ == 3) return run_3d();
     if (dimension_ != 2)
       throw InvalidInput("--dimension = " + std::to_string(dimension_) + ": allowed 2, 3");
@@ -55,7 +60,8 @@ public:
     std::vector<CellPointState<2>> points;
     if (res.verdict != Verdict::degenerate) points = cell_point_states<2>(spec, material, F);
     print_state(F, res, ex, points, spec);
-    if (res.verdict == Verdict::degenerate || (output_.empty() && plot_.empty())) return 0;
+    const int code = gate(res.verdict, ex.verdict);
+    if (res.verdict == Verdict::degenerate || (output_.empty() && plot_.empty())) return code;
 
     const BandPath path = band_path(analyser, F, path_points_);
     std::ostringstream csv;
@@ -86,12 +92,25 @@ public:
           path.ticks, plot_);
       std::cout << "wrote " << plot_ << ".png, " << plot_ << ".svg\n";
     }
-    return 0;
+    return code;
   }
 
 private:
   MethodOptions method_;
   StateOptions state_;
+  std::string fail_on_;
+
+  /// 0, or audit_failure_exit_code when --fail-on is set and the state fails it (said on stderr).
+  int gate(Verdict method, Verdict material) const {
+    const FailOn f = fail_on_from_string(fail_on_);
+    AuditedState s;
+    s.verdict = method;
+    s.material = material;
+    if (!fails(s, f)) return 0;
+    std::cerr << "mfstab: --fail-on " << fail_on_ << ": the discretisation is " << to_string(method)
+              << " where the material is " << to_string(material) << "\n";
+    return audit_failure_exit_code;
+  }
   int dimension_ = 2;
   int path_points_ = 60;
   std::string output_, plot_;
@@ -180,7 +199,8 @@ private:
               << " (min Q / mu0 = " << fmt(ex.min_normalised) << ")\n"
               << "analysed in " << fmt(seconds) << " s (" << analyser.samples().size()
               << " wave vectors sampled)\n";
-    if (output_.empty()) return 0;
+    const int code = gate(res.verdict, ex.verdict);
+    if (output_.empty()) return code;
     nlohmann::json j = provenance(invocation_.argc, invocation_.argv);
     j["what"] = "3D state analysis";
     j["discretisation"] = to_json(spec);
@@ -196,7 +216,7 @@ private:
     j["material_verdict"] = to_string(ex.verdict);
     write_file_atomically(output_, j.dump(2) + "\n");
     std::cout << "wrote " << output_ << "\n";
-    return 0;
+    return code;
   }
 
   void print_state(const Mat<2>& F, const StateResult<2>& res, const StateResult<2>& ex,

@@ -2,11 +2,13 @@
 // dispersion prediction (the twin check). SIGINT/SIGTERM write a checkpoint; a rerun resumes.
 #include "command.hpp"
 
+#include "mfstab/audit.hpp"
 #include "mfstab/twin_check.hpp"
 
 #include <atomic>
 #include <csignal>
 #include <iostream>
+#include <sstream>
 #include <unistd.h>
 
 namespace mfstab::cli {
@@ -33,6 +35,10 @@ public:
     app_->add_option("--output", output_, "output folder (default: the scene's run.output)");
     app_->add_flag("--no-resume", no_resume_,
                    "ignore an existing checkpoint and start afresh (with --overwrite)");
+    app_->add_flag("--preflight", preflight_,
+                   "analyse the initial state of every quadrature point and the [audit] range "
+                   "(lambda1/lambda2/lambda3 or states), print a verdict table and stop; exit 4 "
+                   "when the discretisation is unstable there while the material is stable");
     app_->add_flag("--overwrite", overwrite_,
                    "replace the run in the output folder: its summary, time series, checkpoint "
                    "and VTK frames are removed first (without it, a folder holding a run is "
@@ -43,11 +49,13 @@ public:
     Scene scene = Scene::from_file(scene_);
     for (const std::string& a : sets_)
       scene.set(a);
+    if (preflight_) return run_preflight(scene);
     RunOptions opt;
     opt.output_dir = output_;
     opt.dry_run = dry_run_;
     opt.resume = !no_resume_;
     opt.overwrite = overwrite_;
+    opt.overrides = sets_;
     opt.stop = &stop_requested;
     opt.log = [](const std::string& line) { std::cerr << "mfstab: " << line << "\n"; };
     if (::isatty(2)) opt.progress = progress_bar;
@@ -75,7 +83,44 @@ public:
 private:
   std::string scene_, output_;
   std::vector<std::string> sets_;
-  bool dry_run_ = false, no_resume_ = false, overwrite_ = false;
+  bool dry_run_ = false, no_resume_ = false, overwrite_ = false, preflight_ = false;
+
+  // The verdicts of the scene's initial states and of its declared [audit] range, one row per
+  // distinct state.
+  static int run_preflight(Scene& scene) {
+    const RunAudit a = preflight(scene, AuditOptions{});
+    const auto& d = a.report["discretisation"];
+    std::cout << "preflight: " << d["kernel"].get<std::string>() << " kernel, "
+              << d["integration"].get<std::string>() << ", " << d["gradient"].get<std::string>()
+              << " gradients, " << d["arrangement"].get<std::string>() << ", "
+              << d["material"].get<std::string>() << "\n"
+              << "states    F                                         verdict     material    "
+                 "growth (1/s)  points\n";
+    bool bad = false;
+    for (const AuditSample& s : a.samples) {
+      std::ostringstream F;
+      F << "[";
+      for (int i = 0; i < a.dim; ++i)
+        for (int j = 0; j < a.dim; ++j)
+          F << (i || j ? " " : "") << fmt(s.F(i, j));
+      F << "]";
+      char line[256];
+      std::snprintf(line, sizeof line, "%-9s %-41s %-11s %-11s %12.6g  %ld%s\n",
+                    s.frame == -1 ? "initial" : "declared", F.str().c_str(),
+                    to_string(s.state.verdict).c_str(), to_string(s.state.material).c_str(),
+                    s.state.growth_rate, s.points,
+                    s.state.method_only_unstable() ? "  <- method-only instability" : "");
+      std::cout << line;
+      bad = bad || s.state.method_only_unstable();
+    }
+    if (bad) {
+      std::cerr << "mfstab: preflight: the discretisation is unstable at a state where the "
+                   "material is stable\n";
+      return audit_failure_exit_code;
+    }
+    std::cout << "preflight: no method-only instability\n";
+    return 0;
+  }
 
   static void progress_bar(double f) {
     const int width = 40, done = static_cast<int>(f * width + 0.5);

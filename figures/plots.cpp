@@ -52,18 +52,21 @@ std::string preamble(const std::string& title) {
 
 } // namespace
 
-void plot_stable_domain(const DomainPanel& p) {
+namespace {
+
+// The verdict image and the boundaries of a panel: a plot command still open for more curves.
+std::string domain_plot(const DomainPanel& p, bool equal_aspect, const std::string& extra_setup) {
   std::ostringstream s;
   s << preamble(p.title) << "set xlabel '" << p.xlabel << "'\nset ylabel '" << p.ylabel << "'\n"
-    << (p.equal_aspect ? "set size ratio -1\n" : "")
+    << (equal_aspect ? "set size ratio -1\n" : "")
     << "set autoscale fix\n"
        "set palette defined (0 '#9ed39b', 1 '#cfe8a9', 2 '#f4f4f4', 3 '#b0b0b0')\n"
        "set cbrange [-0.5:3.5]\n"
        "set cbtics ('stable' 0, 'neutral' 1, 'unstable' 2, 'degenerate' 3)\n"
        "set key outside bottom center horizontal\n"
        "code(s) = s eq 'stable' ? 0 : s eq 'neutral' ? 1 : s eq 'unstable' ? 2 : 3\n"
-       "plot '"
-    << p.map_csv << "' every ::1 using 1:2:(code(strcol(3))) with image notitle";
+    << extra_setup << "plot '" << p.map_csv
+    << "' every ::1 using 1:2:(code(strcol(3))) with image notitle";
   // a boundary file without segments (a map entirely on one side) is not drawn
   if (!p.boundary_csv.empty())
     s << ", \\\n     '" << p.boundary_csv
@@ -73,8 +76,42 @@ void plot_stable_domain(const DomainPanel& p) {
     s << ", \\\n     '" << p.exact_boundary_csv
       << "' every ::1 using 1:2:($3-$1):($4-$2) with vectors nohead lw 2 dt 2 lc rgb '#000000' "
          "title 'exact (material) boundary'";
-  s << "\n";
+  return s.str();
+}
+
+} // namespace
+
+void plot_stable_domain(const DomainPanel& p) {
+  render(p.output_stem, domain_plot(p, p.equal_aspect, "") + "\n");
+}
+
+void plot_states_over_domain(const DomainPanel& p, const std::string& states_csv, double t_first,
+                             double t_last) {
+  const double span = t_last > t_first ? t_last - t_first : 1.0;
+  std::ostringstream setup, s;
+  setup << "# time from blue (first frame) to red (last)\nf(t) = (t - " << t_first << ") / " << span
+        << "\ncolour(t) = int(255 * f(t)) * 65536 + int(255 * (1 - f(t)))\n";
+  s << domain_plot(p, true, setup.str()) << ", \\\n     '" << states_csv
+    << "' every ::1 using 3:($7 == 0 ? $4 : 1/0):(colour($1)) with points pt 7 ps 0.8 lc rgb "
+       "variable title 'run states (blue: early, red: late)', \\\n     '"
+    << states_csv
+    << "' every ::1 using 3:($7 == 1 ? $4 : 1/0):(colour($1)) with points pt 2 ps 1.6 lw 2 lc rgb "
+       "variable title 'method-only unstable'\n";
   render(p.output_stem, s.str());
+}
+
+void plot_audit_history(const std::string& csv, const std::string& title,
+                        const std::string& output_stem) {
+  std::ostringstream s;
+  s << preamble(title)
+    << "set xlabel 'time (s)'\nset ylabel 'largest growth rate Im(omega) (1/s)'\n"
+       "set y2label 'volume fraction'\nset y2range [0:1]\nset y2tics\nset ytics nomirror\n"
+       "set grid\nset key outside bottom center horizontal\nplot '"
+    << csv << "' every ::1 using 1:2 with linespoints lw 2 pt 7 title 'largest growth rate', '"
+    << csv << "' every ::1 using 1:3 axes x1y2 with lines lw 2 dt 2 title 'unstable fraction', '"
+    << csv
+    << "' every ::1 using 1:4 axes x1y2 with lines lw 2 title 'method-only unstable fraction'\n";
+  render(output_stem, s.str());
 }
 
 void plot_dispersion_branches(const std::string& csv, const std::string& title,

@@ -21,6 +21,18 @@ struct DomainPanel {
 /// A stable-domain panel: verdicts as a coloured image, method and exact boundaries as curves.
 void plot_stable_domain(const DomainPanel& panel);
 
+/// A run's audited states (mfstab audit's audit_states.csv: time, frame, lambda1, lambda2, ...)
+/// as points over a stable-domain panel, coloured from blue (first frame) to red (last); states
+/// where the method alone is unstable are drawn as crosses. Writes <stem>.png, .svg and .gp.
+void plot_states_over_domain(const DomainPanel& panel, const std::string& states_csv,
+                             double t_first, double t_last);
+
+/// The audit's history (columns time_s, max_growth_rate_1_s, unstable_fraction,
+/// method_only_fraction of a CSV): the largest growth rate and the unstable volume fractions
+/// against time. Writes <stem>.png, .svg and .gp.
+void plot_audit_history(const std::string& csv, const std::string& title,
+                        const std::string& output_stem);
+
 /// Dispersion branches along a path through the zone (mfstab point CSV): Re(omega^2) of each branch
 /// and the growth rate, against the path coordinate; writes <stem>.png, <stem>.svg, <stem>.gp.
 void plot_dispersion_branches(const std::string& csv, const std::string& title,

@@ -15,7 +15,8 @@ add_executable(mfstab_tests
   test_gmsh_reader.cpp
   test_did_you_mean.cpp
   test_input_checks.cpp
-  test_atoms.cpp)
+  test_atoms.cpp
+  test_audit.cpp)
 target_link_libraries(mfstab_tests PRIVATE mfstab::analysis mfstab::solver mfstab::twin mfstab_cli Catch2::Catch2
                       mfstab_warnings)
 target_compile_definitions(mfstab_tests PRIVATE MFSTAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -39,6 +40,9 @@ set_tests_properties(install_consumer PROPERTIES TIMEOUT 180)
 # A corpus of bad inputs (issue 15): exit 2, the value named, no file written.
 add_test(NAME cli_bad_inputs COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_bad_inputs.sh $<TARGET_FILE:mfstab>)
 set_tests_properties(cli_bad_inputs PROPERTIES TIMEOUT 120)
+# The stability audit of a run, --preflight and --fail-on: exit codes 0 / 4 / 2, no output for bad input.
+add_test(NAME cli_audit COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_audit.sh $<TARGET_FILE:mfstab>)
+set_tests_properties(cli_audit PROPERTIES TIMEOUT 120)
 # Every shell command of README.md, run in a temporary folder with build/cli on PATH.
 add_test(NAME readme_commands
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_readme.sh ${PROJECT_SOURCE_DIR}/README.md

@@ -1,5 +1,10 @@
 #include "mfstab/twin_check.hpp"
 
+#include "mfstab/audit.hpp"
+
+#include <algorithm>
+#include <thread>
+
 #include "mfstab/atomic_file.hpp"
 
 #include <cmath>
@@ -68,13 +73,37 @@ RunResult run_patch(Scene scene, const RunOptions& options) {
 
 } // namespace
 
-RunResult run_scene_with_twin_check(Scene scene, const RunOptions& options) {
+namespace {
+
+RunResult dispatch(Scene scene, const RunOptions& options) {
   if (scene.text("scene.kind", "") == "periodic_patch") {
     const long dim = scene.integer("scene.dimension", 2, 1, 3);
     if (dim == 1) return run_patch<1>(std::move(scene), options);
     if (dim == 2) return run_patch<2>(std::move(scene), options);
   }
   return run_scene(std::move(scene), options);
+}
+
+} // namespace
+
+RunResult run_scene_with_twin_check(Scene scene, const RunOptions& options) {
+  // [audit] every = N: the in-run audit on the threads the solver leaves free
+  AuditOptions audit_options;
+  const long solver_threads = scene.integer("run.threads", 1, 1, 1024);
+  audit_options.threads =
+      int(std::max<long>(1, long(std::thread::hardware_concurrency()) - solver_threads));
+  auto audit = std::make_shared<InRunAudit>(scene, audit_options, options.log);
+  if (!audit->active()) return dispatch(std::move(scene), options);
+  RunOptions opt = options;
+  opt.frame_hook = [audit](long f, double t, const std::vector<Mat3>& F,
+                           const std::vector<double>& V) { audit->frame(f, t, F, V); };
+  RunResult r = dispatch(std::move(scene), opt);
+  if (r.status != RunResult::Status::dry_run && r.summary.contains("output_dir")) {
+    audit->finish(r.summary);
+    write_file_atomically(r.summary["output_dir"].get<std::string>() + "/summary.json",
+                          r.summary.dump(2) + "\n");
+  }
+  return r;
 }
 
 template nlohmann::json to_json<1>(const PatchPrediction<1>&);

@@ -1,0 +1,181 @@
+// mfstab audit: the stability of a run's own states, every quadrature point of every frame,
+// through the run's own discretisation (twin/mfstab/audit.hpp); a picture of the states over the
+// stable-domain map (2D) or of the growth rate against time (1D, 3D).
+#include "command.hpp"
+#include "map_job.hpp"
+#include "plots.hpp"
+
+#include "mfstab/atomic_file.hpp"
+#include "mfstab/audit.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <iostream>
+#include <sstream>
+#include <unistd.h>
+
+namespace mfstab::cli {
+
+namespace {
+
+class AuditCommand : public Command {
+public:
+  AuditCommand(CLI::App& app, Invocation inv)
+      : Command(app.add_subcommand(
+                    "audit", "stability audit of a run: every quadrature point's state in every "
+                             "frame through the run's own discretisation"),
+                inv) {
+    app_->add_option("run", folder_,
+                     "the output folder of mfstab run (finished, faulted or "
+                     "interrupted)")
+        ->required();
+    app_->add_option("--tolerance", options_.tolerance,
+                     "clustering: entries of F rounded to multiples of this (each point's F is "
+                     "within half of it of the state analysed)")
+        ->capture_default_str();
+    app_->add_option("--k-samples", options_.stability.k_samples,
+                     "wave-vector samples per half axis of the zone")
+        ->capture_default_str();
+    app_->add_option("--threads", options_.threads, "analysis threads (0: all)")
+        ->capture_default_str();
+    app_->add_flag("--no-cache", no_cache_,
+                   "analyse every state afresh (ignore and do not write audit_cache.json)");
+    app_->add_option("--fail-on", fail_on_,
+                     "exit with code 4 when some point is unstable by the discretisation where "
+                     "the material is stable (unstable), or also neutral there (neutral)");
+    app_->add_flag("--no-plot", no_plot_, "skip the picture");
+  }
+
+  int run() override {
+    const FailOn gate = fail_on_from_string(fail_on_);
+    options_.cache = !no_cache_;
+    if (::isatty(2)) options_.progress = progress;
+    const RunAudit a = audit_run(folder_, options_);
+    print(a.report);
+    if (!no_plot_) draw(a);
+    if (a.failed(gate)) {
+      std::cerr << "mfstab: --fail-on " << fail_on_
+                << ": the discretisation is unstable where the material is stable ("
+                << a.report["method_only_unstable_point_frames"].get<long>() << " point-frames)\n";
+      return audit_failure_exit_code;
+    }
+    return 0;
+  }
+
+private:
+  std::string folder_, fail_on_;
+  AuditOptions options_;
+  bool no_cache_ = false, no_plot_ = false;
+
+  static void progress(double f) {
+    std::cerr << "\raudit: " << int(100 * f + 0.5) << "% of the frames" << std::flush;
+    if (f >= 1.0) std::cerr << "\n";
+  }
+
+  static void print(const nlohmann::json& r) {
+    std::cout << "audit of " << r["run"].get<std::string>() << " ("
+              << r["run_status"].get<std::string>() << " run; "
+              << r["discretisation"]["kernel"].get<std::string>() << " kernel, "
+              << r["discretisation"]["integration"].get<std::string>() << ", "
+              << r["discretisation"]["gradient"].get<std::string>() << " gradients, "
+              << r["discretisation"]["material"].get<std::string>() << ")\n"
+              << "frame  time (s)       stable neutral unstable degenerate method-only  max "
+                 "growth (1/s)  e-foldings/step\n";
+    for (const auto& f : r["frames"]) {
+      char line[200];
+      std::snprintf(line, sizeof line, "%5ld  %-13.6g %6ld %7ld %8ld %10ld %11ld  %16.6g  %15.6g\n",
+                    f["frame"].get<long>(), f["time_s"].get<double>(),
+                    f["count"]["stable"].get<long>(), f["count"]["neutral"].get<long>(),
+                    f["count"]["unstable"].get<long>(), f["count"]["degenerate"].get<long>(),
+                    f["method_only_unstable"].get<long>(), f["max_growth_rate_1_s"].get<double>(),
+                    f["max_e_foldings_per_step"].get<double>());
+      std::cout << line;
+    }
+    auto where = [](const nlohmann::json& w) {
+      if (w.is_null()) return std::string("never");
+      std::ostringstream s;
+      s << "frame " << w["frame"].get<long>() << ", t = " << fmt(w["time_s"].get<double>())
+        << " s, point " << w["point"].get<long>() << " at " << w["position_m"].dump()
+        << " m, F = " << w["F"].dump() << ": " << w["verdict"].get<std::string>() << ", growth "
+        << fmt(w["growth_rate_1_s"].get<double>()) << " 1/s, material "
+        << w["material_verdict"].get<std::string>();
+      return s.str();
+    };
+    const auto& c = r["clusters"];
+    std::cout << "first left the stable domain: " << where(r["first_left_stable_domain"])
+              << "\nfirst method-only instability: " << where(r["first_method_only_instability"])
+              << "\nworst state: " << where(r["worst"])
+              << "\nclusters: " << c["distinct_states"].get<long>()
+              << " distinct states (F rounded to " << fmt(c["tolerance_on_F"].get<double>())
+              << ") for " << c["point_frames"].get<long>() << " point-frames; "
+              << c["analysed"].get<long>() << " analysed, " << c["from_cache"].get<long>()
+              << " from the cache\n"
+              << "time: analysis " << fmt(r["timing"]["analysis_s"].get<double>()) << " s, total "
+              << fmt(r["timing"]["total_s"].get<double>()) << " s (the run took "
+              << fmt(r["timing"]["run_wall_s"].get<double>()) << " s)\nwrote "
+              << r["run"].get<std::string>() << "/audit.json, audit.pvd, audit_*.vtu, "
+              << "audit_states.csv\n";
+  }
+
+  // 2D: the states over the stable-domain map of the run's discretisation, over the states' range;
+  // 1D and 3D: the largest growth rate and the unstable fractions against time.
+  void draw(const RunAudit& a) const {
+    const std::string stem = folder_ + "/audit";
+    const nlohmann::json& r = a.report;
+    const std::string title = "audit: " + r["discretisation"]["kernel"].get<std::string>() +
+                              " kernel, " + r["discretisation"]["integration"].get<std::string>() +
+                              ", " + r["discretisation"]["gradient"].get<std::string>() +
+                              " gradients";
+    if (a.dim != 2) {
+      std::ostringstream csv;
+      csv << "time_s,max_growth_rate_1_s,unstable_fraction,method_only_fraction\n";
+      for (const auto& f : r["frames"]) {
+        const double n = std::max(1.0, double(f["points"].get<long>()));
+        csv << fmt(f["time_s"].get<double>()) << ',' << fmt(f["max_growth_rate_1_s"].get<double>())
+            << ',' << fmt(f["volume_fraction"]["unstable"].get<double>()) << ','
+            << fmt(f["method_only_unstable"].get<long>() / n) << '\n';
+      }
+      write_file_atomically(stem + "_history.csv", csv.str());
+      figures::plot_audit_history(stem + "_history.csv", title, stem);
+      std::cout << "wrote " << stem << ".png, " << stem << ".svg\n";
+      return;
+    }
+    // the map's range: the states' principal stretches with a margin
+    double lo1 = 1e300, hi1 = -1e300, lo2 = 1e300, hi2 = -1e300, t0 = 1e300, t1 = -1e300;
+    for (const AuditSample& s : a.samples) {
+      const Mat<2> f = s.F.topLeftCorner<2, 2>();
+      const Eigen::Vector2d l =
+          Eigen::SelfAdjointEigenSolver<Mat<2>>(f.transpose() * f).eigenvalues().cwiseSqrt();
+      lo1 = std::min(lo1, l.minCoeff()), hi1 = std::max(hi1, l.maxCoeff());
+      t0 = std::min(t0, s.time), t1 = std::max(t1, s.time);
+    }
+    lo2 = lo1, hi2 = hi1;
+    const double margin = std::max(0.05, 0.15 * (hi1 - lo1));
+    MapRequest request;
+    request.lambda1 = {std::max(0.05, lo1 - margin), hi1 + margin, 41};
+    request.lambda2 = {std::max(0.05, lo2 - margin), hi2 + margin, 41};
+    request.threads = options_.threads;
+    const MapRun m = run_method_map(a.spec, a.material, options_.stability, request);
+    nlohmann::json side;
+    side["what"] = "stable-domain map behind the audit picture";
+    write_map(stem + "_map.csv", m.map, side);
+    write_map(stem + "_exact_map.csv", m.exact, side);
+    figures::DomainPanel p;
+    p.title = title + " (states over its map)";
+    p.map_csv = stem + "_map.csv";
+    if (!m.map.boundary.empty()) p.boundary_csv = stem + "_map_boundary.csv";
+    if (!m.exact.boundary.empty()) p.exact_boundary_csv = stem + "_exact_map_boundary.csv";
+    p.output_stem = stem;
+    figures::plot_states_over_domain(p, folder_ + "/audit_states.csv", t0, t1);
+    std::cout << "wrote " << stem << ".png, " << stem << ".svg (states over the map of "
+              << fmt(request.lambda1.lo) << " to " << fmt(request.lambda1.hi) << ")\n";
+  }
+};
+
+} // namespace
+
+std::unique_ptr<Command> add_audit_command(CLI::App& app, Invocation inv) {
+  return std::make_unique<AuditCommand>(app, inv);
+}
+
+} // namespace mfstab::cli
