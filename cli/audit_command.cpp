@@ -10,6 +10,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <sstream>
 #include <unistd.h>
@@ -43,6 +45,9 @@ public:
     app_->add_option("--fail-on", fail_on_,
                      "exit with code 4 when some point is unstable by the discretisation where "
                      "the material is stable (unstable), or also neutral there (neutral)");
+    app_->add_option("--plot", plot_,
+                     "file stem of the picture (PNG, SVG; default RUN/audit): the states over the "
+                     "stable-domain map (2D), or the growth rate against time (1D, 3D)");
     app_->add_flag("--no-plot", no_plot_, "skip the picture");
   }
 
@@ -63,7 +68,7 @@ public:
   }
 
 private:
-  std::string folder_, fail_on_;
+  std::string folder_, fail_on_, plot_;
   AuditOptions options_;
   bool no_cache_ = false, no_plot_ = false;
 
@@ -120,7 +125,9 @@ private:
   // 2D: the states over the stable-domain map of the run's discretisation, over the states' range;
   // 1D and 3D: the largest growth rate and the unstable fractions against time.
   void draw(const RunAudit& a) const {
-    const std::string stem = folder_ + "/audit";
+    const std::string stem = plot_.empty() ? folder_ + "/audit" : plot_;
+    const auto parent = std::filesystem::path(stem).parent_path();
+    if (!parent.empty()) std::filesystem::create_directories(parent);
     const nlohmann::json& r = a.report;
     const std::string title = "audit: " + r["discretisation"]["kernel"].get<std::string>() +
                               " kernel, " + r["discretisation"]["integration"].get<std::string>() +
@@ -140,16 +147,27 @@ private:
       std::cout << "wrote " << stem << ".png, " << stem << ".svg\n";
       return;
     }
-    // the map's range: the states' principal stretches with a margin
-    double lo1 = 1e300, hi1 = -1e300, lo2 = 1e300, hi2 = -1e300, t0 = 1e300, t1 = -1e300;
+    // the map's range: the 1st to 99th percentile of the points' principal stretches, with a
+    // margin (a run that breaks up has a few wild states that would squash the picture)
+    std::vector<std::pair<double, long>> l; // stretch, points
+    double t0 = 1e300, t1 = -1e300;
+    long total = 0;
     for (const AuditSample& s : a.samples) {
       const Mat<2> f = s.F.topLeftCorner<2, 2>();
-      const Eigen::Vector2d l =
+      const Eigen::Vector2d e =
           Eigen::SelfAdjointEigenSolver<Mat<2>>(f.transpose() * f).eigenvalues().cwiseSqrt();
-      lo1 = std::min(lo1, l.minCoeff()), hi1 = std::max(hi1, l.maxCoeff());
+      l.emplace_back(e(0), s.points), l.emplace_back(e(1), s.points);
+      total += 2 * s.points;
       t0 = std::min(t0, s.time), t1 = std::max(t1, s.time);
     }
-    lo2 = lo1, hi2 = hi1;
+    std::sort(l.begin(), l.end());
+    auto quantile = [&](double q) {
+      long seen = 0;
+      for (const auto& [v, n] : l)
+        if ((seen += n) >= q * total) return v;
+      return l.back().first;
+    };
+    const double lo1 = quantile(0.01), hi1 = quantile(0.99), lo2 = lo1, hi2 = hi1;
     const double margin = std::max(0.05, 0.15 * (hi1 - lo1));
     MapRequest request;
     request.lambda1 = {std::max(0.05, lo1 - margin), hi1 + margin, 41};
@@ -166,7 +184,13 @@ private:
     if (!m.map.boundary.empty()) p.boundary_csv = stem + "_map_boundary.csv";
     if (!m.exact.boundary.empty()) p.exact_boundary_csv = stem + "_exact_map_boundary.csv";
     p.output_stem = stem;
-    figures::plot_states_over_domain(p, folder_ + "/audit_states.csv", t0, t1);
+    // the states beside the picture, so that its .gp script redraws it wherever it is kept
+    std::ifstream states(folder_ + "/audit_states.csv");
+    std::ostringstream text;
+    text << states.rdbuf();
+    write_file_atomically(stem + "_states.csv", text.str());
+    figures::plot_states_over_domain(p, stem + "_states.csv", t0, t1, request.lambda1.lo,
+                                     request.lambda1.hi, request.lambda2.lo, request.lambda2.hi);
     std::cout << "wrote " << stem << ".png, " << stem << ".svg (states over the map of "
               << fmt(request.lambda1.lo) << " to " << fmt(request.lambda1.hi) << ")\n";
   }

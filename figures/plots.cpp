@@ -86,10 +86,12 @@ void plot_stable_domain(const DomainPanel& p) {
 }
 
 void plot_states_over_domain(const DomainPanel& p, const std::string& states_csv, double t_first,
-                             double t_last) {
+                             double t_last, double x0, double x1, double y0, double y1) {
   const double span = t_last > t_first ? t_last - t_first : 1.0;
   std::ostringstream setup, s;
-  setup << "# time from blue (first frame) to red (last)\nf(t) = (t - " << t_first << ") / " << span
+  setup.precision(12);
+  setup << "set xrange [" << x0 << ":" << x1 << "]\nset yrange [" << y0 << ":" << y1 << "]\n"
+        << "# time from blue (first frame) to red (last)\nf(t) = (t - " << t_first << ") / " << span
         << "\ncolour(t) = int(255 * f(t)) * 65536 + int(255 * (1 - f(t)))\n";
   s << domain_plot(p, true, setup.str()) << ", \\\n     '" << states_csv
     << "' every ::1 using 3:($7 == 0 ? $4 : 1/0):(colour($1)) with points pt 7 ps 0.8 lc rgb "
@@ -105,9 +107,11 @@ void plot_audit_history(const std::string& csv, const std::string& title,
   std::ostringstream s;
   s << preamble(title)
     << "set xlabel 'time (s)'\nset ylabel 'largest growth rate Im(omega) (1/s)'\n"
-       "set y2label 'volume fraction'\nset y2range [0:1]\nset y2tics\nset ytics nomirror\n"
-       "set grid\nset key outside bottom center horizontal\nplot '"
-    << csv << "' every ::1 using 1:2 with linespoints lw 2 pt 7 title 'largest growth rate', '"
+       "set logscale y\nset y2label 'volume fraction'\nset y2range [0:1]\nset y2tics\n"
+       "set ytics nomirror\nset grid\nset key outside bottom center horizontal\nplot '"
+    << csv
+    << "' every ::1 using 1:($2 > 0 ? $2 : 1/0) with linespoints lw 2 pt 7 title 'largest growth "
+       "rate', '"
     << csv << "' every ::1 using 1:3 axes x1y2 with lines lw 2 dt 2 title 'unstable fraction', '"
     << csv
     << "' every ::1 using 1:4 axes x1y2 with lines lw 2 title 'method-only unstable fraction'\n";

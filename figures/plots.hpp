@@ -23,9 +23,11 @@ void plot_stable_domain(const DomainPanel& panel);
 
 /// A run's audited states (mfstab audit's audit_states.csv: time, frame, lambda1, lambda2, ...)
 /// as points over a stable-domain panel, coloured from blue (first frame) to red (last); states
-/// where the method alone is unstable are drawn as crosses. Writes <stem>.png, .svg and .gp.
+/// where the method alone is unstable are drawn as crosses; the window is the map's (states
+/// outside it are not drawn). Writes <stem>.png, .svg and .gp.
 void plot_states_over_domain(const DomainPanel& panel, const std::string& states_csv,
-                             double t_first, double t_last);
+                             double t_first, double t_last, double x0, double x1, double y0,
+                             double y1);
 
 /// The audit's history (columns time_s, max_growth_rate_1_s, unstable_fraction,
 /// method_only_fraction of a CSV): the largest growth rate and the unstable volume fractions

@@ -114,7 +114,7 @@ expect_outputs() { # program, cwd, arguments...
   while [ $# -gt 0 ]; do
     a="$1"; shift
     case "$a" in
-      --help|-h|--dry-run) return 0 ;;
+      --help|-h|--dry-run|--preflight) return 0 ;;
       --output) output="${1:-}"; shift ;;
       --output=*) output="${a#--output=}" ;;
       --output-dir) output_dir="${1:-}"; shift ;;
@@ -145,6 +145,9 @@ expect_outputs() { # program, cwd, arguments...
       [ -n "$output" ] || output="$(sed -n 's/^output *= *"\(.*\)".*/\1/p' "$dir/$scene" | head -1)"
       expect "$dir" "$output/summary.json" "$output/time_series.csv" "$output/particles.pvd" ;;
     modes) expect "$dir" "$output/modes.csv" "$output/modes.json" "$output/mode_*.vtu" ;;
+    audit) # the run folder (the first argument) gains the audit's files; the picture at --plot
+      expect "$dir" "$scene/audit.json" "$scene/audit.pvd" "$scene/audit_000000.vtu"
+      [ -z "$plot" ] || expect "$dir" "$plot.png" "$plot.svg" ;;
     *) missing+=("(no rule in tests/test_readme.sh for '$prog $sub')") ;;
   esac
 }
