@@ -2,6 +2,7 @@
 
 #include "version.hpp"
 
+#include "mfstab/input_checks.hpp"
 #include "mfstab/types.hpp"
 
 namespace mfstab::cli {
@@ -16,6 +17,10 @@ void require_output(const std::string& output) {
 
 Commands::Commands(CLI::App& app, int argc, char** argv) {
   const Invocation inv{argc, argv};
+  app.add_option("--max-memory", max_memory_gb_,
+                 "model-size budget in GB (before the subcommand): maps, scenes and meshes "
+                 "estimated above it are refused before anything is allocated (default: the "
+                 "machine's memory)");
   for (auto add : {add_map_command, add_merge_command, add_charts_command, add_exact_command,
                    add_point_command, add_figure1_command, add_chain_command, add_run_command,
                    add_modes_command, add_audit_command})
@@ -23,6 +28,7 @@ Commands::Commands(CLI::App& app, int argc, char** argv) {
 }
 
 int Commands::run() {
+  set_memory_budget(max_memory_gb_ * 1e9);
   for (const auto& c : commands_)
     if (c->chosen()) return c->run();
   return 2;

@@ -21,6 +21,7 @@ public:
 
 private:
   std::vector<std::unique_ptr<Command>> commands_;
+  double max_memory_gb_ = 0.0; // --max-memory: the model-size budget, 0: the machine's memory
 };
 
 } // namespace mfstab::cli

@@ -82,6 +82,10 @@ ModesResult<dim> lowest_modes(const InternalForce<dim>& force, const Configurati
   }
   const int nf = static_cast<int>(free_dofs.size());
   res.unknowns = nf;
+  if (nf == 0)
+    throw InvalidInput("no free unknowns: all " + std::to_string(n) +
+                       " unknowns are held (every node is fixed, e.g. --fix boundary on a mesh "
+                       "whose nodes all lie on its boundary): nothing can vibrate");
   if (any_fixed)
     res.expected_rigid = 0;
   else if (m.box.any_periodic())

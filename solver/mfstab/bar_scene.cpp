@@ -11,8 +11,8 @@ SceneSetup<1> setup_bar(const Scene& s, const RunSettings& rs, nlohmann::json& i
   const DiscretisationSpec spec = read_discretisation(s, 1);
   const Material mat = read_material(s);
   const long cells = s.integer("bar.cells", 400, 20, 2000000000L);
-  const double v0 = s.number("pulse.velocity", 1e-3);
-  const double width = s.number("pulse.width", 12.0) * spec.spacing;
+  const double v0 = s.number("pulse.velocity", 1e-3, -1e4, 1e4);
+  const double width = s.number("pulse.width", 12.0, 1e-3, 1e9) * spec.spacing;
   const double centre = s.number("pulse.centre", 0.2);
   require_memory(double(cells) * bytes_per_particle(1), "bar.cells = " + std::to_string(cells));
   if (!(width > 0.0)) throw InvalidInput("pulse.width must be > 0");

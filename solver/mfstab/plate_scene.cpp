@@ -16,9 +16,11 @@ PlateSettings read_plate_settings(const Scene& s, int dim) {
   constexpr long most = 2000000000L; // the lattice builders count in int
   p.n1 = s.integer("plate.cells1", 20, 2, most), p.n2 = s.integer("plate.cells2", 10, 2, most);
   p.n3 = dim == 3 ? s.integer("plate.cells3", 4, 1, most) : 1;
-  p.pull = s.number("plate.pull_velocity", 0.05);
-  p.traction = s.number("plate.traction", 0.0) * 1e6;
-  p.ramp = s.number("plate.ramp_time", 2e-4);
+  // physically absurd values are refused too: a pull faster than any wave these materials carry
+  // by 10^2 or more, a traction beyond 1 TPa, a negative ramp
+  p.pull = s.number("plate.pull_velocity", 0.05, -1e4, 1e4);
+  p.traction = s.number("plate.traction", 0.0, -1e6, 1e6) * 1e6;
+  p.ramp = s.number("plate.ramp_time", 2e-4, 0.0, 1e6);
   p.velocity_noise = s.number("plate.velocity_noise", 0.0, 0.0, 1e3);
   p.seed = s.integer("plate.seed", 1, 0, 4294967295L);
   const double particles = double(p.n1 + 1) * double(p.n2 + 1) * double(dim == 3 ? p.n3 + 1 : 1);

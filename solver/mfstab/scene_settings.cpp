@@ -13,8 +13,8 @@ DiscretisationSpec read_discretisation(const Scene& s, int dim) {
   d.kernel.gradient = gradient_kind_from_string(s.text("discretisation.gradient", "corrected"));
   d.kernel.eulerian_support =
       eulerian_support_from_string(s.text("discretisation.eulerian_support", "fixed"));
-  d.spacing = s.number("discretisation.spacing", 1e-3);
-  d.density = s.number("material.density", 1000.0);
+  d.spacing = s.number("discretisation.spacing", 1e-3, 1e-12, 1e3); // m
+  d.density = s.number("material.density", 1000.0, 1e-6, 1e8);      // kg/m^3
   d.kernel.validate();
   if (!(d.spacing > 0.0 && d.spacing <= 1e3))
     throw InvalidInput("discretisation.spacing = " + num(d.spacing) + " m: allowed (0, 1000]");
@@ -24,8 +24,10 @@ DiscretisationSpec read_discretisation(const Scene& s, int dim) {
 }
 
 Material read_material(const Scene& s) {
-  return make_material(s.text("material.name", "paper"), s.number("material.mu", 1.0) * 1e6,
-                       s.number("material.lame_lambda", 1.0) * 1e6);
+  // moduli in MPa, within 1e-9 to 1e9 MPa (1 mPa to 1 PPa) in size
+  return make_material(s.text("material.name", "paper"),
+                       s.number("material.mu", 1.0, 1e-9, 1e9) * 1e6,
+                       s.number("material.lame_lambda", 1.0, -1e9, 1e9) * 1e6);
 }
 
 double bytes_per_particle(int dim) {
@@ -35,9 +37,9 @@ double bytes_per_particle(int dim) {
 RunSettings read_run(const Scene& s, const std::string& default_output) {
   constexpr long max_steps = 1000000000000L; // 1e12: a step count that still fits every counter
   RunSettings r;
-  r.end_time = s.number("run.end_time", 0.0);
-  r.periods = s.number("run.periods", 100.0);
-  r.dt = s.number("run.dt", 0.0);
+  r.end_time = s.number("run.end_time", 0.0, 0.0, 1e9); // s
+  r.periods = s.number("run.periods", 100.0, 1e-6, 1e9);
+  r.dt = s.number("run.dt", 0.0, 0.0, 1e6); // s; 0: from the critical step
   r.dt_safety = s.number("run.dt_safety", 0.5);
   r.force_dt = s.boolean("run.force_dt", false);
   r.vtk = s.boolean("run.vtk", true);

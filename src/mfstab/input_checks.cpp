@@ -1,5 +1,6 @@
 #include "mfstab/input_checks.hpp"
 
+#include <atomic>
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -43,7 +44,21 @@ std::uint64_t machine_memory_bytes() {
   return 0;
 }
 
+namespace {
+std::atomic<double> memory_budget{0.0}; // bytes; 0: none
+} // namespace
+
+void set_memory_budget(double bytes) {
+  if (!(std::isfinite(bytes) && bytes >= 0.0))
+    throw InvalidInput("--max-memory = " + num(bytes / 1e9) + " GB: must be a finite number >= 0");
+  memory_budget.store(bytes);
+}
+
 void require_memory(double bytes, const std::string& what) {
+  const double cap = memory_budget.load();
+  if (cap > 0.0 && !(bytes <= cap))
+    throw InvalidInput(what + ": the model needs about " + num(bytes / 1e9) +
+                       " GB, more than the budget --max-memory = " + num(cap / 1e9) + " GB");
   const double total = static_cast<double>(machine_memory_bytes());
   if (total > 0.0 && !(bytes <= total))
     throw InvalidInput(what + ": the model needs about " + num(bytes / 1e9) +

@@ -29,7 +29,13 @@ double require_shear(double v, const std::string& name);
 /// The machine's memory (MemTotal of /proc/meminfo), in bytes; 0 if unknown.
 std::uint64_t machine_memory_bytes();
 /// Throws InvalidInput "what: the model needs about X GB, more than this machine's memory (Y GB)"
-/// if `bytes` exceeds the machine's memory; does nothing if the memory is unknown.
+/// if `bytes` exceeds the machine's memory, or the budget set by set_memory_budget; does nothing
+/// if neither is known.
 void require_memory(double bytes, const std::string& what);
+
+/// Caps the model-size budget (bytes, process-wide; `--max-memory` of the program): models
+/// estimated above it are refused like models beyond the machine's memory. 0 removes the cap.
+/// Throws InvalidInput for a negative or non-finite value.
+void set_memory_budget(double bytes);
 
 } // namespace mfstab

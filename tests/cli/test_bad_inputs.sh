@@ -103,6 +103,22 @@ bad "discretisation.spacing = inf" "${patch[@]}" --set discretisation.spacing=in
 bad "discretisation.support = nan" "${patch[@]}" --set discretisation.support=nan
 bad "material.density = inf" "${patch[@]}" --set material.density=inf
 bad "material.mu = nan" "${patch[@]}" --set material.name=neo-hookean --set material.mu=nan
+# finite but absurd: each refused with its allowed range
+bad "plate.ramp_time = -1: allowed 0 to" "${plate[@]}" --set plate.ramp_time=-1
+bad "plate.pull_velocity = 1e+09: allowed" "${plate[@]}" --set plate.pull_velocity=1e9
+bad "plate.traction = 1e+20: allowed" "${plate[@]}" --set plate.traction=1e20
+bad "discretisation.spacing = 1e+10: allowed" "${plate[@]}" --set discretisation.spacing=1e10
+bad "material.density = 1e+30: allowed" "${plate[@]}" --set material.density=1e30
+bad "material.mu = 1e+300: allowed" "${plate[@]}" --set material.name=neo-hookean --set material.mu=1e300
+bad "run.end_time = 1e+20: allowed" "${plate[@]}" --set run.end_time=1e20
+bad "pulse.velocity = 1e+12: allowed" "${bar[@]}" --set pulse.velocity=1e12
+bad "perturbation.amplitude = 10: allowed" "${patch[@]}" --set perturbation.amplitude=10
+# a mesh whose nodes are all held: nothing can vibrate (was a bare LAPACK error)
+printf '$MeshFormat\n2.2 0 8\n$EndMeshFormat\n$Nodes\n4\n1 0 0 0\n2 0.001 0 0\n3 0.001 0.001 0\n4 0 0.001 0\n$EndNodes\n$Elements\n2\n1 2 2 0 1 1 2 3\n2 2 2 0 1 1 3 4\n$EndElements\n' > "$work/square.msh"
+bad "no free unknowns" modes --mesh "$work/square.msh" --fix boundary --output "$out/modes"
+# the model-size budget of --max-memory (GB), before the subcommand
+bad "more than the budget --max-memory = 1e-05 GB" --max-memory 0.00001 "${plate[@]}"
+bad "--max-memory = -1 GB" --max-memory -1 "${plate[@]}"
 bad "scene.dimension = 4294967298" "${patch[@]}" --set scene.dimension=4294967298
 bad "bar.cells = 4294967316" "${bar[@]}" --set bar.cells=4294967316
 bad "bar.cells = 2000000000: the model needs about" "${bar[@]}" --set bar.cells=2000000000
