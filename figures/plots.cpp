@@ -118,6 +118,35 @@ void plot_audit_history(const std::string& csv, const std::string& title,
   render(output_stem, s.str());
 }
 
+void plot_advice(const std::string& csv, int cost_column, int coverage_column,
+                 const std::string& front_csv, double rec_cost, double rec_coverage,
+                 const std::string& title, const std::string& output_stem) {
+  std::ostringstream s;
+  s.precision(12);
+  const std::string x = std::to_string(cost_column), y = std::to_string(coverage_column);
+  // column 3: kernel; the last column (16): 1 for spurious soft modes
+  auto series = [&](const std::string& kernel, int soft, const char* style,
+                    const std::string& name) {
+    return "'" + csv + "' every ::1 using " + x + ":(strcol(3) eq '" + kernel +
+           "' && $16 == " + std::to_string(soft) + " ? $" + y + " : 1/0) with points " + style +
+           " title '" + name + "'";
+  };
+  s << preamble(title)
+    << "set xlabel 'cost per particle-step (s)'\nset ylabel 'stable coverage of the range'\n"
+       "set logscale x\nset format x '10^{%T}'\nset yrange [-0.05:1.05]\nset grid\n"
+       "set key outside bottom center horizontal\nplot "
+    << series("lagrangian", 0, "pt 7 ps 0.9 lc rgb '#1b9e77'", "Lagrangian") << ", \\\n     "
+    << series("lagrangian", 1, "pt 6 ps 0.9 lc rgb '#1b9e77'", "Lagrangian, spurious soft modes")
+    << ", \\\n     " << series("eulerian", 0, "pt 5 ps 0.8 lc rgb '#d95f02'", "Eulerian")
+    << ", \\\n     "
+    << series("eulerian", 1, "pt 4 ps 0.8 lc rgb '#d95f02'", "Eulerian, spurious soft modes")
+    << ", \\\n     '" << front_csv
+    << "' every ::1 using 1:2 with steps lw 2 lc rgb '#444444' title 'Pareto front', \\\n     "
+       "'-' using 1:2 with points pt 6 ps 3 lw 3 lc rgb '#7570b3' title 'recommended'\n"
+    << rec_cost << "," << rec_coverage << "\ne\n";
+  render(output_stem, s.str());
+}
+
 void plot_dispersion_branches(const std::string& csv, const std::string& title,
                               const std::vector<std::pair<double, std::string>>& ticks,
                               const std::string& output_stem) {

@@ -35,6 +35,13 @@ void plot_states_over_domain(const DomainPanel& panel, const std::string& states
 void plot_audit_history(const std::string& csv, const std::string& title,
                         const std::string& output_stem);
 
+/// The advisor's candidates (mfstab advise's advice.csv: columns cost_s_per_particle_step (x, log)
+/// and coverage (y), kernel in column 3) with the Pareto front (front_csv: cost, coverage) and the
+/// recommended candidate (rec_cost, rec_coverage) marked. Writes <stem>.png, .svg and .gp.
+void plot_advice(const std::string& csv, int cost_column, int coverage_column,
+                 const std::string& front_csv, double rec_cost, double rec_coverage,
+                 const std::string& title, const std::string& output_stem);
+
 /// Dispersion branches along a path through the zone (mfstab point CSV): Re(omega^2) of each branch
 /// and the growth rate, against the path coordinate; writes <stem>.png, <stem>.svg, <stem>.gp.
 void plot_dispersion_branches(const std::string& csv, const std::string& title,

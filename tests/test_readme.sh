@@ -145,6 +145,7 @@ expect_outputs() { # program, cwd, arguments...
       [ -n "$output" ] || output="$(sed -n 's/^output *= *"\(.*\)".*/\1/p' "$dir/$scene" | head -1)"
       expect "$dir" "$output/summary.json" "$output/time_series.csv" "$output/particles.pvd" ;;
     modes) expect "$dir" "$output/modes.csv" "$output/modes.json" "$output/mode_*.vtu" ;;
+    advise) expect "$dir" "$output_dir/advice.csv" "$output_dir/advice.json" "$output_dir/advice.png" ;;
     audit) # the run folder (the first argument) gains the audit's files; the picture at --plot
       expect "$dir" "$scene/audit.json" "$scene/audit.pvd" "$scene/audit_000000.vtu"
       [ -z "$plot" ] || expect "$dir" "$plot.png" "$plot.svg" ;;
