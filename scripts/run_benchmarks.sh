@@ -10,3 +10,9 @@ echo "== machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d
 "$b/mfstab_bench_solver"
 "$b/mfstab_bench_modes" 100 200 317
 ./build/cli/mfstab charts --output-dir figures
+# the advisor over Figure 1's range, pruned against the brute-force grid (states analysed, time)
+for prune in "" --no-prune; do
+  ./build/cli/mfstab advise --lambda1 0.5:3:41 --lambda2 0.5:3:41 $prune --output-dir out/bench_advice | grep "states analysed"
+done
+# the audit of a 10,000-point plate run of 100 frames against the run's own time
+build/tests/bench/mfstab_bench_audit out/bench_audit
