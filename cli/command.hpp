@@ -40,6 +40,7 @@ std::unique_ptr<Command> add_run_command(CLI::App& app, Invocation invocation);
 std::unique_ptr<Command> add_modes_command(CLI::App& app, Invocation invocation);
 std::unique_ptr<Command> add_audit_command(CLI::App& app, Invocation invocation);
 std::unique_ptr<Command> add_advise_command(CLI::App& app, Invocation invocation);
+std::unique_ptr<Command> add_paper_table_command(CLI::App& app, Invocation invocation);
 
 /// "--output is required (a .csv file)" unless output is set.
 void require_output(const std::string& output);

@@ -99,6 +99,29 @@ public:
     }
     summary["seconds_total"] = seconds_since(t_all);
     write_file_atomically(dir_ + "/figure1.json", summary.dump(2) + "\n");
+    // the paper's statements on Figure 1 beside ours, for `mfstab paper-table` (no timings in it,
+    // so that a rerun leaves it unchanged)
+    const double window =
+        std::pow(request(resolution_).lambda1.hi - request(resolution_).lambda1.lo, 2);
+    nlohmann::json rows = nlohmann::json::array();
+    rows.push_back({{"quantity", "Figure 1(a): Lagrangian kernel, area misclassified against the "
+                                 "material's own (exact) stable domain"},
+                    {"unit", "lambda1 x lambda2"},
+                    {"paper", 0.0},
+                    {"ours", summary["panels"]["lagrangian"]["misclassified_area_vs_exact"]},
+                    {"note", "paper: 'the Lagrangian kernel can exactly reproduce the material "
+                             "instability'"}});
+    rows.push_back(
+        {{"quantity", "Figure 1(b): Eulerian kernel, share of the window misclassified"},
+         {"unit", "fraction"},
+         {"paper", nullptr},
+         {"ours",
+          summary["panels"]["eulerian"]["misclassified_area_vs_exact"].get<double>() / window},
+         {"note", "paper: 'the Eulerian kernel severely distorts it' (qualitative)"}});
+    std::filesystem::create_directories(dir_ + "/figure1");
+    write_file_atomically(
+        dir_ + "/figure1/paper_numbers.json",
+        nlohmann::json{{"source", "Figure 1 (stable domains)"}, {"rows", rows}}.dump(2) + "\n");
     std::cout << "wrote " << dir_ << "/figure1a.png, figure1a.svg, figure1b.png, figure1b.svg in "
               << fmt(seconds_since(t_all)) << " s\n";
     return 0;

@@ -39,7 +39,7 @@ PatchSettings<dim> read_patch_settings(const Scene& s) {
   p.m2 = dim >= 2 ? s.integer("perturbation.m2", 0, -512, 512) : 0;
   p.amplitude = s.number("perturbation.amplitude", 1e-9, 1e-300, 1.0) * p.spec.spacing;
   p.noise_seed = s.integer("perturbation.seed", 1, 0, 4294967295L);
-  p.stop_amplitude = s.number("run.stop_amplitude", 1e-4, 1e-300, 1e3) * p.spec.spacing;
+  p.stop_amplitude = s.number("run.stop_amplitude", 1e-4, 1e-300, 1e12) * p.spec.spacing;
   require_memory(std::pow(double(p.cells), dim) * bytes_per_particle(dim),
                  "patch.cells = " + std::to_string(p.cells));
   if (p.kind != "bloch" && p.kind != "noise")
