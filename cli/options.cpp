@@ -243,6 +243,17 @@ nlohmann::json to_json(const Material& m) {
                    {"small_strain_lame_lambda_Pa", lame_lambda(m)}};
   if (const auto* p = std::get_if<PaperHyperelastic>(&m))
     j["constants_Pa"] = {{"c1", p->c1}, {"c2", p->c2}, {"lambda", p->lambda}};
+  if (const auto* cb = std::get_if<CauchyBornTriangular>(&m))
+    j["reduced_lj"] = {{"epsilon", cb->potential.epsilon},
+                       {"sigma", cb->potential.sigma},
+                       {"cutoff", cb->potential.cutoff},
+                       {"spacing", cb->spacing},
+                       {"lattice", "triangular, bond along x"}};
+  if (const auto* ch = std::get_if<CauchyBornChain>(&m))
+    j["reduced_lj"] = {{"epsilon", ch->potential.epsilon},
+                       {"sigma", ch->potential.sigma},
+                       {"cutoff", ch->potential.cutoff},
+                       {"spacing", ch->spacing}};
   return j;
 }
 

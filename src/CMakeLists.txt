@@ -5,6 +5,7 @@ add_library(mfstab_core
   mfstab/vtk_writer.cpp
   mfstab/weight_function.cpp
   mfstab/material.cpp
+  mfstab/cauchy_born.cpp
   mfstab/material_stability.cpp
   mfstab/particle_model.cpp
   mfstab/neighbour_search.cpp

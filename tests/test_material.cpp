@@ -144,5 +144,6 @@ TEST_CASE(
 
 TEST_CASE("material factory refuses bad constants") {
   CHECK_THROWS_WITH(make_material("neo-hookean", -1.0, 1.0), Catch::Contains("must be > 0"));
-  CHECK_THROWS_WITH(make_material("rubber"), Catch::Contains("paper, neo-hookean, stvk"));
+  CHECK_THROWS_WITH(make_material("rubber"),
+                    Catch::Contains("paper, neo-hookean, stvk, cauchy-born-lj"));
 }

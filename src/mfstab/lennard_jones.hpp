@@ -36,19 +36,19 @@ struct LennardJones {
   /// Eq. (19): phi(r), energy.
   template <class S>
   S energy(const S& r) const {
-    const S s6 = pow6(S(sigma) / r);
+    const S s6 = pow6<S>(S(sigma) / r);
     return 4.0 * epsilon * (s6 * s6 - s6);
   }
   /// dphi/dr = -24 epsilon/r [2 (sigma/r)^12 - (sigma/r)^6], energy / length.
   template <class S>
   S derivative(const S& r) const {
-    const S s6 = pow6(S(sigma) / r);
+    const S s6 = pow6<S>(S(sigma) / r);
     return -24.0 * epsilon * (2.0 * s6 * s6 - s6) / r;
   }
   /// d2phi/dr2 = 24 epsilon/r^2 [26 (sigma/r)^12 - 7 (sigma/r)^6], energy / length^2.
   template <class S>
   S second_derivative(const S& r) const {
-    const S s6 = pow6(S(sigma) / r);
+    const S s6 = pow6<S>(S(sigma) / r);
     return 24.0 * epsilon * (26.0 * s6 * s6 - 7.0 * s6) / (r * r);
   }
 

@@ -8,20 +8,28 @@ std::string material_name(const Material& m) {
     return "paper";
   case 1:
     return "neo-hookean";
-  default:
+  case 2:
     return "stvk";
+  case 3:
+    return "cauchy-born-lj";
+  default:
+    return "cauchy-born-lj-chain";
   }
 }
 
 Material make_material(const std::string& name, double mu, double lambda) {
   if (name == "paper") return PaperHyperelastic{};
+  if (name == "cauchy-born-lj") return CauchyBornTriangular{};
+  if (name == "cauchy-born-lj-chain") return CauchyBornChain{};
   if (!(mu > 0.0)) throw InvalidInput("shear modulus mu = " + num(mu) + " Pa: must be > 0");
   if (!(lambda > -2.0 / 3.0 * mu))
     throw InvalidInput("Lame lambda = " + num(lambda) +
                        " Pa: must exceed -2/3 mu (positive bulk modulus)");
   if (name == "neo-hookean") return NeoHookean{mu, lambda};
   if (name == "stvk") return StVenantKirchhoff{mu, lambda};
-  throw InvalidInput("unknown material '" + name + "': allowed are paper, neo-hookean, stvk");
+  throw InvalidInput("unknown material '" + name +
+                     "': allowed are paper, neo-hookean, stvk, "
+                     "cauchy-born-lj, cauchy-born-lj-chain");
 }
 
 double shear_modulus(const Material& m) {
@@ -34,10 +42,15 @@ double lame_lambda(const Material& m) {
 double strain_energy(const Material& m, const Mat3& F) {
   return std::visit(
       [&](const auto& mat) {
-        const Mat3 C = F.transpose() * F;
-        const double I1 = C.trace();
-        const double I2 = 0.5 * (I1 * I1 - (C * C).trace());
-        return mat.invariants(I1, I2, C.determinant()).psi;
+        using M = std::decay_t<decltype(mat)>;
+        if constexpr (is_direct_material<M>) {
+          return mat.energy(F);
+        } else {
+          const Mat3 C = F.transpose() * F;
+          const double I1 = C.trace();
+          const double I2 = 0.5 * (I1 * I1 - (C * C).trace());
+          return mat.invariants(I1, I2, C.determinant()).psi;
+        }
       },
       m);
 }
@@ -74,6 +87,27 @@ Tensor4<3> material_elasticity(const M& mat, const Mat3& C, int plane_dim) {
   return CC;
 }
 
+// A_iJkL = delta_ik S_JL + F_iI CC_IJLN F_kN for an invariant-based material.
+template <class M>
+Tensor4<3> invariant_tangent(const M& mat, const Mat3& F, int plane_dim) {
+  const Mat3 C = F.transpose() * F;
+  const Mat3 Sm = second_piola(mat, C);
+  const Tensor4<3> CC = material_elasticity(mat, C, plane_dim);
+  Tensor4<3> A = Tensor4<3>::Zero();
+  const int d = plane_dim;
+  for (int i = 0; i < d; ++i)
+    for (int J = 0; J < d; ++J)
+      for (int k = 0; k < d; ++k)
+        for (int L = 0; L < d; ++L) {
+          double v = (i == k) ? Sm(J, L) : 0.0;
+          for (int I = 0; I < 3; ++I)
+            for (int N = 0; N < 3; ++N)
+              v += F(i, I) * CC(I * 3 + J, L * 3 + N) * F(k, N);
+          A(i * 3 + J, k * 3 + L) = v;
+        }
+  return A;
+}
+
 } // namespace
 
 Tensor4<3> tangent_moduli(const Material& m, const Mat3& F, int plane_dim) {
@@ -81,23 +115,11 @@ Tensor4<3> tangent_moduli(const Material& m, const Mat3& F, int plane_dim) {
     throw InvalidInput("plane dimension " + std::to_string(plane_dim) + ": allowed 1, 2, 3");
   return std::visit(
       [&](const auto& mat) {
-        const Mat3 C = F.transpose() * F;
-        const Mat3 Sm = second_piola(mat, C);
-        const Tensor4<3> CC = material_elasticity(mat, C, plane_dim);
-        // A_iJkL = delta_ik S_JL + F_iI CC_IJLN F_kN
-        Tensor4<3> A = Tensor4<3>::Zero();
-        const int d = plane_dim;
-        for (int i = 0; i < d; ++i)
-          for (int J = 0; J < d; ++J)
-            for (int k = 0; k < d; ++k)
-              for (int L = 0; L < d; ++L) {
-                double v = (i == k) ? Sm(J, L) : 0.0;
-                for (int I = 0; I < 3; ++I)
-                  for (int N = 0; N < 3; ++N)
-                    v += F(i, I) * CC(I * 3 + J, L * 3 + N) * F(k, N);
-                A(i * 3 + J, k * 3 + L) = v;
-              }
-        return A;
+        using M = std::decay_t<decltype(mat)>;
+        if constexpr (is_direct_material<M>)
+          return mat.tangent(F, plane_dim);
+        else
+          return invariant_tangent(mat, F, plane_dim);
       },
       m);
 }

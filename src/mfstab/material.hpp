@@ -16,15 +16,21 @@
 //                       c1 = 0.1256 MPa, c2 = 0.01012 MPa, lambda = 10.12 MPa.
 //   NeoHookean          psi = mu/2 (I1 - 3) - mu ln J + lambda/2 (ln J)^2, J = sqrt(I3).
 //   StVenantKirchhoff   psi = lambda/2 (tr E)^2 + mu tr(E^2), E = (C - I)/2.
+// Materials written directly in F (psi(F), P and A analytic; anisotropic, reduced LJ units; see
+// cauchy_born.hpp):
+//   CauchyBornTriangular  "cauchy-born-lj": the LJ triangular lattice, eq. (13)-(14), (19).
+//   CauchyBornChain       "cauchy-born-lj-chain": the LJ chain, psi = phi(F11 r0)/r0.
 // Example:
 //   Material m = PaperHyperelastic{};
 //   Mat3 P = first_piola(m, F);  Tensor4<3> A = tangent_moduli(m, F);
 #pragma once
 
+#include "mfstab/cauchy_born.hpp"
 #include "mfstab/types.hpp"
 
 #include <cmath>
 #include <string>
+#include <type_traits>
 #include <variant>
 
 namespace mfstab {
@@ -68,12 +74,20 @@ struct StVenantKirchhoff {
   double lame_lambda() const { return lambda; }
 };
 
-using Material = std::variant<PaperHyperelastic, NeoHookean, StVenantKirchhoff>;
+using Material = std::variant<PaperHyperelastic, NeoHookean, StVenantKirchhoff,
+                              CauchyBornTriangular, CauchyBornChain>;
 
-/// "paper", "neo-hookean", "stvk".
+/// True for the materials written directly in F (members energy(F), first_piola(F), tangent(F,
+/// plane_dim)); false for the invariant-based ones (member invariants(I1, I2, I3)).
+template <class M>
+constexpr bool is_direct_material =
+    std::is_same_v<M, CauchyBornTriangular> || std::is_same_v<M, CauchyBornChain>;
+
+/// "paper", "neo-hookean", "stvk", "cauchy-born-lj", "cauchy-born-lj-chain".
 std::string material_name(const Material& m);
 /// Builds a material from its name and Lame-type constants in Pa (ignored for "paper", which uses
-/// the paper's constants). Throws InvalidInput on an unknown name or non-positive moduli.
+/// the paper's constants, and for the Cauchy-Born materials, which use the reduced LJ potential
+/// epsilon = sigma = 1, spacing r0 = 2^(1/6), cutoff 1.5 r0). Throws InvalidInput on an unknown name or non-positive moduli.
 Material make_material(const std::string& name, double mu = 1.0e6, double lambda = 1.0e6);
 
 /// Small-strain shear modulus mu0 (Pa): the material's stiffness scale, used to make tolerances
@@ -173,9 +187,14 @@ template <class S>
 Mat<3, S> first_piola(const Material& m, const Mat<3, S>& F) {
   return std::visit(
       [&](const auto& mat) -> Mat<3, S> {
-        const Mat<3, S> C = F.transpose() * F;
-        const Mat<3, S> Sm = second_piola(mat, C);
-        return F * Sm;
+        using M = std::decay_t<decltype(mat)>;
+        if constexpr (is_direct_material<M>) {
+          return mat.first_piola(F);
+        } else {
+          const Mat<3, S> C = F.transpose() * F;
+          const Mat<3, S> Sm = second_piola(mat, C);
+          return F * Sm;
+        }
       },
       m);
 }
