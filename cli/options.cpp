@@ -203,7 +203,9 @@ void add_map_grid_options(CLI::App& app, MapGridOptions& o) {
 void add_material_options(CLI::App& app, MaterialOptions& o) {
   app.add_option(
          "--material", o.name,
-         "paper (eq. 10: c1 = 0.1256, c2 = 0.01012, lambda = 10.12 MPa) | neo-hookean | stvk")
+         "paper (eq. 10: c1 = 0.1256, c2 = 0.01012, lambda = 10.12 MPa) | neo-hookean | stvk | "
+         "cauchy-born-lj (LJ triangular lattice, eq. 13-14, 19; reduced units, lengths in sigma, "
+         "stresses in epsilon/sigma^2) | cauchy-born-lj-chain (1D)")
       ->capture_default_str();
   app.add_option("--mu", o.mu_mpa, "shear modulus in MPa (neo-hookean, stvk)")
       ->capture_default_str();
