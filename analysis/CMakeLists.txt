@@ -9,7 +9,8 @@ add_library(mfstab_analysis
   mfstab/swegle.cpp
   mfstab/patch_prediction.cpp
   mfstab/band_path.cpp
-  mfstab/mode_output.cpp)
+  mfstab/mode_output.cpp
+  mfstab/lattice_phonons.cpp)
 add_library(mfstab::analysis ALIAS mfstab_analysis)
 set_target_properties(mfstab_analysis PROPERTIES EXPORT_NAME analysis) # mfstab::analysis when installed
 target_include_directories(mfstab_analysis PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
