@@ -77,6 +77,28 @@ void plot_stable_domain(const DomainPanel& p) {
   render(p.output_stem, s.str());
 }
 
+void plot_domain_comparison(const std::string& title, const std::string& background_csv,
+                            const std::vector<BoundaryCurve>& curves,
+                            const std::string& output_stem) {
+  std::ostringstream s;
+  s << preamble(title)
+    << "set xlabel 'lambda_1'\nset ylabel 'lambda_2'\nset size ratio -1\nset autoscale fix\n"
+       "set palette defined (0 '#9ed39b', 1 '#cfe8a9', 2 '#f4f4f4', 3 '#b0b0b0')\n"
+       "set cbrange [-0.5:3.5]\n"
+       "set cbtics ('stable' 0, 'neutral' 1, 'unstable' 2, 'degenerate' 3)\n"
+       "set key outside bottom center vertical maxrows 3\n"
+       "code(s) = s eq 'stable' ? 0 : s eq 'neutral' ? 1 : s eq 'unstable' ? 2 : 3\n"
+       "plot '"
+    << background_csv << "' every ::1 using 1:2:(code(strcol(3))) with image notitle";
+  for (const BoundaryCurve& c : curves)
+    if (!c.csv.empty())
+      s << ", \\\n     '" << c.csv
+        << "' every ::1 using 1:2:($3-$1):($4-$2) with vectors nohead lw 2.5 dt " << c.dash
+        << " lc rgb '" << c.colour << "' title '" << c.title << "'";
+  s << "\n";
+  render(output_stem, s.str());
+}
+
 void plot_dispersion_branches(const std::string& csv, const std::string& title,
                               const std::vector<std::pair<double, std::string>>& ticks,
                               const std::string& output_stem) {

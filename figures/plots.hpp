@@ -21,6 +21,20 @@ struct DomainPanel {
 /// A stable-domain panel: verdicts as a coloured image, method and exact boundaries as curves.
 void plot_stable_domain(const DomainPanel& panel);
 
+/// One boundary curve of a comparison figure.
+struct BoundaryCurve {
+  std::string csv;   // boundary segments (mfstab map boundary format)
+  std::string title; // legend
+  std::string colour = "#000000";
+  int dash = 1; // gnuplot dash type
+};
+
+/// Several stable-domain boundaries over one map's verdicts (the background): e.g. the lattice's
+/// phonons, the Cauchy-Born continuum and meshfree kernels. Writes <stem>.png, <stem>.svg, .gp.
+void plot_domain_comparison(const std::string& title, const std::string& background_csv,
+                            const std::vector<BoundaryCurve>& curves,
+                            const std::string& output_stem);
+
 /// Dispersion branches along a path through the zone (mfstab point CSV): Re(omega^2) of each branch
 /// and the growth rate, against the path coordinate; writes <stem>.png, <stem>.svg, <stem>.gp.
 void plot_dispersion_branches(const std::string& csv, const std::string& title,

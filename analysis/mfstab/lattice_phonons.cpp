@@ -78,11 +78,38 @@ StateResult<2> phonon_state(const CauchyBornTriangular& lattice, const Mat<2>& F
   for (int i = 0; i < n; ++i)
     for (int j = 0; j < n; ++j)
       if (i || j) visit(B * Vec<2>(double(i) / n, double(j) / n));
+  // the long-wave end: sampled directions, then golden-section refinement of the best one
   const double small = 1e-3 * B.col(0).norm();
-  for (int d = 0; d < options.long_wave_directions; ++d) {
-    const double t = M_PI * d / options.long_wave_directions;
-    visit(small * Vec<2>(std::cos(t), std::sin(t)));
+  auto long_wave = [&](double t) {
+    const Vec<2> q = small * Vec<2>(std::cos(t), std::sin(t));
+    double s = 0.0;
+    for (const Vec<2>& A : nearest) {
+      const double u = std::sin(0.5 * q.dot(A));
+      s += 4.0 * u * u;
+    }
+    const Eigen::SelfAdjointEigenSolver<Mat<2>> eig(
+        lattice_dynamical_matrix(lattice, F, q, options.mass), Eigen::EigenvaluesOnly);
+    return eig.eigenvalues()(0) / (s * stiffness);
+  };
+  const int nd = options.long_wave_directions;
+  int best = 0;
+  double best_value = std::numeric_limits<double>::infinity();
+  for (int d = 0; d < nd; ++d) {
+    const double v = long_wave(M_PI * d / nd);
+    if (v < best_value) best_value = v, best = d;
   }
+  double lo = M_PI * (best - 1) / nd, hi = M_PI * (best + 1) / nd;
+  const double g = 0.5 * (std::sqrt(5.0) - 1.0);
+  double x1 = hi - g * (hi - lo), x2 = lo + g * (hi - lo);
+  double f1 = long_wave(x1), f2 = long_wave(x2);
+  while (hi - lo > 1e-8) {
+    if (f1 < f2) {
+      hi = x2, x2 = x1, f2 = f1, x1 = hi - g * (hi - lo), f1 = long_wave(x1);
+    } else {
+      lo = x1, x1 = x2, f1 = f2, x2 = lo + g * (hi - lo), f2 = long_wave(x2);
+    }
+  }
+  visit(small * Vec<2>(std::cos(0.5 * (lo + hi)), std::sin(0.5 * (lo + hi))));
   if (res.min_normalised < -options.zero_tolerance) {
     res.verdict = Verdict::unstable;
     res.growth_rate = std::sqrt(-res.min_omega2);

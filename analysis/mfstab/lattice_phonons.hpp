@@ -13,7 +13,8 @@
 //
 // Sampling: q = s1 b1 + s2 b2 over the reciprocal cell, s on an n x n grid of [0, 1)^2 (b_i the
 // reciprocal vectors, A_i . b_j = 2 pi delta_ij), plus `long_wave_directions` directions at
-// |q| = 1e-3 |b1| for the long-wave end. Verdict on r(q) = lambda_min(D) / s(q) with
+// |q| = 1e-3 |b1| for the long-wave end, the best of them refined by golden section to 1e-8 rad
+// (a loss of ellipticity can live in a narrow cone of directions). Verdict on r(q) = lambda_min(D) / s(q) with
 // s(q) = mu0 V0 / (m a^2) sum_{nearest bonds} 2 (1 - cos(q.A)) (~ mu0 V0 |q|^2 3/2 / m at small q):
 // unstable if r < -zero_tolerance somewhere, neutral if min r < zero_tolerance, else stable.
 #pragma once
