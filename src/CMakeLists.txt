@@ -14,7 +14,9 @@ add_library(mfstab_core
   mfstab/arrangement.cpp
   mfstab/discretisation.cpp
   mfstab/internal_force.cpp
-  mfstab/atoms.cpp)
+  mfstab/atoms.cpp
+  mfstab/atomic_plate.cpp
+  mfstab/lammps_driver.cpp)
 add_library(mfstab::core ALIAS mfstab_core)
 set_target_properties(mfstab_core PROPERTIES EXPORT_NAME core) # mfstab::core when installed
 target_include_directories(mfstab_core PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>

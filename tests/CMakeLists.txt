@@ -17,7 +17,8 @@ add_executable(mfstab_tests
   test_input_checks.cpp
   test_atoms.cpp
   test_cauchy_born.cpp
-  test_lattice_phonons.cpp)
+  test_lattice_phonons.cpp
+  test_lammps.cpp)
 target_link_libraries(mfstab_tests PRIVATE mfstab::analysis mfstab::solver mfstab::twin mfstab_cli Catch2::Catch2
                       mfstab_warnings)
 target_compile_definitions(mfstab_tests PRIVATE MFSTAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
