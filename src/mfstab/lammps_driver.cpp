@@ -124,12 +124,20 @@ LammpsRun run_lammps_plate(const std::string& lmp, const std::string& work_dir,
        "fix hold_bottom bottom setforce 0.0 0.0 0.0\nfix hold_top top setforce 0.0 0.0 0.0\n"
        "fix plane all enforce2d\nthermo_style custom step pe fnorm\nthermo_modify norm no\n"
        "thermo 1000\nmin_style "
-    << loading.min_style << "\n";
+    << loading.min_style
+    << "\n"
+    // the force-based line search: the energy's round-off (1e-16 of 2.6e5 epsilon on the full
+    // plate) stalls the default backtracking search ("linesearch alpha is zero")
+    << "min_modify line quadratic\n";
   double previous = 0.0;
   const int steps = static_cast<int>(loading.top_displacement.size());
   for (int k = 0; k <= steps; ++k) {
     const double u = k == 0 ? 0.0 : loading.top_displacement[k - 1];
-    if (k > 0) s << "displace_atoms top move 0 " << g17(u - previous) << " 0 units box\n";
+    // the increment as a homogeneous stretch of the whole plate (bottom row 0, top row u - u_prev),
+    // the minimiser's start: moving the top row alone would tear it off at the first step
+    if (k > 0)
+      s << "displace_atoms all ramp y 0.0 " << g17(u - previous) << " y 0.0 "
+        << g17(plate.height() + previous) << " units box\n";
     previous = u;
     s << "minimize 0.0 " << g17(loading.force_tolerance) << " " << loading.max_iterations << " "
       << 10 * loading.max_iterations << "\n"

@@ -7,8 +7,9 @@
 // upper crack face), unit masses, `pair_style lj/cut` with the potential's cutoff (unshifted, as
 // pair_energy), `neigh_modify exclude group lower upper` for the crack (the bonds plate_bonds
 // removes), the bottom and top rows held by `fix setforce 0 0 0`. Frame 0 is the unloaded plate
-// minimised; at each later step the top row is moved by `displace_atoms` to its prescribed
-// displacement and the energy minimised (`min_style cg`). Per atom: `compute pe/atom` (e_i) and
+// minimised; at each later step the plate is stretched homogeneously by the displacement increment
+// (`displace_atoms all ramp`: bottom row 0, top row the increment) and the energy minimised
+// (`min_style cg`) with both rows held. Per atom: `compute pe/atom` (e_i) and
 // `compute stress/atom NULL` (pair part only; after minimisation there are no velocities), which in
 // LAMMPS' sign is W_i = 1/2 sum phi'(r)/r d (x) d of atoms.hpp, energy units.
 //
