@@ -203,7 +203,9 @@ void add_map_grid_options(CLI::App& app, MapGridOptions& o) {
 void add_material_options(CLI::App& app, MaterialOptions& o) {
   app.add_option(
          "--material", o.name,
-         "paper (eq. 10: c1 = 0.1256, c2 = 0.01012, lambda = 10.12 MPa) | neo-hookean | stvk")
+         "paper (eq. 10: c1 = 0.1256, c2 = 0.01012, lambda = 10.12 MPa) | neo-hookean | stvk | "
+         "cauchy-born-lj (LJ triangular lattice, eq. 13-14, 19; reduced units, lengths in sigma, "
+         "stresses in epsilon/sigma^2) | cauchy-born-lj-chain (1D)")
       ->capture_default_str();
   app.add_option("--mu", o.mu_mpa, "shear modulus in MPa (neo-hookean, stvk)")
       ->capture_default_str();
@@ -243,6 +245,17 @@ nlohmann::json to_json(const Material& m) {
                    {"small_strain_lame_lambda_Pa", lame_lambda(m)}};
   if (const auto* p = std::get_if<PaperHyperelastic>(&m))
     j["constants_Pa"] = {{"c1", p->c1}, {"c2", p->c2}, {"lambda", p->lambda}};
+  if (const auto* cb = std::get_if<CauchyBornTriangular>(&m))
+    j["reduced_lj"] = {{"epsilon", cb->potential.epsilon},
+                       {"sigma", cb->potential.sigma},
+                       {"cutoff", cb->potential.cutoff},
+                       {"spacing", cb->spacing},
+                       {"lattice", "triangular, bond along x"}};
+  if (const auto* ch = std::get_if<CauchyBornChain>(&m))
+    j["reduced_lj"] = {{"epsilon", ch->potential.epsilon},
+                       {"sigma", ch->potential.sigma},
+                       {"cutoff", ch->potential.cutoff},
+                       {"spacing", ch->spacing}};
   return j;
 }
 

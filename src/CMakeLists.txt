@@ -5,6 +5,7 @@ add_library(mfstab_core
   mfstab/vtk_writer.cpp
   mfstab/weight_function.cpp
   mfstab/material.cpp
+  mfstab/cauchy_born.cpp
   mfstab/material_stability.cpp
   mfstab/particle_model.cpp
   mfstab/neighbour_search.cpp
@@ -14,7 +15,9 @@ add_library(mfstab_core
   mfstab/discretisation.cpp
   mfstab/internal_force.cpp
   mfstab/atoms.cpp
-  mfstab/vtk_reader.cpp)
+  mfstab/vtk_reader.cpp
+  mfstab/atomic_plate.cpp
+  mfstab/lammps_driver.cpp)
 add_library(mfstab::core ALIAS mfstab_core)
 set_target_properties(mfstab_core PROPERTIES EXPORT_NAME core) # mfstab::core when installed
 target_include_directories(mfstab_core PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
