@@ -16,6 +16,10 @@ add_library(mfstab_solver
   mfstab/patch_scene.cpp
   mfstab/bar_scene.cpp
   mfstab/plate_scene.cpp
+  mfstab/atom_system.cpp
+  mfstab/coupled_system.cpp
+  mfstab/fe_chain.cpp
+  mfstab/chain_coupling.cpp
   mfstab/run.cpp)
 add_library(mfstab::solver ALIAS mfstab_solver)
 set_target_properties(mfstab_solver PROPERTIES EXPORT_NAME solver) # mfstab::solver when installed

@@ -49,10 +49,10 @@ double pair_energy(const LennardJones& potential, const std::vector<Bond<dim>>& 
     if (!(r > 0.0))
       throw InvalidInput("atoms " + std::to_string(b.i) + " and " + std::to_string(b.j) +
                          " coincide: a bond needs a positive length");
-    const double phi = potential.energy(r);
+    const double phi = b.weight * potential.energy(r);
     energy += phi;
     if (!out) continue;
-    const double dphi = potential.derivative(r);
+    const double dphi = b.weight * potential.derivative(r);
     const Vec<dim> f = (dphi / r) * d; // force on i; -f on j
     out->force[b.i] += f;
     out->force[b.j] -= f;

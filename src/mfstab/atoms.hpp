@@ -8,6 +8,9 @@
 // counting only bonds with r_ij < cutoff. A bond list found with a skin (cutoff + skin) therefore
 // gives the same energy as one rebuilt at every configuration, as long as no pair moves more than
 // the skin; removing bonds from the list cuts the lattice (a crack, paper section 4.2).
+// A bond may carry a weight w_b (1 by default): E = sum_bonds w_b phi(r_b), and every output
+// (forces, per-atom energies, virials) is that of the weighted energy. The bridging-domain model
+// (eq. 16) blends the molecular Hamiltonian this way, w_b = beta at the bond.
 //
 // Per-atom quantities split each bond equally between its two atoms:
 //   e_i = 1/2 sum_{bonds of i} phi(r),
@@ -33,6 +36,7 @@ struct Bond {
   int i = 0, j = 0;                  // i < j
   Eigen::Matrix<int, dim, 1> image = // periodic image of j: d = x_j + cell image - x_i
       Eigen::Matrix<int, dim, 1>::Zero();
+  double weight = 1.0; // w_b: the bond counts w_b phi(r) (dimensionless)
 };
 
 /// Every pair i < j (with its minimal periodic image) closer than `cutoff` in the configuration x.
@@ -48,7 +52,7 @@ struct PairOutputs {
   std::vector<Mat<dim>> atom_virial; // W_i (energy)
 };
 
-/// E = sum over bonds with r < potential.cutoff of phi(r) (energy). `cell` is the current periodic
+/// E = sum over bonds with r < potential.cutoff of w_b phi(r) (energy). `cell` is the current periodic
 /// cell (columns: lattice vectors), used for bonds across the box. With `out`, also the forces,
 /// per-atom energies and virials. Throws InvalidInput if two bonded atoms coincide.
 template <int dim>
