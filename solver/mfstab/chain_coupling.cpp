@@ -167,6 +167,16 @@ ChainModel::ChainModel(ChainSettings settings) : settings_(std::move(settings)) 
     build_handshake();
     break;
   }
+  if (settings_.fixed_ends) {
+    atoms_->fix({0});
+    if (settings_.kind == ChainModelKind::full_md) atoms_->fix({settings_.full_atoms - 1});
+    if (particles_) {
+      VelocityCondition c;
+      c.particles = {static_cast<int>(particles_->force().model().num_particles()) - 1};
+      particles_->add_velocity_condition(c);
+    }
+    if (elements_) elements_->fix(elements_->size() - 1);
+  }
   const Eigen::VectorXd X = atoms_->reference_positions();
   atom_reference_energy_ = atoms_->atom_energies(X, Eigen::VectorXd::Zero(X.size()));
 }
@@ -377,6 +387,22 @@ LeapfrogState ChainModel::initial_state() const {
     s.x(atom_offset_ + a) += u;
     s.v(atom_offset_ + a) = v;
   }
+  return s;
+}
+
+LeapfrogState ChainModel::uniform_strain_state(double strain) const {
+  LeapfrogState s = initial_state();
+  s.v.setZero();
+  for (std::size_t a = 0; a < atoms_->reference().size(); ++a)
+    s.x(atom_offset_ + a) = (1.0 + strain) * atoms_->reference()[a](0);
+  if (particles_) {
+    const ParticleModel<1>& m = particles_->force().model();
+    for (std::size_t I = 0; I < m.num_particles(); ++I)
+      s.x(I) = m.X[I](0) + strain * (X_B_ + m.X[I](0)); // local frame, global displacement
+  }
+  if (elements_)
+    for (int J = 0; J < elements_->size(); ++J)
+      s.x(J) = (1.0 + strain) * elements_->reference()[J];
   return s;
 }
 

@@ -87,6 +87,7 @@ struct ChainSettings {
   bool graded = true;    // grade the elements from r0 to h, else jump to h at X_M
   double grading = 1.25; // ratio of successive element lengths
   ChainWave wave;
+  bool fixed_ends = false; // hold the first atom and the last particle / node / atom at rest
   /// Throws InvalidInput naming the value: an overlap narrower than one continuum spacing, weights
   /// that are not a partition of unity, a wave reaching into the overlap, ...
   void validate() const;
@@ -113,8 +114,10 @@ public:
 
   const ChainSettings& settings() const { return settings_; }
   SecondOrderSystem& system() { return *system_; }
-  /// The initial wave, velocities constrained.
+  /// The initial wave (velocities as the wave gives them; Leapfrog::start applies eq. 17).
   LeapfrogState initial_state() const;
+  /// Every atom and particle displaced by u = strain X (X from the chain's start), at rest.
+  LeapfrogState uniform_strain_state(double strain) const;
   double r0() const { return r0_; }
   /// Region bounds X_B, X_M (sigma); the full MD chain uses those of the bridging geometry.
   double overlap_start() const { return X_B_; }

@@ -27,6 +27,19 @@ FiniteElementChain::FiniteElementChain(std::vector<double> X, std::vector<double
   for (int J = 0; J < mass_.size(); ++J)
     if (!(mass_(J) > 0.0))
       throw InvalidInput("node " + std::to_string(J) + " has no mass (all its elements weigh 0)");
+  fixed_.assign(X_.size(), 0);
+}
+
+void FiniteElementChain::fix(int J) {
+  if (J < 0 || J >= size())
+    throw InvalidInput("fixed node " + std::to_string(J) + ": nodes are 0 to " +
+                       std::to_string(size() - 1));
+  fixed_[J] = 1;
+}
+
+void FiniteElementChain::constrain_velocity(double, Eigen::VectorXd& v) {
+  for (int J = 0; J < size(); ++J)
+    if (fixed_[J]) v(J) = 0.0;
 }
 
 void FiniteElementChain::acceleration(double, const Eigen::VectorXd& x, Eigen::VectorXd& a) {
@@ -43,6 +56,8 @@ void FiniteElementChain::acceleration(double, const Eigen::VectorXd& x, Eigen::V
     a(e + 1) -= P;
   }
   a.array() /= mass_.array();
+  for (int J = 0; J < size(); ++J)
+    if (fixed_[J]) a(J) = 0.0;
 }
 
 std::vector<double> FiniteElementChain::element_energies(const Eigen::VectorXd& x) const {

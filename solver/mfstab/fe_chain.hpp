@@ -24,9 +24,12 @@ public:
   FiniteElementChain(std::vector<double> X, std::vector<double> weight, Material material,
                      double density);
 
+  /// Holds node J at rest.
+  void fix(int J);
+
   int size() const override { return static_cast<int>(X_.size()); }
   void acceleration(double t, const Eigen::VectorXd& x, Eigen::VectorXd& a) override;
-  void constrain_velocity(double, Eigen::VectorXd&) override {}
+  void constrain_velocity(double, Eigen::VectorXd& v) override;
 
   const std::vector<double>& reference() const { return X_; }
   const Eigen::VectorXd& mass() const { return mass_; }
@@ -37,6 +40,7 @@ private:
   std::vector<double> X_, weight_;
   Material material_;
   Eigen::VectorXd mass_;
+  std::vector<char> fixed_;
 };
 
 } // namespace mfstab
