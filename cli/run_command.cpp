@@ -85,6 +85,20 @@ private:
   }
 
   static void print_summary(const nlohmann::json& s) {
+    if (s.contains("chain")) { // the molecular chain (chain_scene.hpp)
+      const auto& r = s["result"];
+      std::cout << "chain (" << s["chain"]["model"].get<std::string>()
+                << "): " << r["steps"].get<long>() << " steps in "
+                << fmt(r["integration_seconds"].get<double>())
+                << " s; at t = " << fmt(r["measure_time_tau"].get<double>()) << " tau: reflected "
+                << fmt(r["reflected_fraction"].get<double>()) << ", into the continuum "
+                << fmt(r["transmitted_fraction"].get<double>()) << ", in the overlap "
+                << fmt(r["held_in_overlap_fraction"].get<double>()) << ", absorbed "
+                << fmt(r["absorbed_fraction"].get<double>()) << " of E0; max |g| "
+                << fmt(r["max_constraint_residual_sigma"].get<double>()) << "\nwrote "
+                << s["output_dir"].get<std::string>() << "/summary.json\n";
+      return;
+    }
     const auto& t = s["timing"];
     std::cout << "run: " << s["steps"].get<long>()
               << " steps to t = " << fmt(s["final_time_s"].get<double>()) << " s; "

@@ -20,6 +20,7 @@ add_library(mfstab_solver
   mfstab/coupled_system.cpp
   mfstab/fe_chain.cpp
   mfstab/chain_coupling.cpp
+  mfstab/chain_scene.cpp
   mfstab/run.cpp)
 add_library(mfstab::solver ALIAS mfstab_solver)
 set_target_properties(mfstab_solver PROPERTIES EXPORT_NAME solver) # mfstab::solver when installed

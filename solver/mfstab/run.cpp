@@ -1,6 +1,7 @@
 #include "mfstab/run.hpp"
 
 #include "mfstab/bar_scene.hpp"
+#include "mfstab/chain_scene.hpp"
 #include "mfstab/plate_scene.hpp"
 
 #include <filesystem>
@@ -15,9 +16,9 @@ bool is_run_file(const std::string& name) {
     return name.rfind(stem + "_", 0) == 0 && name.size() > 4 &&
            name.compare(name.size() - 4, 4, ".vtu") == 0;
   };
-  return name == "summary.json" || name == "time_series.csv" || name == "checkpoint.bin" ||
-         name == "particles.pvd" || name == "stress_points.pvd" || frame("particles") ||
-         frame("stress_points");
+  return name == "summary.json" || name == "time_series.csv" || name == "snapshots.csv" ||
+         name == "checkpoint.bin" || name == "particles.pvd" || name == "stress_points.pvd" ||
+         frame("particles") || frame("stress_points");
 }
 
 // A folder holding another run (no checkpoint to resume) is refused unless opt.overwrite, which
@@ -125,7 +126,36 @@ RunResult run_scene(Scene scene, const RunOptions& opt, const PatchSeed& seed) {
     throw InvalidInput("scene.dimension = " + std::to_string(dim) +
                        " for plate: allowed 2, 3 (a block)");
   }
-  throw InvalidInput("scene.kind = '" + kind + "': allowed are periodic_patch, bar, plate");
+  if (kind == "chain") { // the molecular chain of example 4.2 (chain_scene.hpp), no checkpoints
+    if (dim != 1)
+      throw InvalidInput("scene.dimension = " + std::to_string(dim) + " for chain: allowed 1");
+    const ChainSettings cs = read_chain_settings(scene);
+    const ChainRunSettings cr = read_chain_run(scene);
+    scene.reject_unused();
+    info["scene_values"] = scene.used();
+    ChainModel model(cs);
+    info["chain"] = {{"model", to_string(cs.kind)},
+                     {"unknowns", model.num_unknowns()},
+                     {"constraints", model.num_constraints()},
+                     {"overlap_start_sigma", model.overlap_start()},
+                     {"molecular_end_sigma", model.molecular_end()},
+                     {"wave_speed_sigma_per_tau", model.wave_speed()}};
+    RunResult r;
+    if (opt.dry_run) {
+      r.status = RunResult::Status::dry_run;
+      r.summary = info;
+      return r;
+    }
+    const std::string dir = opt.output_dir.empty() ? rs.output : opt.output_dir;
+    prepare_output_dir(dir, opt);
+    const ChainRunRecord rec = run_chain(model, cr);
+    write_chain_outputs(rec, dir, info);
+    info["result"] = rec.summary();
+    info["output_dir"] = dir;
+    r.summary = info;
+    return r;
+  }
+  throw InvalidInput("scene.kind = '" + kind + "': allowed are periodic_patch, bar, plate, chain");
 }
 
 } // namespace mfstab
