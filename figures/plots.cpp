@@ -122,4 +122,8 @@ void plot_pareto(const std::string& csv, int x_column, int y_column, int group_c
   render(output_stem, s.str());
 }
 
+void render_figure(const std::string& output_stem, const std::string& body) {
+  render(output_stem, body);
+}
+
 } // namespace mfstab::figures

@@ -35,4 +35,8 @@ void plot_pareto(const std::string& csv, int x_column, int y_column, int group_c
                  const std::string& title, const std::string& xlabel, const std::string& ylabel,
                  const std::string& output_stem);
 
+/// Draws a gnuplot script body (everything after `set terminal`/`set output`) into <stem>.png and
+/// <stem>.svg, and saves it as <stem>.gp: for figure code outside this file.
+void render_figure(const std::string& output_stem, const std::string& body);
+
 } // namespace mfstab::figures

@@ -54,6 +54,7 @@ ChainSettings small_chain(ChainModelKind kind) {
   s.wave.centre = 100.0;
   s.wave.width = 15.0;
   s.wave.cut = 60.0;
+  s.wave.modulation = 0.1;
   return s;
 }
 

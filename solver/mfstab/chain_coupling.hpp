@@ -53,9 +53,9 @@ ConstraintFunctions constraint_functions_from_string(const std::string& name);
 
 struct ChainWave {
   double amplitude = 0.015; // A (sigma)
-  double width = 25.0;      // s (r0)
-  double cut = 100.0;       // L_c (r0)
-  double modulation = 0.1;  // b
+  double width = 50.0;      // s (r0)
+  double cut = 150.0;       // L_c (r0)
+  double modulation = 0.05; // b
   double wavelength = 6.25; // H (r0)
   double centre = 600.0;    // X_c (r0)
   double wavenumber = 0.0;  // k r0 of a single-wavenumber packet (0: the Figure 7 wave)

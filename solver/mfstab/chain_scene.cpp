@@ -52,9 +52,9 @@ ChainSettings read_chain_settings(const Scene& s) {
   c.graded = s.boolean("handshake.graded", true);
   c.grading = s.number("handshake.grading", 1.25);
   c.wave.amplitude = s.number("wave.amplitude", 0.015);
-  c.wave.width = s.number("wave.width", 25.0);
-  c.wave.cut = s.number("wave.cut", 100.0);
-  c.wave.modulation = s.number("wave.modulation", 0.1);
+  c.wave.width = s.number("wave.width", 50.0);
+  c.wave.cut = s.number("wave.cut", 150.0);
+  c.wave.modulation = s.number("wave.modulation", 0.05);
   c.wave.wavelength = s.number("wave.wavelength", 6.25);
   c.wave.centre = s.number("wave.centre", 600.0);
   c.wave.wavenumber = s.number("wave.wavenumber", 0.0);
