@@ -45,7 +45,7 @@ void free_run(AtomSystem<dim>& sys, const Eigen::VectorXd& x0, const Eigen::Vect
 ChainSettings small_chain(ChainModelKind kind) {
   ChainSettings s;
   s.kind = kind;
-  s.material = chain_small_strain_material(s.potential);
+  s.material = chain_cauchy_born_material(s.potential);
   s.full_atoms = 601;
   s.atoms = 301;
   s.particles = 40;
@@ -185,7 +185,7 @@ double uniform_strain_motion(ChainModel& model, double strain) {
 TEST_CASE("Bridging: a uniform strain satisfies eq. 17 and is an equilibrium up to the blended "
           "quadrature; the handshake's is exact",
           "[bridging]") {
-  const double strain = 1e-5; // linear regime: the neo-Hookean stand-in equals the chain there
+  const double strain = 1e-3; // the Cauchy-Born chain equals the atoms at any uniform strain
   // eq. 17 under a uniform strain: exact with the linear functions, violated by Shepard's
   for (ConstraintFunctions f : {ConstraintFunctions::linear, ConstraintFunctions::shepard}) {
     ChainSettings s = small_chain(ChainModelKind::bridging);
@@ -232,7 +232,7 @@ TEST_CASE("Bridging: a uniform strain satisfies eq. 17 and is an equilibrium up 
     ChainModel model(s);
     const double motion = uniform_strain_motion(model, strain);
     INFO("handshake (exactly integrated elements, half weights): " << motion);
-    CHECK(motion < 1e-4); // the neo-Hookean stand-in differs from LJ at O(strain)
+    CHECK(motion < 1e-6);
   }
 }
 

@@ -69,6 +69,14 @@ void ChainWave::evaluate(double X, double r0, double K, double m, double& u, dou
   v = (right_going ? -r0 * w0 * amplitude * dgc : 0.0) + pv;
 }
 
+Material chain_cauchy_born_material(const LennardJones& lj) {
+  CauchyBornChain m;
+  m.potential = lj;
+  m.spacing = lj.equilibrium_distance();
+  m.check();
+  return m;
+}
+
 Material chain_small_strain_material(const LennardJones& lj) {
   const double r0 = lj.equilibrium_distance();
   const double modulus = lj.second_derivative(r0) * r0; // lambda + 2 mu
@@ -427,10 +435,11 @@ ChainEnergies ChainModel::energies(const Eigen::VectorXd& x, const Eigen::Vector
     std::vector<Vec<1>> f;
     std::vector<Mat<1>> F;
     particles_->force().assemble(cfg, f, &F);
+    const Material& mat = particles_->force().material();
+    const double psi0 = strain_energy(mat, Mat3::Identity());
     for (std::size_t q = 0; q < m.quadrature.size(); ++q)
       add(X_B_ + m.quadrature[q].X(0),
-          m.quadrature[q].volume *
-              strain_energy(particles_->force().material(), embed_in_3d<1, double>(F[q])));
+          m.quadrature[q].volume * (strain_energy(mat, embed_in_3d<1, double>(F[q])) - psi0));
     for (std::size_t I = 0; I < m.num_particles(); ++I)
       add(X_B_ + m.X[I](0), 0.5 * particles_->mass()(I) * v(I) * v(I));
   }

@@ -15,7 +15,8 @@
 //   atom a:      mass max(beta(X_a), floor) m,  bond (a, a+1): (beta_a + beta_{a+1})/2;
 //   particle J:  mass max(beta^C(X_J), floor) rho V_J;  quadrature point q: volume beta^C(X_q) V_q
 // so the continuum's stored energy is sum_q beta^C V_q psi(F_q), through the unchanged internal
-// force (eq. 8). rho = m / r0; the material should be the Cauchy-Born chain, psi = phi(F r0)/r0.
+// force (eq. 8). rho = m / r0; the material is the Cauchy-Born chain, psi = phi(F r0)/r0 (or the
+// neo-Hookean stand-in with the same small-strain modulus).
 // Constraint functions: the Shepard functions of eq. 2 at the atom (`shepard`), or those
 // corrected to reproduce linear fields, N_J = w_J (c0 + c1 (X_J - X)) with sum N_J = 1,
 // sum N_J (X_J - X) = 0 (`linear`, reproducing-kernel correction; the default: without it a
@@ -81,7 +82,7 @@ struct ChainSettings {
   ConstraintFunctions functions = ConstraintFunctions::linear;
   KernelSettings kernel;
   Integration integration = Integration::stress_points;
-  Material material = NeoHookean{};
+  Material material = CauchyBornChain{}; // the chain's own: psi = phi(F r0)/r0 (src cauchy_born)
   // handshake
   int band = 1;          // bonds in the handshake band
   bool graded = true;    // grade the elements from r0 to h, else jump to h at X_M
@@ -93,12 +94,15 @@ struct ChainSettings {
   void validate() const;
 };
 
+/// The Cauchy-Born chain of this potential, psi = phi(F r0)/r0 with the atom spacing r0.
+Material chain_cauchy_born_material(const LennardJones& lj);
 /// The small-strain stand-in for the Cauchy-Born chain: neo-Hookean with lambda + 2 mu = K r0
 /// (the chain's modulus per unit area in 1D), mu = lambda.
 Material chain_small_strain_material(const LennardJones& lj);
 
 /// Energy of a state split by region (reduced energy units), relative to the chain at rest in its
-/// reference configuration (the binding energy subtracted).
+/// reference configuration (the binding energy subtracted: e_a(X) for atoms, psi(I) for the
+/// continuum).
 struct ChainEnergies {
   double molecular = 0.0; // X < X_B
   double overlap = 0.0;   // X_B <= X <= X_M

@@ -31,11 +31,14 @@ ChainSettings read_chain_settings(const Scene& s) {
   c.potential.cutoff =
       s.number("potential.cutoff", 1.5) * c.potential.equilibrium_distance(); // in r0
   c.atom_mass = s.number("potential.mass", 1.0);
-  const std::string material = s.text("continuum.material", "small-strain");
-  if (material == "small-strain")
+  const std::string material = s.text("continuum.material", "cauchy-born-lj-chain");
+  if (material == "cauchy-born-lj-chain")
+    c.material = chain_cauchy_born_material(c.potential);
+  else if (material == "small-strain")
     c.material = chain_small_strain_material(c.potential);
   else
-    throw InvalidInput("continuum.material = '" + material + "': allowed small-strain");
+    throw InvalidInput("continuum.material = '" + material +
+                       "': allowed cauchy-born-lj-chain, small-strain");
   c.integration = integration_from_string(s.text("continuum.integration", "stress-points"));
   c.kernel.support_ratio = s.number("continuum.support", 2.0);
   c.kernel.weight = weight_kind_from_string(s.text("continuum.weight", "quartic"));

@@ -66,7 +66,8 @@ std::vector<double> FiniteElementChain::element_energies(const Eigen::VectorXd& 
     const double L = X_[e + 1] - X_[e];
     Mat3 F = Mat3::Identity();
     F(0, 0) = (x(e + 1) - x(e)) / L;
-    E[e] = weight_[e] * L * strain_energy(material_, F);
+    E[e] =
+        weight_[e] * L * (strain_energy(material_, F) - strain_energy(material_, Mat3::Identity()));
   }
   return E;
 }

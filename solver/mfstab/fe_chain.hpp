@@ -33,7 +33,7 @@ public:
 
   const std::vector<double>& reference() const { return X_; }
   const Eigen::VectorXd& mass() const { return mass_; }
-  /// Weighted stored energy of each element at positions x: w_e L_e psi(F_e).
+  /// Weighted stored energy of each element at positions x: w_e L_e (psi(F_e) - psi(1)).
   std::vector<double> element_energies(const Eigen::VectorXd& x) const;
 
 private:
