@@ -243,8 +243,8 @@ private:
     hs.graded = false;
     series.push_back({"handshake, h at once", hs});
     series.push_back({"full MD (baseline)", full_.settings});
-    const std::vector<double> ks{0.03, 0.06, 0.1, 0.15, 0.2, 0.25, 0.3, 0.35, 0.4,
-                                 0.5,  0.6,  0.8, 1.0,  1.2, 1.5,  1.8, 2.1};
+    const std::vector<double> ks{0.03, 0.06, 0.08, 0.1, 0.12, 0.15, 0.18, 0.2, 0.22, 0.25, 0.27,
+                                 0.3,  0.35, 0.4,  0.5, 0.6,  0.8,  1.0,  1.2, 1.5,  1.8,  2.1};
     ChainRunSettings rs = bridging_.run;
     rs.dt = 0.04;
     rs.snapshots.clear();
@@ -257,7 +257,6 @@ private:
       o << ',' << '"' << s.name << '"';
     o << '\n';
     nlohmann::json js = nlohmann::json::object();
-    const double r0 = bridging_.settings.potential.equilibrium_distance();
     for (double k : ks) {
       o << fmt(k);
       for (const Series& s : series) {
@@ -278,9 +277,7 @@ private:
                               {"absorbed", r.absorbed}});
       }
       o << '\n';
-      std::cerr << "k r0 = " << k << " done\n";
     }
-    (void)r0;
     write_file_atomically(data("spectrum.csv"), o.str());
     nlohmann::json j = {
         {"what", "reflection spectrum R(k) of single-wavenumber packets"},
@@ -303,11 +300,21 @@ private:
     rs.snapshots.clear();
     rs.sample_every = 100000000;
     ChainModel full(full_.settings), bridging(bridging_.settings), handshake(handshake_.settings);
-    const ChainRunRecord f = run_chain(full, rs);
-    const ChainRunRecord b = run_chain(bridging, rs);
-    const ChainRunRecord h = run_chain(handshake, rs);
+    // the fastest of three runs each, interleaved (the machine is shared)
+    ChainRunRecord f, b, h;
+    for (int k = 0; k < 3; ++k) {
+      auto keep = [&](ChainRunRecord& best, ChainModel& m) {
+        ChainModel fresh(m.settings());
+        ChainRunRecord r = run_chain(fresh, rs);
+        if (k == 0 || r.seconds < best.seconds) best = std::move(r);
+      };
+      keep(f, full);
+      keep(b, bridging);
+      keep(h, handshake);
+    }
     nlohmann::json j = {
         {"steps", f.steps},
+        {"timing", "integration only (no energy records), fastest of 3 interleaved runs"},
         {"dt_tau", rs.dt},
         {"full_md", {{"unknowns", full.num_unknowns()}, {"seconds", f.seconds}}},
         {"bridging",

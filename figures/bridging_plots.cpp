@@ -7,7 +7,8 @@
 namespace mfstab::figures {
 
 namespace {
-const char* colours[] = {"#1b9e77", "#d95f02", "#7570b3", "#e7298a", "#66a61e", "#a6761d"};
+const char* colours[] = {"#1b9e77", "#d95f02", "#7570b3", "#e7298a",
+                         "#66a61e", "#a6761d", "#555555"};
 }
 
 void plot_chain_wave(const std::string& csv, const std::string& title, const std::string& stem) {
@@ -65,14 +66,15 @@ void plot_reflection_spectrum(const std::string& csv, const std::vector<std::str
   std::ostringstream s;
   s << "set datafile separator ','\nset title \"" << title
     << "\"\nset xlabel 'k r0'\nset ylabel 'reflected energy fraction R(k)'\nset logscale y\n"
-       "set yrange [1e-6:2]\nset grid\nset key outside bottom center horizontal maxrows 3\n"
+       "set yrange [1e-6:2]\nset format y '10^{%L}'\nset grid\n"
+       "set key outside bottom center horizontal maxrows 4\n"
        "set arrow 1 from "
     << cutoff << ", graph 0 to " << cutoff
-    << ", graph 1 nohead dt 2 lw 2 lc rgb '#000000'\nset label 1 'continuum cut-off pi/h' at "
-    << cutoff << ", graph 0.95 offset 0.5,0\nplot ";
+    << ", graph 1 nohead dt 2 lw 2 lc rgb '#000000'\nset label 1 'continuum cut-off k = pi/h' at "
+    << cutoff << ", graph 0.05 offset 0.5,0\nplot ";
   for (std::size_t i = 0; i < series.size(); ++i)
     s << (i ? ", \\\n     " : "") << "'" << csv << "' every ::1 using 1:(($" << i + 2 << ") > 0 ? $"
-      << i + 2 << " : 1e-6) with linespoints pt 7 ps 0.7 lw 2 lc rgb '" << colours[i % 6]
+      << i + 2 << " : 1e-6) with linespoints pt 7 ps 0.7 lw 2 lc rgb '" << colours[i % 7]
       << "' title '" << series[i] << "'";
   s << "\n";
   render_figure(stem, s.str());

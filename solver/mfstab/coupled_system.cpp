@@ -61,15 +61,19 @@ CoupledSystem::CoupledSystem(std::vector<SecondOrderSystem*> parts,
     c = k++;
     column_.push_back(i);
   }
-  Gc_ = Eigen::MatrixXd::Zero(rows_.size(), column_.size());
+  std::vector<Eigen::Triplet<double>> entries;
   for (std::size_t r = 0; r < rows_.size(); ++r)
     for (std::size_t j = 0; j < rows_[r].index.size(); ++j)
-      Gc_(r, col[rows_[r].index[j]]) += rows_[r].coefficient[j];
+      entries.emplace_back(int(r), col[rows_[r].index[j]], rows_[r].coefficient[j]);
+  Gc_.resize(rows_.size(), column_.size());
+  Gc_.setFromTriplets(entries.begin(), entries.end()); // duplicates summed
+  GcT_ = Gc_.transpose();
   minv_c_.resize(column_.size());
   for (std::size_t c = 0; c < column_.size(); ++c)
     minv_c_(c) = 1.0 / mass_(column_[c]);
   // A = G M^-1 G^T and its row-sum lumped diagonal.
-  const Eigen::MatrixXd A = Gc_ * minv_c_.asDiagonal() * Gc_.transpose();
+  const Eigen::MatrixXd Gd = Eigen::MatrixXd(Gc_);
+  const Eigen::MatrixXd A = Gd * minv_c_.asDiagonal() * Gd.transpose();
   lumped_ = A.rowwise().sum();
   for (int r = 0; r < lumped_.size(); ++r)
     if (!(lumped_(r) > 0.0))
@@ -116,7 +120,7 @@ void CoupledSystem::constrain_velocity(double t, Eigen::VectorXd& v) {
     mu_ = consistent_.solve(rhs);
   else
     mu_ = rhs.cwiseQuotient(lumped_);
-  const Eigen::VectorXd dv = minv_c_.cwiseProduct(Gc_.transpose() * mu_);
+  const Eigen::VectorXd dv = minv_c_.cwiseProduct(GcT_ * mu_);
   for (std::size_t c = 0; c < column_.size(); ++c)
     v(column_[c]) -= dv(c);
 }

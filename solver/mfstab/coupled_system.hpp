@@ -34,6 +34,8 @@
 
 #include "mfstab/second_order_system.hpp"
 
+#include <Eigen/Sparse>
+
 #include <string>
 #include <vector>
 
@@ -90,7 +92,8 @@ private:
   CouplingOptions options_;
   // G restricted to the columns it touches: G_c (rows x columns), the columns' unknowns.
   std::vector<int> column_;
-  Eigen::MatrixXd Gc_;
+  Eigen::SparseMatrix<double, Eigen::RowMajor> Gc_;
+  Eigen::SparseMatrix<double, Eigen::RowMajor> GcT_;
   Eigen::VectorXd minv_c_;
   Eigen::LLT<Eigen::MatrixXd> consistent_;
   Eigen::VectorXd lumped_;
