@@ -189,6 +189,13 @@ private:
     row("reflected energy fraction, handshake", "E/E0", nullptr, r.handshake.reflected,
         "paper Fig. 8a: high frequencies reflected, low frequency passes (qualitative)" + at);
     row("handshake / bridging reflected energy", "", nullptr, ratio, "acceptance >= 5");
+    ChainSettings gaussian = full_.settings;
+    gaussian.wave.modulation = 0.0;
+    ChainModel low(gaussian), mixed(full_.settings);
+    const LeapfrogState sl = low.initial_state(), sm = mixed.initial_state();
+    const double low_share = low.energies(sl.x, sl.v).total() / mixed.energies(sm.x, sm.v).total();
+    row("low-frequency share of E0 (the Gaussian without its modulation)", "E/E0", nullptr,
+        low_share, "what a coupling should pass into a continuum of spacing h");
     row("energy carried into the continuum, bridging", "E/E0", nullptr, r.bridging.transmitted,
         "the low-frequency part" + at);
     row("energy absorbed by the overlap, bridging", "E/E0", nullptr, r.bridging.absorbed,
@@ -213,7 +220,8 @@ private:
               << fmt(r.handshake.reflected) << " (ratio " << fmt(ratio) << "), full MD "
               << fmt(r.full.reflected) << at << "\ninto the continuum: bridging "
               << fmt(r.bridging.transmitted) << ", handshake " << fmt(r.handshake.transmitted)
-              << "; absorbed by the overlap (bridging) " << fmt(r.bridging.absorbed)
+              << " (low-frequency share of E0 " << fmt(low_share)
+              << "); absorbed by the overlap (bridging) " << fmt(r.bridging.absorbed)
               << "\nmax deviation from full MD in the molecular region until t_m: bridging "
               << fmt(dev_b) << " A, handshake " << fmt(dev_h) << " A\nwrote " << dir_
               << "/energy.png, .svg and " << dir_ << "/paper_numbers.json\n";

@@ -143,7 +143,18 @@ expect_outputs() { # program, cwd, arguments...
     run) # the folder: --output, else run.output from --set or from the scene file
       [ -n "$output" ] || output="$run_output"
       [ -n "$output" ] || output="$(sed -n 's/^output *= *"\(.*\)".*/\1/p' "$dir/$scene" | head -1)"
-      expect "$dir" "$output/summary.json" "$output/time_series.csv" "$output/particles.pvd" ;;
+      if grep -q '^kind *= *"chain"' "$dir/$scene"; then # the molecular chain: no VTK frames
+        expect "$dir" "$output/summary.json" "$output/time_series.csv" "$output/snapshots.csv"
+      else
+        expect "$dir" "$output/summary.json" "$output/time_series.csv" "$output/particles.pvd"
+      fi ;;
+    bridging) # figure7|figure8|energy|spectrum|speed into --output-dir (default figures/bridging)
+      [ "$output_dir" = figures ] && output_dir=figures/bridging
+      case "$scene" in
+        speed) expect "$dir" "$output_dir/data/speed.json" ;;
+        energy) expect "$dir" "$output_dir"/energy.{png,svg} "$output_dir/paper_numbers.json" ;;
+        *) expect "$dir" "$output_dir/$scene".{png,svg} ;;
+      esac ;;
     modes) expect "$dir" "$output/modes.csv" "$output/modes.json" "$output/mode_*.vtu" ;;
     *) missing+=("(no rule in tests/test_readme.sh for '$prog $sub')") ;;
   esac
