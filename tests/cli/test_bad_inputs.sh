@@ -36,6 +36,14 @@ csv="$out/m.csv"
 patch=(run "$scenes/periodic_patch.toml" --output "$out/run")
 bar=(run "$scenes/bar_wave.toml" --output "$out/run")
 plate=(run "$scenes/plate_pull.toml" --output "$out/run")
+chain=(run "$scenes/chain_bridging.toml" --output "$out/run")
+
+# the molecular chain (issue 13): overlap, weights, coverage, step
+bad "bridging overlap = 0.5 h" "${chain[@]}" --set bridging.overlap=0.5
+bad "must be 1 (a partition of unity)" "${chain[@]}" --set bridging.md_weight_right=0.3
+bad "would not be covered by the continuum" "${chain[@]}" --set chain.particles=5
+bad "multiplier matrix 'exact'" "${chain[@]}" --set bridging.multipliers=exact
+bad "run.dt = 0.5 tau" "${chain[@]}" --set run.dt=0.5
 
 # point: stretches, shear, F, lambda3
 bad "--lambda1 = inf" point --lambda1 inf
