@@ -4,8 +4,10 @@
 // energy; the bridging constraint (eq. 17) stays at round-off with the consistent multipliers; a
 // uniform strain is an equilibrium of the coupled chain; a long wave passes with energy conserved
 // to O(dt^2); on a small chain the lumped bridging domain reflects < 2 % of a high-frequency
-// wave and the handshake at least five times more; bad input is refused by name.
+// wave and the handshake at least five times more; the molecular region follows the full MD chain
+// within 2 % of the amplitude (a resolved Gaussian); bad input is refused by name.
 #include "mfstab/chain_coupling.hpp"
+#include "mfstab/chain_scene.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -325,4 +327,31 @@ TEST_CASE("Bridging: bad input is refused by name", "[bridging]") {
   s = small_chain(ChainModelKind::bridging);
   s.wave.centre = 180.0;
   CHECK(refuses(s, "molecular domain"));
+}
+
+TEST_CASE("Bridging: the molecular region follows the full MD chain within 2 % of the amplitude "
+          "(run_chain against a reference)",
+          "[bridging]") {
+  // the scene's wave, shortened: a Gaussian of 4 h (resolved by the continuum) and its modulation
+  auto settings = [](ChainModelKind kind) {
+    ChainSettings c = small_chain(kind);
+    c.atoms = 401;
+    c.full_atoms = 801;
+    c.wave.width = 40.0;
+    c.wave.cut = 120.0;
+    c.wave.centre = 150.0;
+    c.wave.modulation = 0.05;
+    return c;
+  };
+  const ChainSettings s = settings(ChainModelKind::bridging);
+  ChainModel coupled(s), full(settings(ChainModelKind::full_md));
+  ChainRunSettings rs;
+  rs.sample_every = 25;
+  const ChainRunRecord r = run_chain(coupled, rs, &full);
+  INFO("t_m = " << r.measure_time << " tau: reflected " << r.reflected << ", transmitted "
+                << r.transmitted << ", absorbed " << r.absorbed << ", max deviation "
+                << r.max_deviation / s.wave.amplitude << " A");
+  CHECK(r.max_deviation < 0.02 * s.wave.amplitude);
+  CHECK(r.reflected < 0.02);
+  CHECK(r.reflected + r.transmitted + r.held + r.absorbed == Approx(1.0).epsilon(1e-12));
 }
