@@ -12,6 +12,15 @@ endif()
 
 option(MFSTAB_WERROR "Treat warnings as errors (developer option)" OFF)
 option(MFSTAB_BUILD_TESTS "Build the Catch2 test suite" ON)
+option(MFSTAB_BUILD_PYTHON "Build the Python module (python/, pybind11)" ON)
+if(MFSTAB_BUILD_PYTHON)
+  # the static libraries are linked into the Python module, a shared object
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+  # Debian's interpreter, the one pybind11-dev and python3-numpy belong to (not a pyenv shim)
+  if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python_EXECUTABLE /usr/bin/python3)
+  endif()
+endif()
 set(MFSTAB_SANITIZE "" CACHE STRING
     "Sanitizers for every target, e.g. address,undefined (scripts/run_sanitizers.sh); empty: none")
 if(MFSTAB_SANITIZE)
@@ -84,4 +93,7 @@ if(MFSTAB_BUILD_TESTS)
   find_package(Catch2 REQUIRED)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(MFSTAB_BUILD_PYTHON)
+  add_subdirectory(python) # after enable_testing(): its pytest suite is a ctest test
 endif()

@@ -1,0 +1,39 @@
+# The Python module `mfstab` (pybind11, Debian's pybind11-dev, for Debian's /usr/bin/python3): the
+# analysis, the solver and the twin check called from Python, NumPy arrays in and out. It links the
+# libraries, never the CLI. Importable from the build tree (PYTHONPATH=build/python) and installed
+# by `cmake --install` into P/lib/python3.X/site-packages.
+find_package(Python 3 REQUIRED COMPONENTS Interpreter Development.Module)
+find_package(pybind11 CONFIG REQUIRED)
+
+pybind11_add_module(mfstab_python MODULE mfstab_module.cpp)
+set_target_properties(mfstab_python PROPERTIES OUTPUT_NAME mfstab LIBRARY_OUTPUT_DIRECTORY
+                                               ${CMAKE_CURRENT_BINARY_DIR})
+target_compile_definitions(mfstab_python PRIVATE MFSTAB_VERSION="${PROJECT_VERSION}")
+target_link_libraries(mfstab_python PRIVATE mfstab::analysis mfstab::solver mfstab::twin
+                      nlohmann_json::nlohmann_json mfstab_warnings)
+
+# The prefix-relative site folder of this Python (posix_prefix scheme: lib/python3.X/site-packages),
+# so that `--prefix P` at install time gives P/lib/python3.X/site-packages.
+execute_process(
+  COMMAND ${Python_EXECUTABLE} -c
+          "import sysconfig; print(sysconfig.get_path('platlib', 'posix_prefix', vars={'base': '', 'platbase': ''}).lstrip('/'))"
+  OUTPUT_VARIABLE mfstab_python_site OUTPUT_STRIP_TRAILING_WHITESPACE)
+set(MFSTAB_PYTHON_INSTALL_DIR ${mfstab_python_site} CACHE STRING
+    "Where cmake --install puts the Python module, relative to the prefix")
+install(TARGETS mfstab_python LIBRARY DESTINATION ${MFSTAB_PYTHON_INSTALL_DIR})
+
+if(MFSTAB_BUILD_TESTS)
+  # pytest from the build tree; the CLI beside it for the cross-checks (the same state, two paths)
+  add_test(NAME python_module
+           COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/tests)
+  set_tests_properties(
+    python_module
+    PROPERTIES ENVIRONMENT
+               "PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR};MFSTAB_CLI=$<TARGET_FILE:mfstab>;MFSTAB_SOURCE_DIR=${PROJECT_SOURCE_DIR};OPENBLAS_NUM_THREADS=1;MPLBACKEND=Agg"
+               TIMEOUT 300)
+  # the installed module: `cmake --install` into a temporary prefix, imported from its site folder
+  add_test(NAME python_installed
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_installed.sh ${PROJECT_BINARY_DIR}
+                   ${Python_EXECUTABLE} ${MFSTAB_PYTHON_INSTALL_DIR})
+  set_tests_properties(python_installed PROPERTIES ENVIRONMENT "OPENBLAS_NUM_THREADS=1" TIMEOUT 180)
+endif()
