@@ -38,8 +38,15 @@ public:
   }
 
   int run() override {
+    // Figure 1 is both kernels with stress points: options that would change that are refused
+    for (const char* name : {"--kernel", "--integration"})
+      if (app_->get_option(name)->count() > 0)
+        throw InvalidInput(std::string(name) + " = '" + app_->get_option(name)->as<std::string>() +
+                           "': figure1 draws both kernels with stress points and takes neither "
+                           "--kernel nor --integration (for one kernel or nodal integration: "
+                           "mfstab map ... --plot STEM)");
     DiscretisationSpec spec = method_.disc.to_spec(2);
-    spec.integration = Integration::stress_points; // Figure 1 is the stress-point method
+    spec.integration = Integration::stress_points;
     const Material material = method_.material.to_material();
     const StabilityOptions options = method_.analysis.to_options();
     if (resolution_ < 3 || resolution_ > 2001 || eulerian_resolution_ < 3 ||

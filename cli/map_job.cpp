@@ -333,3 +333,48 @@ JoinedTiles join_tiles(const std::vector<std::string>& paths, int threads) {
 }
 
 } // namespace mfstab::cli
+
+namespace mfstab::cli {
+
+LoadedMap load_map(const std::string& path, int threads) {
+  LoadedMap out;
+  out.csv = path;
+  const std::string json = path + ".json";
+  std::ifstream side(json);
+  if (!side) throw InvalidInput("map '" + path + "' has no sidecar '" + json + "'");
+  try {
+    out.sidecar = nlohmann::json::parse(side);
+  } catch (const nlohmann::json::parse_error& e) {
+    throw InvalidInput("sidecar '" + json + "' is not valid JSON (byte " + std::to_string(e.byte) +
+                       ")");
+  }
+  if (out.sidecar.is_object() && out.sidecar.contains("tile"))
+    throw InvalidInput("'" + path + "' is one tile of a map: join the tiles with mfstab merge");
+  out.spec = record(out.sidecar, "discretisation", json, spec_from_json);
+  out.material = record(out.sidecar, "material", json, material_from_json);
+  out.options = record(out.sidecar, "analysis", json, options_from_json);
+  out.map.request = record(out.sidecar, "grid", json, [&](const nlohmann::json& g) {
+    MapRequest r = request_from_json(g);
+    r.threads = threads;
+    r.validate();
+    return r;
+  });
+  const MapRequest& request = out.map.request;
+  out.map.states.resize(static_cast<std::size_t>(request.lambda1.n) * request.lambda2.n);
+  std::ifstream in(path);
+  if (!in) throw InvalidInput("cannot read map '" + path + "'");
+  std::string head, rows, line;
+  std::getline(in, head);
+  if (head != map_csv_header(request))
+    throw InvalidInput("map '" + path + "', line 1: expected the header " +
+                       map_csv_header(request));
+  while (std::getline(in, line))
+    rows += line + "\n";
+  const std::size_t n = read_verdicts(rows, out.map, 0, "map '" + path + "'", 2);
+  if (n != out.map.states.size())
+    throw InvalidInput("map '" + path + "' holds " + std::to_string(n) + " states, its grid " +
+                       std::to_string(out.map.states.size()));
+  return out;
+}
+
+} // namespace mfstab::cli

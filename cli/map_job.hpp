@@ -73,4 +73,17 @@ struct JoinedTiles {
 /// Throws InvalidInput naming the tile and what is wrong with it.
 JoinedTiles join_tiles(const std::vector<std::string>& paths, int threads);
 
+/// A whole map written by mfstab map (or merge), read back with its sidecar's records: the
+/// verdicts of every state (the other columns are not read; no boundary). Throws InvalidInput
+/// naming the file for a missing or bad sidecar, a tile, or a row that is not the grid's.
+struct LoadedMap {
+  std::string csv;
+  nlohmann::json sidecar;
+  StabilityMap map;
+  DiscretisationSpec spec;
+  Material material;
+  StabilityOptions options;
+};
+LoadedMap load_map(const std::string& path, int threads = 0);
+
 } // namespace mfstab::cli

@@ -77,6 +77,38 @@ void plot_stable_domain(const DomainPanel& p) {
   render(p.output_stem, s.str());
 }
 
+void plot_boundary_overlay(const OverlayPanel& p) {
+  std::ostringstream s;
+  s << preamble(p.title) << "set xlabel '" << p.xlabel << "'\nset ylabel '" << p.ylabel << "'\n"
+    << (p.equal_aspect ? "set size ratio -1\n" : "")
+    << "set autoscale fix\nunset colorbox\n"
+       "set palette defined (0 '#dcefd9', 1 '#ffffff')\nset cbrange [0:1]\n"
+       "set key outside bottom center horizontal\n"
+       "inside(s) = (s eq 'stable' || s eq 'neutral') ? 0 : 1\n"
+       "plot '"
+    << p.exact_csv
+    << "' every ::1 using 1:2:(inside(strcol(3))) with image title 'exact stable domain (shaded)'";
+  const char* colours[] = {"#1b9e77", "#d95f02", "#7570b3", "#e7298a", "#66a61e", "#e6ab02"};
+  for (std::size_t i = 0; i < p.boundaries.size(); ++i) {
+    const auto& [label, csv] = p.boundaries[i];
+    const char* c = colours[i % 6];
+    if (csv.empty()) // no boundary: the legend entry only
+      s << ", \\\n     NaN with lines lw 3 lc rgb '" << c << "' title '" << label
+        << " (no boundary)' noenhanced";
+    else
+      s << ", \\\n     '" << csv << "' every ::1 using 1:2:($3-$1):($4-$2) with vectors nohead lw "
+        << 3 + 2 * (p.boundaries.size() - 1 - i) << " lc rgb '" << c << "' title '" << label
+        << "' noenhanced";
+  }
+  // the exact boundary on top, thin and dashed, so that a method boundary on it stays visible
+  if (!p.exact_boundary_csv.empty())
+    s << ", \\\n     '" << p.exact_boundary_csv
+      << "' every ::1 using 1:2:($3-$1):($4-$2) with vectors nohead lw 1.5 dt 2 lc rgb '#000000' "
+         "title 'exact (material) boundary'";
+  s << "\n";
+  render(p.output_stem, s.str());
+}
+
 void plot_dispersion_branches(const std::string& csv, const std::string& title,
                               const std::vector<std::pair<double, std::string>>& ticks,
                               const std::string& output_stem) {

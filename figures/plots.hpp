@@ -4,6 +4,7 @@
 #pragma once
 
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace mfstab::figures {
@@ -20,6 +21,19 @@ struct DomainPanel {
 
 /// A stable-domain panel: verdicts as a coloured image, method and exact boundaries as curves.
 void plot_stable_domain(const DomainPanel& panel);
+
+/// Several maps' boundaries over one exact material domain (mfstab compare).
+struct OverlayPanel {
+  std::string title;
+  std::string exact_csv;          // the exact map's states (mfstab map format): its domain shaded
+  std::string exact_boundary_csv; // drawn dashed; empty: none
+  /// (legend label, boundary CSV); an empty file name draws only the legend entry
+  std::vector<std::pair<std::string, std::string>> boundaries;
+  std::string output_stem;
+  std::string xlabel = "lambda_1", ylabel = "lambda_2";
+  bool equal_aspect = true;
+};
+void plot_boundary_overlay(const OverlayPanel& panel);
 
 /// Dispersion branches along a path through the zone (mfstab point CSV): Re(omega^2) of each branch
 /// and the growth rate, against the path coordinate; writes <stem>.png, <stem>.svg, <stem>.gp.

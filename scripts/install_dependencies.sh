@@ -7,13 +7,29 @@ packages=(
   libgnuplot-iostream-dev libboost-iostreams-dev libboost-filesystem-dev gnuplot-nox
   catch2 libcli11-dev nlohmann-json3-dev libtomlplusplus-dev
   libsuitesparse-dev libopenblas0-pthread libopenmpi-dev openmpi-bin
+  pybind11-dev python3-dev python3-numpy python3-pytest python3-matplotlib chromium
 )
+# The report test drives Debian's chromium with playwright-core from npm (tests/report/; the test
+# skips, saying so, without it). Node and npm are the machine's; nothing is fetched at build time.
+install_npm_packages() {
+  local here
+  here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+  if [ -d "$here/tests/report/node_modules/playwright-core" ]; then return 0; fi
+  if command -v npm > /dev/null; then
+    echo "install_dependencies: npm install in tests/report (playwright-core)"
+    (cd "$here/tests/report" && npm install --no-audit --no-fund --silent) ||
+      echo "install_dependencies: npm install failed: the report test will be skipped" >&2
+  else
+    echo "install_dependencies: no npm: the report test (tests/report) will be skipped" >&2
+  fi
+}
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
 done
 if [ ${#missing[@]} -eq 0 ]; then
   echo "install_dependencies: all ${#packages[@]} packages present"
+  install_npm_packages
   exit 0
 fi
 SUDO=""
@@ -24,3 +40,4 @@ fi
 echo "install_dependencies: installing ${missing[*]}"
 $SUDO apt-get update -qq
 DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
+install_npm_packages

@@ -43,6 +43,16 @@ add_test(NAME readme_commands
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_readme.sh ${PROJECT_SOURCE_DIR}/README.md
                  $<TARGET_FILE_DIR:mfstab>)
 set_tests_properties(readme_commands PROPERTIES TIMEOUT 300)
+# Pictures of any map (map --plot, compare --plot) and figure1's refusals.
+add_test(NAME cli_pictures COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_pictures.sh $<TARGET_FILE:mfstab>)
+set_tests_properties(cli_pictures PROPERTIES TIMEOUT 120)
+# mfstab report in headless Chromium: hover and click a state, the branch plot's numbers against
+# mfstab point; the screenshot is left as build/tests/report_screenshot.png. Skipped (77) without
+# chromium, node or playwright-core (scripts/install_dependencies.sh installs them).
+add_test(NAME report_in_chromium
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/report/test_report.sh $<TARGET_FILE:mfstab>
+                 ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(report_in_chromium PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
 add_subdirectory(bench)
 add_test(NAME clang_format COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_format.sh ${PROJECT_SOURCE_DIR})
 add_test(NAME architecture COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_architecture.sh ${PROJECT_SOURCE_DIR})
