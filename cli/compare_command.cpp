@@ -130,7 +130,7 @@ private:
     figures::OverlayPanel p;
     p.exact_csv = plot_ + "_exact.csv";
     p.exact_boundary_csv = exact.boundary.empty() ? "" : plot_ + "_exact_boundary.csv";
-    write_file_atomically(p.exact_csv, map_csv(exact));
+    write_file_atomically(p.exact_csv, map_csv(exact, exact_csv_header(exact.request)));
     if (!p.exact_boundary_csv.empty())
       write_file_atomically(p.exact_boundary_csv, boundary_csv(exact));
     for (std::size_t i = 0; i < maps.size(); ++i) // a map without a boundary draws no curve

@@ -38,11 +38,9 @@ public:
     j["material"] = to_json(material);
     j["density_kg_m3"] = density_;
     j["grid"] = to_json(request);
-    j["columns"] = {{"min_omega2", "min over N of Q(N)/rho0, m^2/s^2 (omega^2 per kappa^2)"},
-                    {"growth_rate", "sqrt(-min Q/rho0), m/s (Im omega per kappa)"},
-                    {"k1,k2", "critical unit direction N"}};
+    j["columns"] = exact_columns(request);
     j["seconds"] = seconds_since(t0);
-    write_map(output_, map, j);
+    write_map(output_, map, j, exact_csv_header(request));
     std::cout << "exact: " << map.states.size() << " states, " << map.count(Verdict::unstable)
               << " unstable; wrote " << output_ << "\n";
     return 0;

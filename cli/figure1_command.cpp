@@ -85,7 +85,8 @@ public:
       je["what"] = "exact material domain for Figure 1";
       je["grid"] = to_json(request(n));
       je["seconds"] = r.exact_seconds;
-      write_map(exact_csv, r.exact, je);
+      je["columns"] = exact_columns(request(n));
+      write_map(exact_csv, r.exact, je, exact_csv_header(request(n)));
       const std::string panel = name == "lagrangian" ? "a" : "b";
       figures::plot_stable_domain(
           {"Figure 1(" + panel + "): " + name + " kernel with stress points (" +

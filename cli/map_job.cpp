@@ -125,11 +125,17 @@ void write_all_or_nothing(const std::vector<std::pair<std::string, std::string>>
 } // namespace
 
 // Writes <csv>, <csv stem>_boundary.csv and <csv>.json, all or none.
-void write_map(const std::string& csv, const StabilityMap& map, nlohmann::json sidecar) {
+void write_map(const std::string& csv, const StabilityMap& map, nlohmann::json sidecar,
+               const std::string& header) {
   sidecar["outputs"] = {{"states", csv}, {"boundary", boundary_path(csv)}};
   sidecar["verdict_counts"] = verdict_counts(map);
   sidecar["boundary_segments"] = map.boundary.size();
-  write_all_or_nothing({{csv, map_csv(map)},
+  if (!sidecar.contains("columns")) sidecar["columns"] = map_columns(map.request);
+  if (map.count(Verdict::degenerate) > 0) {
+    sidecar["degenerate_states"] = degenerate_states(map);
+    sidecar["degenerate_states_note"] = "the first 1000 degenerate states with the reason of each";
+  }
+  write_all_or_nothing({{csv, map_csv(map, header)},
                         {boundary_path(csv), boundary_csv(map)},
                         {csv + ".json", sidecar.dump(2) + "\n"}});
 }

@@ -34,8 +34,11 @@ struct MapRun {
 MapRun run_method_map(const DiscretisationSpec& spec, const Material& material,
                       const StabilityOptions& options, const MapRequest& request);
 
-/// Writes <csv>, <csv stem>_boundary.csv and <csv>.json.
-void write_map(const std::string& csv, const StabilityMap& map, nlohmann::json sidecar);
+/// Writes <csv>, <csv stem>_boundary.csv and <csv>.json; the sidecar gains the CSV's column schema
+/// (map_columns, unless it has "columns") and the degenerate states with their reasons. `header`
+/// replaces map_csv_header (mfstab exact's own names).
+void write_map(const std::string& csv, const StabilityMap& map, nlohmann::json sidecar,
+               const std::string& header = "");
 
 /// Reads the verdicts of CSV state rows (no header) into map.states from index `row` on; returns
 /// the index after the last. Each row must be a row of map_csv for the grid state at its index:

@@ -110,6 +110,10 @@ public:
     j["what"] = "lowest modes of a finite particle model";
     if (scene_.empty()) {
       j["discretisation"] = to_json(spec);
+      if (!mesh_.empty()) // the model's arrangement is the mesh's, not --arrangement's lattice
+        j["discretisation"]["arrangement"] = "mesh " + mesh_ + " (particles at its nodes)";
+      else
+        j["discretisation"]["arrangement"] = to_string(spec.arrangement) + " (periodic lattice)";
       j["material"] = to_json(material);
       j["state"] = {{"lambda1", l1_}, {"lambda2", l2_}, {"fix", fix_}};
     }

@@ -15,9 +15,9 @@ std::string map_csv_header(const MapRequest& request) {
          "pol1_re,pol1_im,pol2_re,pol2_im";
 }
 
-std::string map_csv(const StabilityMap& map) {
+std::string map_csv(const StabilityMap& map, const std::string& header) {
   std::ostringstream s;
-  s << map_csv_header(map.request) << '\n';
+  s << (header.empty() ? map_csv_header(map.request) : header) << '\n';
   const int n1 = map.request.lambda1.n;
   const auto [row0, row1] = map.request.tile_rows();
   for (int i2 = row0; i2 < row1; ++i2)
@@ -31,6 +31,81 @@ std::string map_csv(const StabilityMap& map) {
         << fmt(r.polarisation(1).imag()) << '\n';
     }
   return s.str();
+}
+
+namespace {
+
+nlohmann::json column(const std::string& name, const std::string& unit,
+                      const std::string& meaning) {
+  return {{"name", name}, {"unit", unit}, {"meaning", meaning}};
+}
+
+nlohmann::json axis_columns(const MapRequest& r) {
+  return {column(r.axis_name(0), "1", "stretch along the first stretch axis"),
+          r.axes == MapAxes::stretches
+              ? column("lambda2", "1", "stretch along the second stretch axis")
+              : column("gamma", "1", "simple shear F12 superposed on the stretch"),
+          column("verdict", "",
+                 "stable | neutral | unstable | degenerate (why: the sidecar's "
+                 "degenerate_states)")};
+}
+
+} // namespace
+
+nlohmann::json map_columns(const MapRequest& r) {
+  nlohmann::json c = axis_columns(r);
+  for (const nlohmann::json& x :
+       {column("min_omega2", "rad^2/s^2", "min over the zone of Re(mu)/(rho0 V0), eq. 9"),
+        column("growth_rate", "1/s", "max Im(omega) over the zone (0 unless unstable)"),
+        column("k1", "rad/m", "critical wave vector: fastest-growing, or the minimiser of r"),
+        column("k2", "rad/m", "second component of the critical wave vector"),
+        column("min_normalised", "1", "min over the zone of r = Re(mu)/(mu0 V0 |k|^2)"),
+        column("max_omega", "rad/s", "max |omega| over the sampled zone"),
+        column("pol1_re", "1", "polarisation at the critical k, real part of component 1"),
+        column("pol1_im", "1", "imaginary part of component 1"),
+        column("pol2_re", "1", "real part of component 2"),
+        column("pol2_im", "1", "imaginary part of component 2")})
+    c.push_back(x);
+  return c;
+}
+
+std::string exact_csv_header(const MapRequest& r) {
+  return r.axis_name(0) + ',' + r.axis_name(1) +
+         ",verdict,min_Q_over_rho0,growth_per_kappa,N1,N2,min_Q_over_mu0,unused,"
+         "g1_re,g1_im,g2_re,g2_im";
+}
+
+nlohmann::json exact_columns(const MapRequest& r) {
+  nlohmann::json c = axis_columns(r);
+  for (const nlohmann::json& x :
+       {column("min_Q_over_rho0", "m^2/s^2",
+               "min over directions N of the acoustic tensor's least eigenvalue / rho0 (omega^2 "
+               "per kappa^2)"),
+        column("growth_per_kappa", "m/s", "sqrt(-min Q / rho0): Im omega per wave number"),
+        column("N1", "1", "critical unit direction N, component 1"),
+        column("N2", "1", "component 2"),
+        column("min_Q_over_mu0", "1", "min Q / mu0 (mu0: small-strain shear modulus)"),
+        column("unused", "", "always 0 (the column of max_omega in a method map)"),
+        column("g1_re", "1", "polarisation (eigenvector of Q(N)), component 1"),
+        column("g1_im", "1", "always 0"), column("g2_re", "1", "component 2"),
+        column("g2_im", "1", "always 0")})
+    c.push_back(x);
+  return c;
+}
+
+nlohmann::json degenerate_states(const StabilityMap& map, std::size_t limit) {
+  nlohmann::json list = nlohmann::json::array();
+  const int n1 = map.request.lambda1.n;
+  const auto [row0, row1] = map.request.tile_rows();
+  for (int i2 = row0; i2 < row1 && list.size() < limit; ++i2)
+    for (int i1 = 0; i1 < n1 && list.size() < limit; ++i1) {
+      const StateResult<2>& r = map.at(i1, i2);
+      if (r.verdict == Verdict::degenerate)
+        list.push_back({{map.request.axis_name(0), map.request.lambda1.value(i1)},
+                        {map.request.axis_name(1), map.request.lambda2.value(i2)},
+                        {"reason", r.reason}});
+    }
+  return list;
 }
 
 std::string boundary_csv(const StabilityMap& map) {

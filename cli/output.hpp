@@ -12,10 +12,20 @@ namespace mfstab::cli {
 
 using mfstab::write_file_atomically;
 
-/// CSV of a map: header row, then one row per state of its tile (lambda1 fastest).
-std::string map_csv(const StabilityMap& map);
+/// CSV of a map: header row (map_csv_header unless `header` is given), then one row per state of
+/// its tile (lambda1 fastest).
+std::string map_csv(const StabilityMap& map, const std::string& header = "");
 /// The header line of map_csv (without the newline): 13 columns, the verdict third.
 std::string map_csv_header(const MapRequest& request);
+/// The columns of map_csv in order, each {name, unit, meaning}: the sidecar's "columns" schema.
+nlohmann::json map_columns(const MapRequest& request);
+/// mfstab exact's own names for the same 13 columns (Q(N) of the acoustic tensor, direction N)
+/// and their schema.
+std::string exact_csv_header(const MapRequest& request);
+nlohmann::json exact_columns(const MapRequest& request);
+/// The degenerate states of a map's tile, each {axis values, reason}, at most `limit` of them.
+nlohmann::json degenerate_states(const StabilityMap& map, std::size_t limit = 1000);
+
 /// CSV of boundary segments: lambda1_a,lambda2_a,lambda1_b,lambda2_b.
 std::string boundary_csv(const StabilityMap& map);
 

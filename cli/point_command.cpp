@@ -76,6 +76,18 @@ public:
     j["verdict"] = to_string(res.verdict);
     j["growth_rate_per_s"] = res.growth_rate;
     j["critical_k_rad_per_m"] = {res.k_critical(0), res.k_critical(1)};
+    state_json<2>(j, res, ex, spec);
+    j["columns"] = {
+        {{"name", "s"}, {"unit", "pi/h"}, {"meaning", "arc length along the path"}},
+        {{"name", "k1"}, {"unit", "rad/m"}, {"meaning", "wave vector"}},
+        {{"name", "k2"}, {"unit", "rad/m"}, {"meaning", "wave vector"}},
+        {{"name", "omega2_1"}, {"unit", "rad^2/s^2"}, {"meaning", "Re omega^2, branch 1 (lower)"}},
+        {{"name", "omega2_2"}, {"unit", "rad^2/s^2"}, {"meaning", "Re omega^2, branch 2"}},
+        {{"name", "omega2_1_imag"}, {"unit", "rad^2/s^2"}, {"meaning", "Im omega^2, branch 1"}},
+        {{"name", "omega2_2_imag"}, {"unit", "rad^2/s^2"}, {"meaning", "Im omega^2, branch 2"}},
+        {{"name", "growth_rate"},
+         {"unit", "1/s"},
+         {"meaning", "max Im omega of the two branches"}}};
     write_file_atomically(csv_path + ".json", j.dump(2) + "\n");
     std::cout << "wrote " << csv_path << "\n";
     if (!plot_.empty()) {
@@ -137,6 +149,29 @@ private:
     }
     return j;
   }
+  // What point prints besides the verdict, growth rate and critical k: the rest of the record.
+  template <int dim>
+  static void state_json(nlohmann::json& j, const StateResult<dim>& res, const StateResult<dim>& ex,
+                         const DiscretisationSpec& spec) {
+    if (res.verdict == Verdict::degenerate) j["reason"] = res.reason;
+    j["min_normalised"] = res.min_normalised;
+    j["min_omega2_rad2_per_s2"] = res.min_omega2;
+    j["max_omega_rad_per_s"] = res.max_omega;
+    nlohmann::json kh = nlohmann::json::array(), pol = nlohmann::json::array();
+    for (int a = 0; a < dim; ++a) {
+      kh.push_back(res.k_critical(a) * spec.spacing / M_PI);
+      pol.push_back({res.polarisation(a).real(), res.polarisation(a).imag()});
+    }
+    j["critical_k_pi_over_h"] = kh;
+    j["polarisation"] = pol;
+    j["polarisation_note"] = "[re, im] per component, unit norm";
+    j["material_verdict"] = to_string(ex.verdict);
+    j["material_min_Q_over_mu0"] = ex.min_normalised;
+    // whose instability: the material's own (loss of ellipticity) or the discretisation's alone
+    j["instability_of"] = ex.verdict == Verdict::unstable    ? "material"
+                          : res.verdict == Verdict::unstable ? "method"
+                                                             : "none";
+  }
   template <int dim>
   static void print_carried(const std::vector<CellPointState<dim>>& points, double h) {
     for (const CellPointState<dim>& p : points)
@@ -193,7 +228,9 @@ private:
     j["min_normalised"] = res.min_normalised;
     j["critical_k_rad_per_m"] = {res.k_critical(0), res.k_critical(1), res.k_critical(2)};
     j["quadrature_points_carry"] = carried_json<3>(points, spec.spacing);
-    j["material_verdict"] = to_string(ex.verdict);
+    state_json<3>(j, res, ex, spec);
+    j["seconds"] = seconds;
+    j["wave_vectors_sampled"] = analyser.samples().size();
     write_file_atomically(output_, j.dump(2) + "\n");
     std::cout << "wrote " << output_ << "\n";
     return 0;
@@ -224,6 +261,10 @@ private:
     print_carried<2>(points, spec.spacing);
     std::cout << "exact material: " << to_string(ex.verdict)
               << " (min Q / mu0 = " << fmt(ex.min_normalised) << ")\n";
+    if (ex.verdict == Verdict::unstable)
+      std::cout << "so: the material itself is unstable here (loss of strong ellipticity)\n";
+    else if (res.verdict == Verdict::unstable)
+      std::cout << "so: an instability of the discretisation alone (the material is stable)\n";
   }
 };
 

@@ -1,6 +1,7 @@
 // mfstab run: explicit dynamics of a scene file; a periodic patch is checked against the
 // dispersion prediction (the twin check). SIGINT/SIGTERM write a checkpoint; a rerun resumes.
 #include "command.hpp"
+#include "output.hpp"
 
 #include "mfstab/twin_check.hpp"
 
@@ -53,7 +54,7 @@ public:
     if (::isatty(2)) opt.progress = progress_bar;
     std::signal(SIGINT, request_stop);
     std::signal(SIGTERM, request_stop);
-    const RunResult r = run_scene_with_twin_check(std::move(scene), opt);
+    RunResult r = run_scene_with_twin_check(std::move(scene), opt);
     std::signal(SIGINT, SIG_DFL);
     std::signal(SIGTERM, SIG_DFL);
     if (r.status == RunResult::Status::dry_run) {
@@ -64,6 +65,7 @@ public:
       std::cerr << "mfstab: " << r.message << "\n";
       return 130;
     }
+    record_provenance(r.summary);
     print_summary(r.summary);
     if (r.status == RunResult::Status::fault) {
       std::cerr << "mfstab: " << r.message << "\n";
@@ -76,6 +78,17 @@ private:
   std::string scene_, output_;
   std::vector<std::string> sets_;
   bool dry_run_ = false, no_resume_ = false, overwrite_ = false;
+
+  // summary.json (written by the library) gains the program's version, git revision and command
+  // line, as every sidecar of the program records them.
+  void record_provenance(nlohmann::json& summary) const {
+    const nlohmann::json p = provenance(invocation_.argc, invocation_.argv);
+    for (const char* key : {"program", "version", "git_revision", "command_line", "created_utc"})
+      summary[key] = p[key];
+    if (!summary.contains("output_dir")) return;
+    write_file_atomically(summary["output_dir"].get<std::string>() + "/summary.json",
+                          summary.dump(2) + "\n");
+  }
 
   static void progress_bar(double f) {
     const int width = 40, done = static_cast<int>(f * width + 0.5);

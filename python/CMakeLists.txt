@@ -8,7 +8,9 @@ find_package(pybind11 CONFIG REQUIRED)
 pybind11_add_module(mfstab_python MODULE mfstab_module.cpp)
 set_target_properties(mfstab_python PROPERTIES OUTPUT_NAME mfstab LIBRARY_OUTPUT_DIRECTORY
                                                ${CMAKE_CURRENT_BINARY_DIR})
-target_compile_definitions(mfstab_python PRIVATE MFSTAB_VERSION="${PROJECT_VERSION}")
+# the program's version.hpp (version and git revision), recorded in what run writes
+add_dependencies(mfstab_python mfstab_version)
+target_include_directories(mfstab_python PRIVATE ${PROJECT_BINARY_DIR}/cli)
 target_link_libraries(mfstab_python PRIVATE mfstab::analysis mfstab::solver mfstab::twin
                       nlohmann_json::nlohmann_json mfstab_warnings)
 

@@ -10,6 +10,9 @@
 // Errors: the library's InvalidInput is a ValueError carrying its message (which names the value
 // and what is allowed); an unknown keyword is a ValueError naming it and the nearest known one;
 // DegenerateDiscretisation is mfstab.DegenerateDiscretisation (a RuntimeError).
+#include "version.hpp" // the program's (cli/version.hpp.in): version and git revision
+
+#include "mfstab/atomic_file.hpp"
 #include "mfstab/band_path.hpp"
 #include "mfstab/dispersion.hpp"
 #include "mfstab/eigenvalues.hpp"
@@ -727,10 +730,24 @@ py::object run(const std::string& scene_file, py::object overrides, const py::kw
     else
       log(line);
   };
-  const RunResult r = run_scene_with_twin_check(std::move(scene), opt);
+  RunResult r = run_scene_with_twin_check(std::move(scene), opt);
   if (r.status == RunResult::Status::interrupted) {
     PyErr_SetString(PyExc_KeyboardInterrupt, r.message.c_str());
     throw py::error_already_set();
+  }
+  if (r.status != RunResult::Status::dry_run) { // summary.json records who ran it, as the CLI's
+    const std::string argv =
+        py::cast<std::string>(py::str(" ").attr("join")(py::module_::import("sys").attr("argv")));
+    const std::string cmd = "mfstab.run(" + py::cast<std::string>(py::repr(py::str(scene_file))) +
+                            ", " + py::cast<std::string>(py::repr(overrides)) + ") in python " +
+                            argv;
+    r.summary["program"] = "mfstab (Python module)";
+    r.summary["version"] = MFSTAB_VERSION;
+    r.summary["git_revision"] = MFSTAB_GIT_REVISION;
+    r.summary["command_line"] = cmd;
+    if (r.summary.contains("output_dir"))
+      write_file_atomically(r.summary["output_dir"].get<std::string>() + "/summary.json",
+                            r.summary.dump(2) + "\n");
   }
   return from_json(r.summary);
 }

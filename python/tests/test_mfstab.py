@@ -74,6 +74,13 @@ def test_point_equals_the_cli_record_and_printout(tmp_path):
     g = [complex(float(pol.group(1)), float(pol.group(2))), complex(float(pol.group(3)), float(pol.group(4)))]
     assert close(p["polarisation"], g, abs_=1e-12)
     assert close(p["critical_k_pi_over_h"], np.asarray(p["critical_k_rad_per_m"]) * 1e-3 / math.pi)
+    # and the CLI's record holds all of it (issue 14, item 5)
+    for key in ("min_normalised", "min_omega2_rad2_per_s2", "max_omega_rad_per_s",
+                "material_min_Q_over_mu0", "critical_k_pi_over_h"):
+        assert close(p[key], j[key], rel=1e-14), key
+    assert close(p["polarisation"], [complex(*c) for c in j["polarisation"]], rel=1e-14, abs_=1e-300)
+    assert p["material_verdict"] == j["material_verdict"] and p["instability_of"] == j["instability_of"]
+    assert "so: an instability of the discretisation alone" in out
 
 
 def test_point_3d_and_shear_states():
@@ -188,7 +195,8 @@ def test_exact_equals_the_cli_and_the_paper_threshold(tmp_path):
     rows = read_map(tmp_path / "e.csv")
     e = mfstab.exact(lambda1="0.5:3:6", lambda2="0.5:3:6")
     assert [r["verdict"] for r in rows] == list(e["verdict"].ravel())
-    assert close([float(r["min_omega2"]) for r in rows], e["min_omega2"].ravel())
+    assert close([float(r["min_Q_over_rho0"]) for r in rows], e["min_omega2"].ravel())
+    assert close([float(r["N1"]) for r in rows], e["k_critical"][:, :, 0].ravel())
     # the paper's material loses strong ellipticity in tension beyond lambda1 lambda2 ~ 2.76
     # (solver/scenes/periodic_patch.toml), and is stable at the undeformed state
     l1, l2 = np.meshgrid(e["lambda1"], e["lambda2"])
@@ -230,6 +238,8 @@ def test_run_returns_the_summary_and_the_twin_check_agrees(tmp_path):
     assert abs(rel) < 0.05
     on_disk = json.loads((tmp_path / "patch/summary.json").read_text())
     assert on_disk["twin_check"] == s["twin_check"]
+    assert on_disk["version"] == mfstab.__version__ and on_disk["git_revision"]
+    assert on_disk["command_line"].startswith("mfstab.run(")
     assert close(on_disk["measured"]["growth_rate_per_s"], s["measured"]["growth_rate_per_s"], rel=1e-15)
 
 
