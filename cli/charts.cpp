@@ -8,6 +8,7 @@
 //       width in particle spacings (the particle count), the quadrature and the support ratio vary.
 // Each chart: a CSV of every configuration, a CSV of its Pareto front, a JSON sidecar, PNG and SVG.
 #include "charts.hpp"
+#include "progress.hpp"
 
 #include "output.hpp"
 #include "plots.hpp"
@@ -106,6 +107,7 @@ void boundary_chart(const std::string& dir, bool quick, int threads, nlohmann::j
        {1.0, 0.02, 0.002, 0.0002}},
       {"eulerian", 0.6, 1.4, quick ? 41 : 81, 32, 1e-4, {9, 17, 33}, {8, 16}, {1.0, 0.01, 0.001}}};
   nlohmann::json refs;
+  Progress bar("charts: boundary maps computed", 0); // a count, on a terminal only
   for (const Case& c : cases) {
     DiscretisationSpec spec;
     spec.kernel.frame = kernel_frame_from_string(c.kernel);
@@ -143,10 +145,12 @@ void boundary_chart(const std::string& dir, bool quick, int threads, nlohmann::j
                   "," + fmt(p.wall) + "," + fmt(p.cpu) + "," + fmt(p.error) + "," +
                   fmt(p.error_max) + "," + std::to_string(n * n);
           pts.push_back(p);
+          bar.tick();
         }
       }
     }
   }
+  bar.finish();
   base["what"] =
       "stable-domain boundary error (mean symmetric distance to the reference boundary, in lambda) "
       "against CPU time; tolerance 1 = no bisection";

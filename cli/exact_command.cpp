@@ -2,6 +2,7 @@
 #include "command.hpp"
 #include "map_job.hpp"
 #include "options.hpp"
+#include "progress.hpp"
 
 #include "mfstab/timing.hpp"
 
@@ -30,8 +31,13 @@ public:
     if (!(density_ > 0.0)) throw InvalidInput("density = " + num(density_) + ": must be > 0");
     const MapRequest request = map_grid_.to_request();
     const auto t0 = Clock::now();
-    const StabilityMap map = compute_map(
-        request, [&](const Mat<2>& F) { return exact_state<2>(material, density_, F); });
+    Progress bar("exact map", long(request.lambda1.n) * request.lambda2.n);
+    const StabilityMap map = compute_map(request, [&](const Mat<2>& F) {
+      StateResult<2> x = exact_state<2>(material, density_, F);
+      bar.tick();
+      return x;
+    });
+    bar.finish();
     nlohmann::json j = provenance(invocation_.argc, invocation_.argv);
     j["what"] =
         "material (PDE) stable domain: least eigenvalue of the acoustic tensor over directions";

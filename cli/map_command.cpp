@@ -30,6 +30,9 @@ public:
         ->capture_default_str();
     app_->add_option("--plot", plot_,
                      "draw the map: STEM.png, STEM.svg, STEM.gp and STEM_exact_boundary.csv");
+    app_->add_option("--vtk", vtk_,
+                     "also write the map as a VTK image (.vti) for ParaView, verdict_code 0 "
+                     "stable, 1 neutral, 2 unstable, 3 degenerate");
     app_->add_option("--tile", tile_,
                      "i/n: compute only tile i (0-based) of n, a block of lambda2 rows, "
                      "for job arrays; join the tiles with mfstab merge");
@@ -60,6 +63,7 @@ public:
     if (request.tile_count == 1) j["misclassified_area_vs_exact"] = r.area;
     j["seconds"] = r.seconds;
     write_map(output_, r.map, j);
+    if (!vtk_.empty()) write_file_atomically(vtk_, map_vti(r.map));
     if (!plot_.empty()) plot(spec, request, r);
     const auto [row0, row1] = request.tile_rows();
     if (request.tile_count > 1) {
@@ -77,14 +81,15 @@ public:
               << "misclassified area against the exact material domain: " << fmt(r.area) << " ("
               << request.axis_name(0) << " x " << request.axis_name(1) << " units)\nwrote "
               << output_ << ", " << boundary_path(output_) << ", " << output_ << ".json"
-              << (plot_.empty() ? "" : ", " + plot_ + ".png, " + plot_ + ".svg") << "\n";
+              << (plot_.empty() ? "" : ", " + plot_ + ".png, " + plot_ + ".svg")
+              << (vtk_.empty() ? "" : ", " + vtk_) << "\n";
     return 0;
   }
 
 private:
   MethodOptions method_;
   MapGridOptions map_grid_;
-  std::string output_, tile_, plot_;
+  std::string output_, tile_, plot_, vtk_;
   bool no_boundary_ = false;
   int dimension_ = 2;
 

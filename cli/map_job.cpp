@@ -1,6 +1,7 @@
 #include "map_job.hpp"
 
 #include "options.hpp"
+#include "progress.hpp"
 
 #include "mfstab/timing.hpp"
 
@@ -80,7 +81,16 @@ MapRun run_method_map(const DiscretisationSpec& spec, const Material& material,
   MapRun r;
   const auto t0 = std::chrono::steady_clock::now();
   const MapStates states = map_states(spec, material, options, request.lambda3);
-  r.map = compute_map(request, states.method);
+  // a terminal bar over the grid's states; the boundary's bisections follow as a count
+  const auto [row0, row1] = request.tile_rows();
+  Progress bar(to_string(spec.kernel.frame) + " map", long(row1 - row0) * request.lambda1.n);
+  const StateFunction& method = states.method;
+  r.map = compute_map(request, [&](const Mat<2>& F) {
+    StateResult<2> x = method(F);
+    bar.tick();
+    return x;
+  });
+  bar.finish();
   r.seconds = seconds_since(t0);
   if (request.tile_count > 1) return r; // compared with the exact domain once merged
   const auto t1 = std::chrono::steady_clock::now();

@@ -60,12 +60,15 @@ public:
     DiscretisationSpec spec = disc_.to_spec(2);
     ParticleModel<2> model;
     std::vector<char> fixed;
+    VtkCells cells; // a mesh's triangles, for the mode files
     const Mat<2> F = plane_stretch(l1_, l2_);
     nlohmann::json j = provenance(invocation_.argc, invocation_.argv);
     if (!mesh_.empty()) {
       const SimplexMesh<2> mesh = read_gmsh<2>(mesh_);
       if (spacing_option_->count() == 0) spec.spacing = mean_edge_length<2>(mesh);
       model = model_from_mesh(mesh, spec.integration, spec.spacing);
+      for (const auto& e : mesh.elements)
+        cells.push_back({e[0], e[1], e[2]});
       if (fix_ == "boundary") {
         fixed.assign(model.num_particles() * 2, 0);
         for (int n : boundary_nodes<2>(mesh))
@@ -106,7 +109,7 @@ public:
     const auto t0 = Clock::now();
     const ModesResult<2> r = lowest_modes<2>(force, c, density, fixed, o);
     const double seconds = seconds_since(t0);
-    write_modes(output_, r, c);
+    write_modes(output_, r, c, cells);
     j["what"] = "lowest modes of a finite particle model";
     if (scene_.empty()) {
       j["discretisation"] = to_json(spec);

@@ -108,6 +108,38 @@ nlohmann::json degenerate_states(const StabilityMap& map, std::size_t limit) {
   return list;
 }
 
+std::string map_vti(const StabilityMap& map) {
+  const MapRequest& r = map.request;
+  const auto [row0, row1] = r.tile_rows();
+  const int n1 = r.lambda1.n;
+  std::ostringstream s;
+  s.precision(12);
+  s << "<?xml version=\"1.0\"?>\n<VTKFile type=\"ImageData\" version=\"0.1\" "
+       "byte_order=\"LittleEndian\">\n<ImageData WholeExtent=\"0 "
+    << n1 - 1 << ' ' << row0 << ' ' << row1 - 1 << " 0 0\" Origin=\"" << r.lambda1.lo << ' '
+    << r.lambda2.lo << " 0\" Spacing=\"" << (n1 > 1 ? r.lambda1.step() : 1.0) << ' '
+    << (r.lambda2.n > 1 ? r.lambda2.step() : 1.0) << " 1\">\n<Piece Extent=\"0 " << n1 - 1 << ' '
+    << row0 << ' ' << row1 - 1 << " 0 0\">\n<PointData Scalars=\"verdict_code\">\n";
+  auto array = [&](const char* name, const char* type, auto value) {
+    s << "<DataArray type=\"" << type << "\" Name=\"" << name << "\" format=\"ascii\">\n";
+    for (int i2 = row0; i2 < row1; ++i2)
+      for (int i1 = 0; i1 < n1; ++i1)
+        s << value(map.at(i1, i2)) << ' ';
+    s << "\n</DataArray>\n";
+  };
+  array("verdict_code", "Int32",
+        [](const StateResult<2>& x) { return static_cast<int>(x.verdict); });
+  array("in_stable_domain", "Int32",
+        [](const StateResult<2>& x) { return int(in_stable_domain(x.verdict)); });
+  array("growth_rate", "Float64", [](const StateResult<2>& x) { return x.growth_rate; });
+  array("min_normalised", "Float64", [](const StateResult<2>& x) { return x.min_normalised; });
+  array("min_omega2", "Float64", [](const StateResult<2>& x) { return x.min_omega2; });
+  array("k1", "Float64", [](const StateResult<2>& x) { return x.k_critical(0); });
+  array("k2", "Float64", [](const StateResult<2>& x) { return x.k_critical(1); });
+  s << "</PointData>\n</Piece>\n</ImageData>\n</VTKFile>\n";
+  return s.str();
+}
+
 std::string boundary_csv(const StabilityMap& map) {
   std::ostringstream s;
   const std::string a = map.request.axis_name(0), b = map.request.axis_name(1);

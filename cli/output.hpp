@@ -26,6 +26,11 @@ nlohmann::json exact_columns(const MapRequest& request);
 /// The degenerate states of a map's tile, each {axis values, reason}, at most `limit` of them.
 nlohmann::json degenerate_states(const StabilityMap& map, std::size_t limit = 1000);
 
+/// The map as a VTK image (.vti) for ParaView: one point per state on the (axis 1, axis 2) grid,
+/// point data verdict_code (0 stable, 1 neutral, 2 unstable, 3 degenerate), in_stable_domain
+/// (1 or 0), growth_rate (1/s), min_normalised, min_omega2 (rad^2/s^2), k1, k2 (rad/m).
+std::string map_vti(const StabilityMap& map);
+
 /// CSV of boundary segments: lambda1_a,lambda2_a,lambda1_b,lambda2_b.
 std::string boundary_csv(const StabilityMap& map);
 

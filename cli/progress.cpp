@@ -36,7 +36,10 @@ void Progress::retotal(std::string what, long total) {
 
 void Progress::draw(long done) {
   const long total = total_.load();
-  if (total > 0) {
+  if (total > 0 && done > total) { // past the announced work: a count of the rest
+    std::fprintf(stderr, "\r%s [%s] 100%% + %ld more (boundary)", what_.c_str(),
+                 std::string(30, '#').c_str(), done - total);
+  } else if (total > 0) {
     const double f = std::min(1.0, double(done) / double(total));
     const int width = 30, filled = static_cast<int>(f * width + 0.5);
     std::fprintf(stderr, "\r%s [%s%s] %3d%% (%ld/%ld)", what_.c_str(),

@@ -627,10 +627,13 @@ py::dict modes(const py::kwargs& kw) {
     throw InvalidInput("stretches (" + num(l1) + ", " + num(l2) + "): must be positive");
   ParticleModel<2> model;
   std::vector<char> fixed;
+  VtkCells cells; // a mesh's triangles, for the mode files
   if (!mesh_file.empty()) {
     const SimplexMesh<2> mesh = read_gmsh<2>(mesh_file);
     if (!spacing_given) spec.spacing = mean_edge_length<2>(mesh);
     model = model_from_mesh(mesh, spec.integration, spec.spacing);
+    for (const auto& e : mesh.elements)
+      cells.push_back({e[0], e[1], e[2]});
     if (fix == "boundary") {
       fixed.assign(model.num_particles() * 2, 0);
       for (int n : boundary_nodes<2>(mesh))
@@ -667,7 +670,7 @@ py::dict modes(const py::kwargs& kw) {
   {
     py::gil_scoped_release free;
     r = lowest_modes<2>(force, c, density, fixed, mo);
-    if (!output.empty()) write_modes(output, r, c);
+    if (!output.empty()) write_modes(output, r, c, cells);
   }
   const py::ssize_t n = r.modes.size(), u = n ? r.modes[0].shape.size() : 0;
   py::array_t<std::complex<double>> omega2(n), shapes({n, u});

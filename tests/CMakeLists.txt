@@ -46,6 +46,12 @@ set_tests_properties(readme_commands PROPERTIES TIMEOUT 300)
 # Pictures of any map (map --plot, compare --plot) and figure1's refusals.
 add_test(NAME cli_pictures COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_pictures.sh $<TARGET_FILE:mfstab>)
 set_tests_properties(cli_pictures PROPERTIES TIMEOUT 120)
+# Outputs that explain themselves: column schemas with units, reasons, provenance, VTK files.
+add_test(NAME cli_outputs COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_outputs.sh $<TARGET_FILE:mfstab>)
+set_tests_properties(cli_outputs PROPERTIES TIMEOUT 120)
+# Progress bars on a terminal only; the nearest key for a --set typo.
+add_test(NAME cli_progress COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_progress.sh $<TARGET_FILE:mfstab>)
+set_tests_properties(cli_progress PROPERTIES TIMEOUT 120)
 # mfstab report in headless Chromium: hover and click a state, the branch plot's numbers against
 # mfstab point; the screenshot is left as build/tests/report_screenshot.png. Skipped (77) without
 # chromium, node or playwright-core (scripts/install_dependencies.sh installs them).

@@ -138,6 +138,10 @@ expect_outputs() { # program, cwd, arguments...
       [ -z "$output" ] || expect "$dir" "$output"
       [ -z "$plot" ] || expect "$dir" "$plot.png" "$plot.svg" ;;
     chain) ;; # prints only
+    compare) # the table with --output, the overlay with --plot
+      [ -z "$output" ] || expect "$dir" "$output"
+      [ -z "$plot" ] || expect "$dir" "$plot.png" "$plot.svg" ;;
+    report) expect "$dir" "$output" ;;
     figure1) expect "$dir" "$output_dir"/figure1{a,b}.{png,svg} ;;
     charts) expect "$dir" "$output_dir"/pareto_{boundary,solver}.{png,svg} ;;
     run) # the folder: --output, else run.output from --set or from the scene file

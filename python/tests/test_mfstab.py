@@ -246,7 +246,7 @@ def test_run_returns_the_summary_and_the_twin_check_agrees(tmp_path):
 def test_run_errors_name_the_key():
     with pytest.raises(ValueError, match="state.lambda1 must be a number"):
         mfstab.run(PATCH, ["state.lambda1=abc"], dry_run=True)
-    with pytest.raises(ValueError, match="unknown key.*state.lambda11"):
+    with pytest.raises(ValueError, match=r"unknown key.*state.lambda11 \(did you mean state.lambda1\?\)"):
         mfstab.run(PATCH, {"state.lambda11": 1.0}, dry_run=True)
     with pytest.raises(ValueError, match="could not be opened"):
         mfstab.run("no/such/scene.toml")

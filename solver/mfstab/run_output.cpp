@@ -45,8 +45,11 @@ void write_vtk_frame(const std::string& dir, long frame, const LeapfrogState& s,
     else
       particle_q[m.quadrature[q].particle] = q;
   }
-  VtkField u{"displacement_m", 3, {}}, v{"velocity_m_s", 3, {}};
+  VtkField u{"displacement_m", 3, {}}, v{"velocity_m_s", 3, {}}, id{"particle_id", 1, {}},
+      vol{"volume_m" + std::to_string(dim), 1, {}}; // V^0_I: m_I = rho0 V^0_I
   for (std::size_t I = 0; I < m.num_particles(); ++I) {
+    id.values.push_back(static_cast<double>(I));
+    vol.values.push_back(m.mass_volume[I]);
     const Vec<dim> x = s.x.template segment<dim>(I * dim);
     pts.push_back(to3(x));
     const Eigen::Vector3d d = to3(x - m.X[I]),
@@ -54,7 +57,7 @@ void write_vtk_frame(const std::string& dir, long frame, const LeapfrogState& s,
     for (int a = 0; a < 3; ++a)
       u.values.push_back(d(a)), v.values.push_back(w(a));
   }
-  std::vector<VtkField> pf{u, v};
+  std::vector<VtkField> pf{u, v, id, vol};
   if (std::find(particle_q.begin(), particle_q.end(), std::size_t(-1)) == particle_q.end())
     for (auto& f : qp_fields(particle_q))
       pf.push_back(f);
@@ -70,7 +73,15 @@ void write_vtk_frame(const std::string& dir, long frame, const LeapfrogState& s,
   for (std::size_t q : stress_q)
     sp.push_back(to3(sys.force().template quadrature_position<double>(q, pos, cell_now)));
   std::snprintf(name, sizeof name, "stress_points_%06ld.vtu", frame);
-  write_vtu(dir + "/" + name, sp, qp_fields(stress_q));
+  std::vector<VtkField> sf = qp_fields(stress_q);
+  VtkField qid{"quadrature_point_id", 1, {}}, qvol{"volume_m" + std::to_string(dim), 1, {}};
+  for (std::size_t q : stress_q) {
+    qid.values.push_back(static_cast<double>(q));
+    qvol.values.push_back(m.quadrature[q].volume); // V^S of eq. 8
+  }
+  sf.push_back(qid);
+  sf.push_back(qvol);
+  write_vtu(dir + "/" + name, sp, sf);
   stress_series.emplace_back(s.t, name);
   write_pvd(dir + "/stress_points.pvd", stress_series);
 }

@@ -2,6 +2,7 @@
 
 #include "mfstab/types.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <sstream>
@@ -146,12 +147,45 @@ std::string Scene::text(const std::string& key, const std::string& fallback) con
   return v;
 }
 
+namespace {
+
+// Levenshtein distance: the fewest single-character edits turning a into b.
+std::size_t edits(const std::string& a, const std::string& b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j)
+    row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diagonal = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t up = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] != b[j - 1])});
+      diagonal = up;
+    }
+  }
+  return row[b.size()];
+}
+
+// " (did you mean state.lambda1?)" for a key within max(1, n/3) edits of a known one, else "".
+std::string nearest_key(const std::string& key, const std::map<std::string, std::string>& known) {
+  const std::size_t limit = std::max<std::size_t>(1, key.size() / 3);
+  std::string best;
+  std::size_t best_edits = limit + 1;
+  for (const auto& [k, v] : known) {
+    const std::size_t e = edits(key, k);
+    if (e < best_edits) best = k, best_edits = e;
+  }
+  return best.empty() ? "" : " (did you mean " + best + "?)";
+}
+
+} // namespace
+
 void Scene::reject_unused() const {
   std::vector<std::string> keys;
   collect_keys(table_, "", keys);
   std::string unknown;
   for (const std::string& k : keys)
-    if (!used_.count(k)) unknown += (unknown.empty() ? "" : ", ") + k;
+    if (!used_.count(k)) unknown += (unknown.empty() ? "" : ", ") + k + nearest_key(k, used_);
   if (unknown.empty()) return;
   std::string known;
   for (const auto& [k, v] : used_)

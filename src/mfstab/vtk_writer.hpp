@@ -16,9 +16,17 @@ struct VtkField {
   std::vector<double> values; // points x components
 };
 
-/// Writes points (3D coordinates, m) with point data.
+/// Writes points (3D coordinates, m) with point data, one vertex cell per point.
 void write_vtu(const std::string& path, const std::vector<Eigen::Vector3d>& points,
                const std::vector<VtkField>& fields);
+
+/// Cells of a .vtu, each its point indices: 1 (vertex), 2 (line), 3 (triangle), 4 (tetrahedron).
+using VtkCells = std::vector<std::vector<int>>;
+/// The same with the given cells (empty: one vertex per point), so that ParaView draws a surface,
+/// and FieldData, one number per (name, value), for what belongs to the whole file.
+void write_vtu(const std::string& path, const std::vector<Eigen::Vector3d>& points,
+               const std::vector<VtkField>& fields, const VtkCells& cells,
+               const std::vector<std::pair<std::string, double>>& field_data = {});
 
 /// Writes a .pvd collection: (time in s, file name relative to the .pvd).
 void write_pvd(const std::string& path, const std::vector<std::pair<double, std::string>>& steps);
