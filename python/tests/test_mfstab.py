@@ -270,3 +270,20 @@ def test_examples_draw(tmp_path, script):
                        capture_output=True, text=True)
     assert r.returncode == 0, r.stderr
     assert out.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n" and out.stat().st_size > 10000
+
+
+def test_modes_of_a_mesh_equal_the_cli_and_write_its_triangles(tmp_path):
+    mesh = str(SOURCE / "analysis/meshes/plate_with_hole.msh")
+    r = mfstab.modes(mesh=mesh, modes=5, output=str(tmp_path / "py"))
+    cli("modes", "--mesh", mesh, "--modes", 5, "--output", tmp_path / "cli")
+    with open(tmp_path / "cli/modes.csv") as f:
+        rows = list(csv.DictReader(f))
+    assert [row["kind"] for row in rows] == r["kind"] and r["kind"][:3] == ["rigid"] * 3
+    elastic = [float(row["omega2_re"]) for row in rows[3:]]
+    assert close(r["omega2_rad2_per_s2"].real[3:], elastic)
+    assert r["verdict"] == "stable" and r["expected_rigid_modes"] == 3
+    vtu = (tmp_path / "py/mode_003.vtu").read_text()
+    cells = re.search(r'NumberOfCells="(\d+)"', vtu).group(1)
+    points = re.search(r'NumberOfPoints="(\d+)"', vtu).group(1)
+    assert "<FieldData>" in vtu and int(cells) > int(points) == len(r["positions_m"])  # triangles
+    assert f'NumberOfCells="{cells}"' in (tmp_path / "cli/mode_003.vtu").read_text()
