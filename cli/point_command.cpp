@@ -55,9 +55,9 @@ public:
     std::vector<CellPointState<2>> points;
     if (res.verdict != Verdict::degenerate) points = cell_point_states<2>(spec, material, F);
     print_state(F, res, ex, points, spec);
-    if (res.verdict == Verdict::degenerate || (output_.empty() && plot_.empty())) return 0;
-
-    const BandPath path = band_path(analyser, F, path_points_);
+    if (output_.empty() && plot_.empty()) return 0;
+    const bool degenerate = res.verdict == Verdict::degenerate; // no branches: the record says why
+    const BandPath path = degenerate ? BandPath{} : band_path(analyser, F, path_points_);
     std::ostringstream csv;
     csv << "s,k1,k2,omega2_1,omega2_2,omega2_1_imag,omega2_2_imag,growth_rate\n";
     for (const BandSample& b : path.samples)
@@ -89,8 +89,9 @@ public:
          {"unit", "1/s"},
          {"meaning", "max Im omega of the two branches"}}};
     write_file_atomically(csv_path + ".json", j.dump(2) + "\n");
-    std::cout << "wrote " << csv_path << "\n";
-    if (!plot_.empty()) {
+    std::cout << "wrote " << csv_path << (degenerate ? " (no branches: degenerate)" : "") << ", "
+              << csv_path << ".json\n";
+    if (!plot_.empty() && !degenerate) {
       figures::plot_dispersion_branches(
           csv_path,
           to_string(spec.kernel.frame) + " kernel, " + to_string(spec.integration) +

@@ -18,6 +18,8 @@ fail=0
   { echo "FAILED: exact"; fail=1; }
 "$mfstab" point --kernel eulerian --lambda1 1.1 --points-per-leg 2 --output b.csv > point.txt 2>&1 ||
   { echo "FAILED: point"; fail=1; }
+"$mfstab" point --kernel eulerian --lambda1 2.6 --lambda2 0.6 --output d.csv > dpoint.txt 2>&1 ||
+  { echo "FAILED: point at a degenerate state"; fail=1; }
 "$mfstab" modes --mesh "$source_dir/analysis/meshes/plate_with_hole.msh" --modes 4 --output modes \
   > modes.txt 2>&1 || { echo "FAILED: modes"; cat modes.txt; fail=1; }
 "$mfstab" run "$source_dir/solver/scenes/periodic_patch.toml" --set patch.cells=4 \
@@ -68,6 +70,10 @@ m = re.search(r"min omega\^2 = ([-0-9.e+]+)", out)
 check("... its min omega^2 is the one printed", m and abs(float(m.group(1)) - p["min_omega2_rad2_per_s2"]) <= 1e-11 * abs(p["min_omega2_rad2_per_s2"]))
 check("... and it says whose instability (%s)" % p.get("instability_of"), p.get("instability_of") == "method")
 
+d = json.load(open("d.csv.json"))
+check("a degenerate point's record says why (%s)" % d.get("reason", "")[:50],
+      d["verdict"] == "degenerate" and "moment matrix" in d.get("reason", ""))
+check("... and its branch CSV is the header alone", len(open("d.csv").read().splitlines()) == 1)
 s = json.load(open("run/summary.json"))
 for key in ("version", "git_revision", "command_line"):
     check("summary.json records " + key, s.get(key))
