@@ -35,6 +35,20 @@ struct OverlayPanel {
 };
 void plot_boundary_overlay(const OverlayPanel& panel);
 
+/// A run's audited states (mfstab audit's audit_states.csv: time, frame, lambda1, lambda2, ...)
+/// as points over a stable-domain panel, coloured from blue (first frame) to red (last); states
+/// where the method alone is unstable are drawn as crosses; the window is the map's (states
+/// outside it are not drawn). Writes <stem>.png, .svg and .gp.
+void plot_states_over_domain(const DomainPanel& panel, const std::string& states_csv,
+                             double t_first, double t_last, double x0, double x1, double y0,
+                             double y1);
+
+/// The audit's history (columns time_s, max_growth_rate_1_s, unstable_fraction,
+/// method_only_fraction of a CSV): the largest growth rate and the unstable volume fractions
+/// against time. Writes <stem>.png, .svg and .gp.
+void plot_audit_history(const std::string& csv, const std::string& title,
+                        const std::string& output_stem);
+
 /// Dispersion branches along a path through the zone (mfstab point CSV): Re(omega^2) of each branch
 /// and the growth rate, against the path coordinate; writes <stem>.png, <stem>.svg, <stem>.gp.
 void plot_dispersion_branches(const std::string& csv, const std::string& title,

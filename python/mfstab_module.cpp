@@ -715,7 +715,8 @@ py::object run(const std::string& scene_file, py::object overrides, const py::kw
   py::object log = o.object("log");
   o.finish();
   Scene scene = Scene::from_file(scene_file);
-  for (const std::string& a : assignments(overrides, "overrides"))
+  opt.overrides = assignments(overrides, "overrides"); // recorded in summary.json
+  for (const std::string& a : opt.overrides)
     scene.set(a);
   // Ctrl-C: checked between steps through the progress callback, then a checkpoint and
   // KeyboardInterrupt (as SIGINT makes mfstab run checkpoint and exit 130)

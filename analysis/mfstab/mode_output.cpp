@@ -31,11 +31,11 @@ void write_modes(const std::string& dir, const ModesResult<2>& r, const Configur
     }
     char name[64];
     std::snprintf(name, sizeof name, "/mode_%03zu.vtu", m);
-    write_vtu(dir + name, pts, {re, im, id}, cells,
-              {{"mode", static_cast<double>(m)},
-               {"omega2_re_rad2_s2", md.omega2.real()},
-               {"omega2_im_rad2_s2", md.omega2.imag()},
-               {"omega2_over_omega0_sq", md.omega2.real() / r.omega0_sq}});
+    write_vtu_cells(dir + name, pts, {re, im, id}, cells,
+                    {{"mode", static_cast<double>(m)},
+                     {"omega2_re_rad2_s2", md.omega2.real()},
+                     {"omega2_im_rad2_s2", md.omega2.imag()},
+                     {"omega2_over_omega0_sq", md.omega2.real() / r.omega0_sq}});
     steps.emplace_back(static_cast<double>(m), name + 1);
   }
   write_pvd(dir + "/modes.pvd", steps);

@@ -21,11 +21,13 @@ void write_vtk_frame(const std::string& dir, long frame, const LeapfrogState& s,
     return p;
   };
   const auto& Fq = sys.quadrature_F();
-  // per-quadrature-point fields: F (3x3), det F, Cauchy stress (3x3), energy density
+  // per-quadrature-point fields: F (3x3), det F, Cauchy stress (3x3), energy density, and the
+  // reference volume (m^dim), which the stability audit weighs the points by
   auto qp_fields = [&](const std::vector<std::size_t>& qs) {
     VtkField F{"F", 9, {}}, J{"detF", 1, {}}, S{"cauchy_stress_Pa", 9, {}},
-        W{"energy_density_J_m3", 1, {}};
+        W{"energy_density_J_m3", 1, {}}, V{"reference_volume", 1, {}};
     for (std::size_t q : qs) {
+      V.values.push_back(m.quadrature[q].volume);
       const Mat3 F3 = embed_in_3d<dim, double>(Fq[q]);
       const Mat3 P3 = first_piola(mat, F3);
       const Mat3 sigma = P3 * F3.transpose() / F3.determinant();
@@ -35,7 +37,7 @@ void write_vtk_frame(const std::string& dir, long frame, const LeapfrogState& s,
       J.values.push_back(F3.determinant());
       W.values.push_back(strain_energy(mat, F3));
     }
-    return std::vector<VtkField>{F, J, S, W};
+    return std::vector<VtkField>{F, J, S, W, V};
   };
   std::vector<Eigen::Vector3d> pts;
   std::vector<std::size_t> particle_q(m.num_particles(), std::size_t(-1)), stress_q;
@@ -46,7 +48,7 @@ void write_vtk_frame(const std::string& dir, long frame, const LeapfrogState& s,
       particle_q[m.quadrature[q].particle] = q;
   }
   VtkField u{"displacement_m", 3, {}}, v{"velocity_m_s", 3, {}}, id{"particle_id", 1, {}},
-      vol{"volume_m" + std::to_string(dim), 1, {}}; // V^0_I: m_I = rho0 V^0_I
+      vol{"lumped_volume", 1, {}}; // V^0_I (m^dim): m_I = rho0 V^0_I
   for (std::size_t I = 0; I < m.num_particles(); ++I) {
     id.values.push_back(static_cast<double>(I));
     vol.values.push_back(m.mass_volume[I]);
@@ -73,14 +75,11 @@ void write_vtk_frame(const std::string& dir, long frame, const LeapfrogState& s,
   for (std::size_t q : stress_q)
     sp.push_back(to3(sys.force().template quadrature_position<double>(q, pos, cell_now)));
   std::snprintf(name, sizeof name, "stress_points_%06ld.vtu", frame);
-  std::vector<VtkField> sf = qp_fields(stress_q);
-  VtkField qid{"quadrature_point_id", 1, {}}, qvol{"volume_m" + std::to_string(dim), 1, {}};
-  for (std::size_t q : stress_q) {
+  std::vector<VtkField> sf = qp_fields(stress_q); // with reference_volume, V^S of eq. 8
+  VtkField qid{"quadrature_point_id", 1, {}};
+  for (std::size_t q : stress_q)
     qid.values.push_back(static_cast<double>(q));
-    qvol.values.push_back(m.quadrature[q].volume); // V^S of eq. 8
-  }
   sf.push_back(qid);
-  sf.push_back(qvol);
   write_vtu(dir + "/" + name, sp, sf);
   stress_series.emplace_back(s.t, name);
   write_pvd(dir + "/stress_points.pvd", stress_series);

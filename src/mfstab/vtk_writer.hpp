@@ -16,17 +16,23 @@ struct VtkField {
   std::vector<double> values; // points x components
 };
 
-/// Writes points (3D coordinates, m) with point data, one vertex cell per point.
+/// Writes points (3D coordinates, m) with point data, and optional field data (one number per
+/// name, e.g. the legend of an integer code: "verdict_2_unstable" = 2). `binary`: the arrays as
+/// VTK's inline base64 binary (exact, several times faster to write and to load; ParaView reads
+/// both) instead of ASCII text with 12 significant digits.
 void write_vtu(const std::string& path, const std::vector<Eigen::Vector3d>& points,
-               const std::vector<VtkField>& fields);
+               const std::vector<VtkField>& fields,
+               const std::vector<std::pair<std::string, double>>& field_data = {},
+               bool binary = false);
 
 /// Cells of a .vtu, each its point indices: 1 (vertex), 2 (line), 3 (triangle), 4 (tetrahedron).
 using VtkCells = std::vector<std::vector<int>>;
-/// The same with the given cells (empty: one vertex per point), so that ParaView draws a surface,
-/// and FieldData, one number per (name, value), for what belongs to the whole file.
-void write_vtu(const std::string& path, const std::vector<Eigen::Vector3d>& points,
-               const std::vector<VtkField>& fields, const VtkCells& cells,
-               const std::vector<std::pair<std::string, double>>& field_data = {});
+/// write_vtu with the given cells (empty: one vertex per point), so that ParaView draws a surface
+/// (a mesh's triangles under its mode shapes).
+void write_vtu_cells(const std::string& path, const std::vector<Eigen::Vector3d>& points,
+                     const std::vector<VtkField>& fields, const VtkCells& cells,
+                     const std::vector<std::pair<std::string, double>>& field_data = {},
+                     bool binary = false);
 
 /// Writes a .pvd collection: (time in s, file name relative to the .pvd).
 void write_pvd(const std::string& path, const std::vector<std::pair<double, std::string>>& steps);

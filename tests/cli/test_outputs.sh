@@ -82,8 +82,8 @@ frames = sorted(glob.glob("run/particles_*.vtu"))
 check("the run wrote particle frames", frames)
 if frames:
     names = [a.get("Name") for a in ET.parse(frames[0]).iter("DataArray")]
-    check("particle frames carry particle_id and volume_m2", "particle_id" in names and "volume_m2" in names)
-    vol = [a for a in ET.parse(frames[0]).iter("DataArray") if a.get("Name") == "volume_m2"][0]
+    check("particle frames carry particle_id and lumped_volume", "particle_id" in names and "lumped_volume" in names)
+    vol = [a for a in ET.parse(frames[0]).iter("DataArray") if a.get("Name") == "lumped_volume"][0]
     check("... the volumes are h^2 = 1e-6 m^2 on the centre lattice",
           all(abs(float(v) - 1e-6) < 1e-15 for v in vol.text.split()))
 
