@@ -12,6 +12,7 @@ endif()
 
 option(MFSTAB_WERROR "Treat warnings as errors (developer option)" OFF)
 option(MFSTAB_BUILD_TESTS "Build the Catch2 test suite" ON)
+option(MFSTAB_FUZZ "Build the libFuzzer targets (clang; scripts/run_fuzzers.sh)" OFF)
 option(MFSTAB_BUILD_PYTHON "Build the Python module (python/, pybind11)" ON)
 if(MFSTAB_BUILD_PYTHON)
   # the static libraries are linked into the Python module, a shared object
@@ -93,6 +94,9 @@ if(MFSTAB_BUILD_TESTS)
   find_package(Catch2 REQUIRED)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(MFSTAB_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()
 if(MFSTAB_BUILD_PYTHON)
   add_subdirectory(python) # after enable_testing(): its pytest suite is a ctest test
