@@ -2,6 +2,7 @@
 #include "command.hpp"
 #include "map_job.hpp"
 #include "options.hpp"
+#include "progress.hpp"
 
 #include "mfstab/timing.hpp"
 
@@ -30,19 +31,22 @@ public:
     if (!(density_ > 0.0)) throw InvalidInput("density = " + num(density_) + ": must be > 0");
     const MapRequest request = map_grid_.to_request();
     const auto t0 = Clock::now();
-    const StabilityMap map = compute_map(
-        request, [&](const Mat<2>& F) { return exact_state<2>(material, density_, F); });
+    Progress bar("exact map", long(request.lambda1.n) * request.lambda2.n);
+    const StabilityMap map = compute_map(request, [&](const Mat<2>& F) {
+      StateResult<2> x = exact_state<2>(material, density_, F);
+      bar.tick();
+      return x;
+    });
+    bar.finish();
     nlohmann::json j = provenance(invocation_.argc, invocation_.argv);
     j["what"] =
         "material (PDE) stable domain: least eigenvalue of the acoustic tensor over directions";
     j["material"] = to_json(material);
     j["density_kg_m3"] = density_;
     j["grid"] = to_json(request);
-    j["columns"] = {{"min_omega2", "min over N of Q(N)/rho0, m^2/s^2 (omega^2 per kappa^2)"},
-                    {"growth_rate", "sqrt(-min Q/rho0), m/s (Im omega per kappa)"},
-                    {"k1,k2", "critical unit direction N"}};
+    j["columns"] = exact_columns(request);
     j["seconds"] = seconds_since(t0);
-    write_map(output_, map, j);
+    write_map(output_, map, j, exact_csv_header(request));
     std::cout << "exact: " << map.states.size() << " states, " << map.count(Verdict::unstable)
               << " unstable; wrote " << output_ << "\n";
     return 0;

@@ -1,6 +1,7 @@
 #include "map_job.hpp"
 
 #include "options.hpp"
+#include "progress.hpp"
 
 #include "mfstab/timing.hpp"
 
@@ -80,7 +81,16 @@ MapRun run_method_map(const DiscretisationSpec& spec, const Material& material,
   MapRun r;
   const auto t0 = std::chrono::steady_clock::now();
   const MapStates states = map_states(spec, material, options, request.lambda3);
-  r.map = compute_map(request, states.method);
+  // a terminal bar over the grid's states; the boundary's bisections follow as a count
+  const auto [row0, row1] = request.tile_rows();
+  Progress bar(to_string(spec.kernel.frame) + " map", long(row1 - row0) * request.lambda1.n);
+  const StateFunction& method = states.method;
+  r.map = compute_map(request, [&](const Mat<2>& F) {
+    StateResult<2> x = method(F);
+    bar.tick();
+    return x;
+  });
+  bar.finish();
   r.seconds = seconds_since(t0);
   if (request.tile_count > 1) return r; // compared with the exact domain once merged
   const auto t1 = std::chrono::steady_clock::now();
@@ -125,11 +135,17 @@ void write_all_or_nothing(const std::vector<std::pair<std::string, std::string>>
 } // namespace
 
 // Writes <csv>, <csv stem>_boundary.csv and <csv>.json, all or none.
-void write_map(const std::string& csv, const StabilityMap& map, nlohmann::json sidecar) {
+void write_map(const std::string& csv, const StabilityMap& map, nlohmann::json sidecar,
+               const std::string& header) {
   sidecar["outputs"] = {{"states", csv}, {"boundary", boundary_path(csv)}};
   sidecar["verdict_counts"] = verdict_counts(map);
   sidecar["boundary_segments"] = map.boundary.size();
-  write_all_or_nothing({{csv, map_csv(map)},
+  if (!sidecar.contains("columns")) sidecar["columns"] = map_columns(map.request);
+  if (map.count(Verdict::degenerate) > 0) {
+    sidecar["degenerate_states"] = degenerate_states(map);
+    sidecar["degenerate_states_note"] = "the first 1000 degenerate states with the reason of each";
+  }
+  write_all_or_nothing({{csv, map_csv(map, header)},
                         {boundary_path(csv), boundary_csv(map)},
                         {csv + ".json", sidecar.dump(2) + "\n"}});
 }
@@ -329,6 +345,51 @@ JoinedTiles join_tiles(const std::vector<std::string>& paths, int threads) {
   if (row != map.states.size())
     throw InvalidInput("tiles hold " + std::to_string(row) + " states, the grid " +
                        std::to_string(map.states.size()));
+  return out;
+}
+
+} // namespace mfstab::cli
+
+namespace mfstab::cli {
+
+LoadedMap load_map(const std::string& path, int threads) {
+  LoadedMap out;
+  out.csv = path;
+  const std::string json = path + ".json";
+  std::ifstream side(json);
+  if (!side) throw InvalidInput("map '" + path + "' has no sidecar '" + json + "'");
+  try {
+    out.sidecar = nlohmann::json::parse(side);
+  } catch (const nlohmann::json::parse_error& e) {
+    throw InvalidInput("sidecar '" + json + "' is not valid JSON (byte " + std::to_string(e.byte) +
+                       ")");
+  }
+  if (out.sidecar.is_object() && out.sidecar.contains("tile"))
+    throw InvalidInput("'" + path + "' is one tile of a map: join the tiles with mfstab merge");
+  out.spec = record(out.sidecar, "discretisation", json, spec_from_json);
+  out.material = record(out.sidecar, "material", json, material_from_json);
+  out.options = record(out.sidecar, "analysis", json, options_from_json);
+  out.map.request = record(out.sidecar, "grid", json, [&](const nlohmann::json& g) {
+    MapRequest r = request_from_json(g);
+    r.threads = threads;
+    r.validate();
+    return r;
+  });
+  const MapRequest& request = out.map.request;
+  out.map.states.resize(static_cast<std::size_t>(request.lambda1.n) * request.lambda2.n);
+  std::ifstream in(path);
+  if (!in) throw InvalidInput("cannot read map '" + path + "'");
+  std::string head, rows, line;
+  std::getline(in, head);
+  if (head != map_csv_header(request))
+    throw InvalidInput("map '" + path + "', line 1: expected the header " +
+                       map_csv_header(request));
+  while (std::getline(in, line))
+    rows += line + "\n";
+  const std::size_t n = read_verdicts(rows, out.map, 0, "map '" + path + "'", 2);
+  if (n != out.map.states.size())
+    throw InvalidInput("map '" + path + "' holds " + std::to_string(n) + " states, its grid " +
+                       std::to_string(out.map.states.size()));
   return out;
 }
 

@@ -34,8 +34,11 @@ struct MapRun {
 MapRun run_method_map(const DiscretisationSpec& spec, const Material& material,
                       const StabilityOptions& options, const MapRequest& request);
 
-/// Writes <csv>, <csv stem>_boundary.csv and <csv>.json.
-void write_map(const std::string& csv, const StabilityMap& map, nlohmann::json sidecar);
+/// Writes <csv>, <csv stem>_boundary.csv and <csv>.json; the sidecar gains the CSV's column schema
+/// (map_columns, unless it has "columns") and the degenerate states with their reasons. `header`
+/// replaces map_csv_header (mfstab exact's own names).
+void write_map(const std::string& csv, const StabilityMap& map, nlohmann::json sidecar,
+               const std::string& header = "");
 
 /// Reads the verdicts of CSV state rows (no header) into map.states from index `row` on; returns
 /// the index after the last. Each row must be a row of map_csv for the grid state at its index:
@@ -72,5 +75,18 @@ struct JoinedTiles {
 
 /// Throws InvalidInput naming the tile and what is wrong with it.
 JoinedTiles join_tiles(const std::vector<std::string>& paths, int threads);
+
+/// A whole map written by mfstab map (or merge), read back with its sidecar's records: the
+/// verdicts of every state (the other columns are not read; no boundary). Throws InvalidInput
+/// naming the file for a missing or bad sidecar, a tile, or a row that is not the grid's.
+struct LoadedMap {
+  std::string csv;
+  nlohmann::json sidecar;
+  StabilityMap map;
+  DiscretisationSpec spec;
+  Material material;
+  StabilityOptions options;
+};
+LoadedMap load_map(const std::string& path, int threads = 0);
 
 } // namespace mfstab::cli

@@ -1,6 +1,7 @@
 // mfstab run: explicit dynamics of a scene file; a periodic patch is checked against the
 // dispersion prediction (the twin check). SIGINT/SIGTERM write a checkpoint; a rerun resumes.
 #include "command.hpp"
+#include "output.hpp"
 
 #include "mfstab/audit.hpp"
 #include "mfstab/twin_check.hpp"
@@ -61,7 +62,7 @@ public:
     if (::isatty(2)) opt.progress = progress_bar;
     std::signal(SIGINT, request_stop);
     std::signal(SIGTERM, request_stop);
-    const RunResult r = run_scene_with_twin_check(std::move(scene), opt);
+    RunResult r = run_scene_with_twin_check(std::move(scene), opt);
     std::signal(SIGINT, SIG_DFL);
     std::signal(SIGTERM, SIG_DFL);
     if (r.status == RunResult::Status::dry_run) {
@@ -72,6 +73,7 @@ public:
       std::cerr << "mfstab: " << r.message << "\n";
       return 130;
     }
+    record_provenance(r.summary);
     print_summary(r.summary);
     if (r.status == RunResult::Status::fault) {
       std::cerr << "mfstab: " << r.message << "\n";
@@ -120,6 +122,17 @@ private:
     }
     std::cout << "preflight: no method-only instability\n";
     return 0;
+  }
+
+  // summary.json (written by the library) gains the program's version, git revision and command
+  // line, as every sidecar of the program records them.
+  void record_provenance(nlohmann::json& summary) const {
+    const nlohmann::json p = provenance(invocation_.argc, invocation_.argv);
+    for (const char* key : {"program", "version", "git_revision", "command_line", "created_utc"})
+      summary[key] = p[key];
+    if (!summary.contains("output_dir")) return;
+    write_file_atomically(summary["output_dir"].get<std::string>() + "/summary.json",
+                          summary.dump(2) + "\n");
   }
 
   static void progress_bar(double f) {

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace mfstab::figures {
@@ -20,6 +21,19 @@ struct DomainPanel {
 
 /// A stable-domain panel: verdicts as a coloured image, method and exact boundaries as curves.
 void plot_stable_domain(const DomainPanel& panel);
+
+/// Several maps' boundaries over one exact material domain (mfstab compare).
+struct OverlayPanel {
+  std::string title;
+  std::string exact_csv;          // the exact map's states (mfstab map format): its domain shaded
+  std::string exact_boundary_csv; // drawn dashed; empty: none
+  /// (legend label, boundary CSV); an empty file name draws only the legend entry
+  std::vector<std::pair<std::string, std::string>> boundaries;
+  std::string output_stem;
+  std::string xlabel = "lambda_1", ylabel = "lambda_2";
+  bool equal_aspect = true;
+};
+void plot_boundary_overlay(const OverlayPanel& panel);
 
 /// A run's audited states (mfstab audit's audit_states.csv: time, frame, lambda1, lambda2, ...)
 /// as points over a stable-domain panel, coloured from blue (first frame) to red (last); states

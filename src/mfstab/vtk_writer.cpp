@@ -52,7 +52,14 @@ std::string base64_block(const std::vector<T>& values) {
 void write_vtu(const std::string& path, const std::vector<Eigen::Vector3d>& points,
                const std::vector<VtkField>& fields,
                const std::vector<std::pair<std::string, double>>& field_data, bool binary) {
+  write_vtu_cells(path, points, fields, {}, field_data, binary);
+}
+
+void write_vtu_cells(const std::string& path, const std::vector<Eigen::Vector3d>& points,
+                     const std::vector<VtkField>& fields, const VtkCells& cells,
+                     const std::vector<std::pair<std::string, double>>& field_data, bool binary) {
   const std::size_t n = points.size();
+  const std::size_t n_cells = cells.empty() ? n : cells.size();
   const char* format = binary ? "binary" : "ascii";
   std::ostringstream s;
   s.precision(12);
@@ -66,7 +73,7 @@ void write_vtu(const std::string& path, const std::vector<Eigen::Vector3d>& poin
         << "\" NumberOfTuples=\"1\" format=\"ascii\">" << value << "</DataArray>\n";
     s << "</FieldData>\n";
   }
-  s << "<Piece NumberOfPoints=\"" << n << "\" NumberOfCells=\"" << n << "\">\n<PointData>\n";
+  s << "<Piece NumberOfPoints=\"" << n << "\" NumberOfCells=\"" << n_cells << "\">\n<PointData>\n";
   auto doubles = [&](const std::vector<double>& v) {
     if (binary) {
       s << base64_block(v);
@@ -96,11 +103,27 @@ void write_vtu(const std::string& path, const std::vector<Eigen::Vector3d>& poin
   for (const auto& p : points)
     xyz.insert(xyz.end(), {p(0), p(1), p(2)});
   doubles(xyz);
-  // one vertex cell per point
-  std::vector<std::int64_t> connectivity(n), offsets(n);
-  std::vector<std::uint8_t> types(n, 1); // VTK_VERTEX
-  for (std::size_t i = 0; i < n; ++i)
-    connectivity[i] = std::int64_t(i), offsets[i] = std::int64_t(i + 1);
+  // the cells given, or one vertex cell per point
+  std::vector<std::int64_t> connectivity, offsets;
+  std::vector<std::uint8_t> types;
+  if (cells.empty()) {
+    connectivity.resize(n), offsets.resize(n), types.assign(n, 1); // VTK_VERTEX
+    for (std::size_t i = 0; i < n; ++i)
+      connectivity[i] = std::int64_t(i), offsets[i] = std::int64_t(i + 1);
+  }
+  for (const auto& c : cells) {
+    if (c.empty() || c.size() > 4)
+      throw std::invalid_argument("VTK cell of " + std::to_string(c.size()) + " points");
+    for (int i : c) {
+      if (i < 0 || static_cast<std::size_t>(i) >= n)
+        throw std::invalid_argument("VTK cell names point " + std::to_string(i) + " of " +
+                                    std::to_string(n));
+      connectivity.push_back(i);
+    }
+    offsets.push_back(std::int64_t(connectivity.size()));
+    // VTK_VERTEX 1, VTK_LINE 3, VTK_TRIANGLE 5, VTK_TETRA 10
+    types.push_back(c.size() == 1 ? 1 : c.size() == 2 ? 3 : c.size() == 3 ? 5 : 10);
+  }
   auto integers = [&](const auto& v) {
     if (binary) {
       s << base64_block(v);

@@ -25,6 +25,15 @@ void write_vtu(const std::string& path, const std::vector<Eigen::Vector3d>& poin
                const std::vector<std::pair<std::string, double>>& field_data = {},
                bool binary = false);
 
+/// Cells of a .vtu, each its point indices: 1 (vertex), 2 (line), 3 (triangle), 4 (tetrahedron).
+using VtkCells = std::vector<std::vector<int>>;
+/// write_vtu with the given cells (empty: one vertex per point), so that ParaView draws a surface
+/// (a mesh's triangles under its mode shapes).
+void write_vtu_cells(const std::string& path, const std::vector<Eigen::Vector3d>& points,
+                     const std::vector<VtkField>& fields, const VtkCells& cells,
+                     const std::vector<std::pair<std::string, double>>& field_data = {},
+                     bool binary = false);
+
 /// Writes a .pvd collection: (time in s, file name relative to the .pvd).
 void write_pvd(const std::string& path, const std::vector<std::pair<double, std::string>>& steps);
 
