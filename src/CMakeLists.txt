@@ -12,7 +12,9 @@ add_library(mfstab_core
   mfstab/gmsh_reader.cpp
   mfstab/arrangement.cpp
   mfstab/discretisation.cpp
-  mfstab/internal_force.cpp)
+  mfstab/internal_force.cpp
+  mfstab/j2_plasticity.cpp
+  mfstab/history_material.cpp)
 add_library(mfstab::core ALIAS mfstab_core)
 set_target_properties(mfstab_core PROPERTIES EXPORT_NAME core) # mfstab::core when installed
 target_include_directories(mfstab_core PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>

@@ -161,11 +161,13 @@ TEST_CASE("a checkpoint carries a version and a checksum") {
   c.x = Eigen::VectorXd::LinSpaced(5, 0.0, 1.0), c.v = c.x, c.a = c.x;
   c.scalars = {1.0, 2.0};
   c.texts = {"a,b\n"};
+  c.history = {1.0, 0.0, 0.5};
   save_checkpoint(p, c);
   const Checkpoint back = load_checkpoint(p);
   CHECK(back.x == c.x);
   CHECK(back.texts == c.texts);
-  CHECK(slurp(p).substr(0, 8) == "MFSTCK02");
+  CHECK(back.history == c.history);
+  CHECK(slurp(p).substr(0, 8) == "MFSTCK03");
   std::string bytes = slurp(p);
   bytes[60] ^= 1; // one bit of x
   std::ofstream(p, std::ios::binary) << bytes;

@@ -16,9 +16,10 @@ namespace mfstab {
 
 namespace {
 
-// Format version 02: "MFSTCK02", the payload, then the FNV-1a 64-bit hash of everything after
-// the magic. Version 01 (no hash) is still read, so an interrupted run of an older build resumes.
-constexpr char magic[8] = {'M', 'F', 'S', 'T', 'C', 'K', '0', '2'};
+// Format version 03: "MFSTCK03", the payload (version 02's, then the history), then the FNV-1a
+// 64-bit hash of everything after the magic. Versions 02 (no history) and 01 (no hash) are still
+// read, so an interrupted run of an older build resumes.
+constexpr char magic[8] = {'M', 'F', 'S', 'T', 'C', 'K', '0', '3'};
 
 std::uint64_t fnv1a(const char* p, std::size_t n) {
   std::uint64_t h = 1469598103934665603ull;
@@ -116,6 +117,7 @@ void save_checkpoint(const std::string& path, const Checkpoint& c) {
   put_u64(o, c.texts.size());
   for (const auto& s : c.texts)
     put_str(o, s);
+  put_vec(o, c.history.data(), c.history.size());
   std::string bytes = o.str();
   const std::uint64_t h = fnv1a(bytes.data() + sizeof magic, bytes.size() - sizeof magic);
   bytes.append(reinterpret_cast<const char*>(&h), sizeof h);
@@ -127,9 +129,9 @@ Checkpoint load_checkpoint(const std::string& path) {
   if (!file) throw std::runtime_error("cannot read checkpoint '" + path + "'");
   std::string bytes((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
   const std::string head = bytes.substr(0, 8);
-  if (head != std::string(magic, 8) && head != "MFSTCK01")
-    throw InvalidInput("'" + path + "' is not an mfstab checkpoint (no MFSTCK01/02 header)");
-  if (head == std::string(magic, 8)) {
+  if (head != std::string(magic, 8) && head != "MFSTCK02" && head != "MFSTCK01")
+    throw InvalidInput("'" + path + "' is not an mfstab checkpoint (no MFSTCK01/02/03 header)");
+  if (head != "MFSTCK01") {
     std::uint64_t h = 0;
     if (bytes.size() < 16) throw InvalidInput("checkpoint '" + path + "' is truncated");
     std::copy_n(bytes.data() + bytes.size() - 8, 8, reinterpret_cast<char*>(&h));
@@ -159,6 +161,7 @@ Checkpoint load_checkpoint(const std::string& path) {
   const std::uint64_t nt = get_count(in, 8, "texts");
   for (std::uint64_t k = 0; k < nt; ++k)
     c.texts.push_back(get_str(in));
+  if (head == std::string(magic, 8)) c.history = get_vec(in);
   return c;
 }
 

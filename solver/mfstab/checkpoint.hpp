@@ -18,10 +18,12 @@ struct Checkpoint {
   std::vector<double> scalars;             // run-specific accumulators
   std::vector<std::vector<double>> series; // run-specific recorded series
   std::vector<std::string> texts;          // run-specific text (CSV rows, file lists)
+  std::vector<double> history;             // committed quadrature-point history (version 03)
 };
 
 void save_checkpoint(const std::string& path, const Checkpoint& c);
-/// Format version 02 ends in an FNV-1a checksum of its contents; version 01 (no checksum) is read.
+/// Format version 03 (02 and the history) ends in an FNV-1a checksum of its contents; versions 02
+/// (no history) and 01 (no checksum) are read.
 /// Throws InvalidInput naming the file and byte offset if it is not a checkpoint of this format,
 /// or its checksum does not match
 /// (a size announced beyond the end of the file is refused before anything is allocated).

@@ -37,6 +37,9 @@ ParticleSystem<dim>::ParticleSystem(InternalForce<dim> force, double density,
   }
   prescribed_.assign(size(), 0);
   f_ext_ = Eigen::VectorXd::Zero(size());
+  f_wall_ = Eigen::VectorXd::Zero(size());
+  committed_history_ = force_.initial_history();
+  trial_history_ = committed_history_;
   reaction_ = Eigen::VectorXd::Zero(size());
   cfg_.cell_deformation = cell_deformation_;
   cfg_.x.resize(m.num_particles());
@@ -73,6 +76,39 @@ void ParticleSystem<dim>::add_load(NodalLoad l) {
 }
 
 template <int dim>
+void ParticleSystem<dim>::add_rigid_wall(RigidWall w) {
+  if (w.component < 0 || w.component >= dim)
+    throw InvalidInput("rigid wall normal to component " + std::to_string(w.component) +
+                       ": allowed 0 to " + std::to_string(dim - 1));
+  if (w.side != 1 && w.side != -1)
+    throw InvalidInput("rigid wall side " + std::to_string(w.side) + ": allowed +1, -1");
+  if (!(w.frequency > 0.0) || !std::isfinite(w.frequency))
+    throw InvalidInput("rigid wall frequency " + num(w.frequency) + " rad/s: must be > 0");
+  walls_.push_back(w);
+  wall_force_.assign(walls_.size(), 0.0);
+}
+
+template <int dim>
+void ParticleSystem<dim>::set_committed_history(const std::vector<double>& h) {
+  if (h.size() != committed_history_.size())
+    throw InvalidInput("history of " + std::to_string(h.size()) + " numbers; this model holds " +
+                       std::to_string(committed_history_.size()));
+  committed_history_ = h;
+}
+
+template <int dim>
+void ParticleSystem<dim>::accept_step() {
+  committed_history_ = trial_history_;
+}
+
+template <int dim>
+double ParticleSystem<dim>::equivalent_plastic_strain(std::size_t q) const {
+  const HistoryMaterial* hm = force_.history_material();
+  if (hm == nullptr || trial_history_.empty()) return 0.0;
+  return hm->equivalent_plastic_strain(trial_history_.data() + q * hm->history_size());
+}
+
+template <int dim>
 Configuration<dim> ParticleSystem<dim>::configuration(const Eigen::VectorXd& x) const {
   Configuration<dim> c;
   c.cell_deformation = cell_deformation_;
@@ -95,7 +131,25 @@ template <int dim>
 void ParticleSystem<dim>::acceleration(double t, const Eigen::VectorXd& x, Eigen::VectorXd& a) {
   for (std::size_t I = 0; I < cfg_.x.size(); ++I)
     cfg_.x[I] = x.template segment<dim>(I * dim);
-  force_.assemble(cfg_, f_int_, &F_q_, nullptr, &workspace_, threads_);
+  force_.assemble(cfg_, f_int_, &F_q_, &P_q_, &workspace_, threads_, &committed_history_,
+                  &trial_history_);
+  // rigid walls: f = k_I p along the normal while the particle penetrates by p > 0
+  f_wall_.setZero();
+  wall_energy_ = 0.0;
+  for (std::size_t w = 0; w < walls_.size(); ++w) {
+    const RigidWall& wall = walls_[w];
+    const double omega2 = wall.frequency * wall.frequency;
+    wall_force_[w] = 0.0;
+    for (std::size_t I = 0; I < cfg_.x.size(); ++I) {
+      const int i = int(I) * dim + wall.component;
+      const double p = wall.penetration(x(i));
+      if (!(p > 0.0)) continue;
+      const double k = mass_(i) * omega2;
+      f_wall_(i) += wall.side * k * p;
+      wall_force_[w] += k * p;
+      wall_energy_ += 0.5 * k * p * p;
+    }
+  }
   f_ext_.setZero();
   for (const NodalLoad& l : loads_) {
     const double f = l.force(t);
@@ -104,23 +158,43 @@ void ParticleSystem<dim>::acceleration(double t, const Eigen::VectorXd& x, Eigen
   }
   a.resize(size());
   for (int i = 0; i < size(); ++i)
-    a(i) = (f_ext_(i) - f_int_[i / dim](i % dim)) / mass_(i);
+    a(i) = (f_ext_(i) + f_wall_(i) - f_int_[i / dim](i % dim)) / mass_(i);
   reaction_.setZero();
   for (const VelocityCondition& c : velocity_)
     for (int I : c.particles) {
       const int i = I * dim + c.component;
       a(i) = c.acceleration(t);
-      reaction_(i) = mass_(i) * a(i) - (f_ext_(i) - f_int_[I](c.component));
+      reaction_(i) = mass_(i) * a(i) - (f_ext_(i) + f_wall_(i) - f_int_[I](c.component));
     }
 }
 
 template <int dim>
-double ParticleSystem<dim>::stored_energy() const {
+double ParticleSystem<dim>::elastic_energy() const {
   double E = 0.0;
   const auto& qs = force_.model().quadrature;
-  for (std::size_t q = 0; q < qs.size() && q < F_q_.size(); ++q)
-    E += qs[q].volume * strain_energy(force_.material(), embed_in_3d<dim, double>(F_q_[q]));
+  const HistoryMaterial* hm = force_.history_material();
+  for (std::size_t q = 0; q < qs.size() && q < F_q_.size(); ++q) {
+    const Mat3 F3 = embed_in_3d<dim, double>(F_q_[q]);
+    E += qs[q].volume * (hm ? hm->elastic_energy(F3, trial_history_.data() + q * hm->history_size())
+                            : strain_energy(force_.material(), F3));
+  }
   return E;
+}
+
+template <int dim>
+double ParticleSystem<dim>::plastic_work() const {
+  const HistoryMaterial* hm = force_.history_material();
+  if (hm == nullptr) return 0.0;
+  double W = 0.0;
+  const auto& qs = force_.model().quadrature;
+  for (std::size_t q = 0; q < qs.size() && q < F_q_.size(); ++q)
+    W += qs[q].volume * hm->plastic_work(trial_history_.data() + q * hm->history_size());
+  return W;
+}
+
+template <int dim>
+double ParticleSystem<dim>::stored_energy() const {
+  return elastic_energy() + plastic_work() + wall_energy_;
 }
 
 template <int dim>

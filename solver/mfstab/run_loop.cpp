@@ -26,6 +26,7 @@ double RunLoop<dim>::kinetic() const {
 template <int dim>
 void RunLoop<dim>::start() {
   integrator_.start(sys_, s_);
+  sys_.accept_step();
   power_prev_ = sys_.external_power(s_.v);
   energy0_ = kinetic() + sys_.stored_energy();
   obs_.record(s_, sys_);
@@ -53,6 +54,7 @@ void RunLoop<dim>::resume() {
   particle_series_ = split_series(c.texts.at(1));
   stress_series_ = split_series(c.texts.at(2));
   obs_.load(c);
+  sys_.set_committed_history(c.history);
   Eigen::VectorXd a_check;
   sys_.acceleration(s_.t, s_.x, a_check); // refresh the system's fields at x; a is kept as saved
   if (options_.log)
@@ -66,6 +68,7 @@ void RunLoop<dim>::save_checkpoint() const {
   c.step = s_.step, c.t = s_.t, c.dt = setup_.dt, c.x = s_.x, c.v = s_.v, c.a = s_.a;
   c.scalars = {work_, power_prev_, energy0_, max_energy_error_, double(frame_), energy_scale_};
   c.texts = {csv_, join_series(particle_series_), join_series(stress_series_)};
+  c.history = sys_.committed_history();
   obs_.save(c);
   mfstab::save_checkpoint(checkpoint_path_, c);
 }
@@ -148,6 +151,7 @@ RunResult RunLoop<dim>::run(nlohmann::json summary) {
       summary["fault"] = result.message;
       break;
     }
+    sys_.accept_step(); // the step is good: commit the quadrature points' history
     accumulate_work();
     obs_.record(s_, sys_);
     t_step += seconds_since(t0);

@@ -14,6 +14,7 @@ void write_vtk_frame(const std::string& dir, long frame, const LeapfrogState& s,
                      FrameSeries& stress_series) {
   const ParticleModel<dim>& m = sys.force().model();
   const Material& mat = sys.force().material();
+  const HistoryMaterial* hm = sys.force().history_material();
   auto to3 = [](const auto& v) {
     Eigen::Vector3d p = Eigen::Vector3d::Zero();
     for (int a = 0; a < dim; ++a)
@@ -21,21 +22,28 @@ void write_vtk_frame(const std::string& dir, long frame, const LeapfrogState& s,
     return p;
   };
   const auto& Fq = sys.quadrature_F();
-  // per-quadrature-point fields: F (3x3), det F, Cauchy stress (3x3), energy density
+  const auto& Pq = sys.quadrature_P();
+  // per-quadrature-point fields: F (3x3), det F, Cauchy stress (3x3), energy density and, with a
+  // history material, the equivalent plastic strain
   auto qp_fields = [&](const std::vector<std::size_t>& qs) {
     VtkField F{"F", 9, {}}, J{"detF", 1, {}}, S{"cauchy_stress_Pa", 9, {}},
-        W{"energy_density_J_m3", 1, {}};
+        W{"energy_density_J_m3", 1, {}}, E{"equivalent_plastic_strain", 1, {}};
     for (std::size_t q : qs) {
       const Mat3 F3 = embed_in_3d<dim, double>(Fq[q]);
-      const Mat3 P3 = first_piola(mat, F3);
+      const double* h = hm ? sys.history().data() + q * hm->history_size() : nullptr;
+      const Mat3 P3 =
+          q < Pq.size() && dim == 3 ? embed_in_3d<dim, double>(Pq[q]) : first_piola(mat, F3);
       const Mat3 sigma = P3 * F3.transpose() / F3.determinant();
       for (int i = 0; i < 3; ++i)
         for (int j = 0; j < 3; ++j)
           F.values.push_back(F3(i, j)), S.values.push_back(sigma(i, j));
       J.values.push_back(F3.determinant());
-      W.values.push_back(strain_energy(mat, F3));
+      W.values.push_back(hm ? hm->elastic_energy(F3, h) : strain_energy(mat, F3));
+      if (hm) E.values.push_back(hm->equivalent_plastic_strain(h));
     }
-    return std::vector<VtkField>{F, J, S, W};
+    std::vector<VtkField> out{F, J, S, W};
+    if (hm) out.push_back(E);
+    return out;
   };
   std::vector<Eigen::Vector3d> pts;
   std::vector<std::size_t> particle_q(m.num_particles(), std::size_t(-1)), stress_q;

@@ -18,6 +18,10 @@ public:
   virtual void acceleration(double t, const Eigen::VectorXd& x, Eigen::VectorXd& a) = 0;
   /// Overwrites prescribed velocity components with their value at time t.
   virtual void constrain_velocity(double t, Eigen::VectorXd& v) = 0;
+  /// The state of the last acceleration() call is accepted as the new step: a system with
+  /// internal state (history variables) commits it here. The caller (the run loop) calls it once
+  /// per accepted step; evaluations between two calls never change the committed state.
+  virtual void accept_step() {}
 };
 
 } // namespace mfstab

@@ -149,6 +149,22 @@ InternalForce<dim>::InternalForce(ParticleModel<dim> model, KernelSettings setti
 }
 
 template <int dim>
+InternalForce<dim>::InternalForce(ParticleModel<dim> model, KernelSettings settings,
+                                  Material material, std::shared_ptr<const HistoryMaterial> history)
+    : InternalForce(std::move(model), settings, std::move(material)) {
+  history_ = std::move(history);
+}
+
+template <int dim>
+std::vector<double> InternalForce<dim>::initial_history() const {
+  const int n = history_size();
+  std::vector<double> h(model_.quadrature.size() * std::size_t(n));
+  for (std::size_t q = 0; q < model_.quadrature.size(); ++q)
+    history_->initial_history(h.data() + q * n);
+  return h;
+}
+
+template <int dim>
 double InternalForce<dim>::current_support_radius(const Mat<dim>& cell_deformation) const {
   return current_support_ratio<dim>(settings_, cell_deformation) * model_.spacing;
 }
@@ -170,7 +186,9 @@ std::vector<Vec<dim>> InternalForce<dim>::assemble(const Configuration<dim>& c) 
 template <int dim>
 void InternalForce<dim>::assemble(const Configuration<dim>& c, std::vector<Vec<dim>>& f,
                                   std::vector<Mat<dim>>* F_q, std::vector<Mat<dim>>* P_q,
-                                  AssemblyWorkspace<dim>* workspace, int threads) const {
+                                  AssemblyWorkspace<dim>* workspace, int threads,
+                                  const std::vector<double>* history_in,
+                                  std::vector<double>* history_out) const {
   if (c.x.size() != model_.X.size())
     throw InvalidInput("configuration has " + std::to_string(c.x.size()) +
                        " positions but the model has " + std::to_string(model_.X.size()) +
@@ -180,6 +198,17 @@ void InternalForce<dim>::assemble(const Configuration<dim>& c, std::vector<Vec<d
   const NeighbourSearch<dim>* s = search ? &*search : nullptr;
   auto pos = [&](int J) -> const Vec<dim>& { return c.x[J]; };
   const long nq = static_cast<long>(model_.quadrature.size());
+  const std::size_t nh = std::size_t(history_size());
+  if (nh > 0) {
+    if (history_in == nullptr || history_out == nullptr ||
+        history_in->size() != std::size_t(nq) * nh)
+      throw InvalidInput("material '" + history_->name() + "' has history: assemble needs " +
+                         std::to_string(std::size_t(nq) * nh) +
+                         " numbers of committed history and a buffer");
+    history_out->resize(std::size_t(nq) * nh);
+  }
+  auto h_in = [&](long q) { return nh ? history_in->data() + q * nh : nullptr; };
+  auto h_out = [&](long q) { return nh ? history_out->data() + q * nh : nullptr; };
   f.assign(model_.X.size(), Vec<dim>::Zero());
   if (F_q) F_q->resize(nq);
   if (P_q) P_q->resize(nq);
@@ -192,7 +221,7 @@ void InternalForce<dim>::assemble(const Configuration<dim>& c, std::vector<Vec<d
   if (workspace == nullptr || threads <= 1) {
     QuadratureContribution<dim, double> qc;
     for (long q = 0; q < nq; ++q) {
-      contribution<double>(q, pos, c, s, qc);
+      contribution<double>(q, pos, c, s, qc, h_in(q), h_out(q));
       add(q, qc);
     }
     return;
@@ -205,7 +234,7 @@ void InternalForce<dim>::assemble(const Configuration<dim>& c, std::vector<Vec<d
 #pragma omp parallel for schedule(static) num_threads(threads)
   for (long q = 0; q < nq; ++q) {
     try {
-      contribution<double>(q, pos, c, s, buffers[q]);
+      contribution<double>(q, pos, c, s, buffers[q], h_in(q), h_out(q));
     } catch (...) {
 #pragma omp critical(mfstab_assemble_failure)
       if (q < failed_at) failed_at = q, failure = std::current_exception(); // the first point fails

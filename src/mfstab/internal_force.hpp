@@ -50,6 +50,7 @@
 //   std::vector<Vec<2>> f = force.assemble(c);
 #pragma once
 
+#include "mfstab/history_material.hpp"
 #include "mfstab/kernel.hpp"
 #include "mfstab/material.hpp"
 #include "mfstab/neighbour_search.hpp"
@@ -58,6 +59,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 namespace mfstab {
@@ -135,10 +137,21 @@ class InternalForce {
 public:
   /// Precomputes the reference stencils; throws InvalidInput / DegenerateDiscretisation.
   InternalForce(ParticleModel<dim> model, KernelSettings settings, Material material);
+  /// With a history-dependent material (history_material.hpp): P_q = stress_update(F_q, h_q), the
+  /// point's history in and out of assemble(); `material` is then its elastic equivalent (what
+  /// the time-step estimate and wave speeds read).
+  InternalForce(ParticleModel<dim> model, KernelSettings settings, Material material,
+                std::shared_ptr<const HistoryMaterial> history);
 
   const ParticleModel<dim>& model() const { return model_; }
   const KernelSettings& settings() const { return settings_; }
   const Material& material() const { return material_; }
+  /// The history-dependent material, or null for a hyperelastic one.
+  const HistoryMaterial* history_material() const { return history_.get(); }
+  /// Numbers of history per quadrature point (0 for a hyperelastic material).
+  int history_size() const { return history_ ? history_->history_size() : 0; }
+  /// The virgin history of every quadrature point (empty for a hyperelastic material).
+  std::vector<double> initial_history() const;
   const ReferenceStencil<dim>& stencil(std::size_t q) const { return stencil_[q]; }
   /// Reference support radius R0 = ratio * h (m).
   double support_radius() const { return settings_.support_ratio * model_.spacing; }
@@ -156,37 +169,49 @@ public:
   /// The contribution of quadrature point q. `pos(J)` returns the current position of particle J as
   /// a Vec<dim, S>; `cfg` holds the same positions as doubles (for neighbour search and the cell);
   /// `search` is current_search(cfg) for the Eulerian kernel (ignored for the Lagrangian one).
+  /// With a history material, h_in is the point's committed history and h_out receives its
+  /// updated history (both needed, doubles only).
   template <class S, class Positions>
-  QuadratureContribution<dim, S> contribution(std::size_t q, const Positions& pos,
-                                              const Configuration<dim>& cfg,
-                                              const NeighbourSearch<dim>* search) const {
+  QuadratureContribution<dim, S>
+  contribution(std::size_t q, const Positions& pos, const Configuration<dim>& cfg,
+               const NeighbourSearch<dim>* search, const double* h_in = nullptr,
+               double* h_out = nullptr) const {
     QuadratureContribution<dim, S> out;
-    contribution<S>(q, pos, cfg, search, out);
+    contribution<S>(q, pos, cfg, search, out, h_in, h_out);
     return out;
   }
   /// The same, into `out`, reusing its storage (no allocation on the solver's hot path).
   template <class S, class Positions>
   void contribution(std::size_t q, const Positions& pos, const Configuration<dim>& cfg,
-                    const NeighbourSearch<dim>* search, QuadratureContribution<dim, S>& out) const;
+                    const NeighbourSearch<dim>* search, QuadratureContribution<dim, S>& out,
+                    const double* h_in = nullptr, double* h_out = nullptr) const;
 
   /// All internal forces f_int (eq. 8), one per particle.
   std::vector<Vec<dim>> assemble(const Configuration<dim>& c) const;
   /// The same into `f` (resized); with F_q / P_q non-null also the deformation gradient and first
   /// Piola-Kirchhoff stress at every quadrature point. With a workspace and threads > 1 the
   /// quadrature points are evaluated in parallel (OpenMP) and then added in their serial order, so
-  /// the forces are bit-identical for any thread count.
+  /// the forces are bit-identical for any thread count. With a history material, history_in
+  /// (committed, history_size() per point) is read and history_out (resized) written.
   void assemble(const Configuration<dim>& c, std::vector<Vec<dim>>& f,
                 std::vector<Mat<dim>>* F_q = nullptr, std::vector<Mat<dim>>* P_q = nullptr,
-                AssemblyWorkspace<dim>* workspace = nullptr, int threads = 1) const;
+                AssemblyWorkspace<dim>* workspace = nullptr, int threads = 1,
+                const std::vector<double>* history_in = nullptr,
+                std::vector<double>* history_out = nullptr) const;
 
 private:
   ParticleModel<dim> model_;
   KernelSettings settings_;
   Material material_;
+  std::shared_ptr<const HistoryMaterial> history_;
   std::vector<ReferenceStencil<dim>> stencil_;
   Mat<dim> cell_inverse_;
 
   std::string describe(std::size_t q) const;
+
+  /// P (3D) at F: the hyperelastic material, or the history material's stress update.
+  template <class S>
+  Mat<3, S> point_stress(const Mat<3, S>& F3, const double* h_in, double* h_out) const;
 
   /// eq. 15, Lagrangian kernel: F_q of point q for positions pos(J) (x: the same as doubles).
   template <class S, class Positions>
@@ -233,7 +258,8 @@ template <class S, class Positions>
 void InternalForce<dim>::contribution(std::size_t q, const Positions& pos,
                                       const Configuration<dim>& cfg,
                                       const NeighbourSearch<dim>* search,
-                                      QuadratureContribution<dim, S>& out) const {
+                                      QuadratureContribution<dim, S>& out, const double* h_in,
+                                      double* h_out) const {
   const QuadraturePoint<dim>& qp = model_.quadrature[q];
   const Mat<dim>& Fbox = cfg.cell_deformation;
   const Mat<dim> cell_now = Fbox * model_.box.cell;
@@ -243,7 +269,7 @@ void InternalForce<dim>::contribution(std::size_t q, const Positions& pos,
     if (!(value_of(out.F.determinant()) > 0.0))
       throw DegenerateDiscretisation("det F = " + num(value_of(out.F.determinant())) + " at " +
                                      describe(q) + ": must be positive");
-    const Mat<3, S> P3 = first_piola(material_, embed_in_3d<dim, S>(out.F));
+    const Mat<3, S> P3 = point_stress<S>(embed_in_3d<dim, S>(out.F), h_in, h_out);
     out.P = P3.template topLeftCorner<dim, dim>();
     out.particle.assign(st.particle.begin(), st.particle.end());
     // eq. 8 with the first Piola-Kirchhoff stress on the reference volume: G = V_q P_q
@@ -282,12 +308,29 @@ void InternalForce<dim>::contribution(std::size_t q, const Positions& pos,
     throw DegenerateDiscretisation("det F^-1 = " + num(value_of(Finv.determinant())) + " at " +
                                    describe(q) + ": must be positive");
   out.F = Finv.inverse();
-  const Mat<3, S> P3 = first_piola(material_, embed_in_3d<dim, S>(out.F));
+  const Mat<3, S> P3 = point_stress<S>(embed_in_3d<dim, S>(out.F), h_in, h_out);
   out.P = P3.template topLeftCorner<dim, dim>();
   // eq. 8 with the Cauchy stress on the current volume: v sigma = J V (P F^T / J) = V P F^T
   const Mat<dim, S> G = (out.P * out.F.transpose()) * S(qp.volume);
   out.particle = nb;
   quadrature_forces<S>(G, kern.grad, out.force);
+}
+
+template <int dim>
+template <class S>
+Mat<3, S> InternalForce<dim>::point_stress(const Mat<3, S>& F3, const double* h_in,
+                                           double* h_out) const {
+  if (!history_) return first_piola(material_, F3);
+  if constexpr (std::is_same_v<S, double>) {
+    if (h_in == nullptr || h_out == nullptr)
+      throw InvalidInput("material '" + history_->name() +
+                         "' has history: the quadrature points' history must be passed");
+    return history_->stress_update(F3, h_in, h_out);
+  } else {
+    throw InvalidInput("material '" + history_->name() +
+                       "' has history and is not differentiated: the stability analysis takes "
+                       "the hyperelastic materials");
+  }
 }
 
 template <int dim>
