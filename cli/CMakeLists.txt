@@ -11,7 +11,8 @@ add_custom_target(mfstab_version
 add_library(mfstab_cli STATIC options.cpp output.cpp map_job.cpp charts.cpp commands.cpp
   did_you_mean.cpp usage_error.cpp
   map_command.cpp merge_command.cpp charts_command.cpp exact_command.cpp point_command.cpp
-  figure1_command.cpp chain_command.cpp run_command.cpp modes_command.cpp)
+  figure1_command.cpp chain_command.cpp run_command.cpp modes_command.cpp
+  taylor_bar_command.cpp)
 add_dependencies(mfstab_cli mfstab_version)
 target_include_directories(mfstab_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
 target_link_libraries(mfstab_cli PUBLIC mfstab::analysis mfstab::solver mfstab::twin mfstab::figures CLI11::CLI11

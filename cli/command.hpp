@@ -38,6 +38,7 @@ std::unique_ptr<Command> add_figure1_command(CLI::App& app, Invocation invocatio
 std::unique_ptr<Command> add_chain_command(CLI::App& app, Invocation invocation);
 std::unique_ptr<Command> add_run_command(CLI::App& app, Invocation invocation);
 std::unique_ptr<Command> add_modes_command(CLI::App& app, Invocation invocation);
+std::unique_ptr<Command> add_taylor_bar_command(CLI::App& app, Invocation invocation);
 
 /// "--output is required (a .csv file)" unless output is set.
 void require_output(const std::string& output);

@@ -18,7 +18,7 @@ Commands::Commands(CLI::App& app, int argc, char** argv) {
   const Invocation inv{argc, argv};
   for (auto add : {add_map_command, add_merge_command, add_charts_command, add_exact_command,
                    add_point_command, add_figure1_command, add_chain_command, add_run_command,
-                   add_modes_command})
+                   add_modes_command, add_taylor_bar_command})
     commands_.push_back(add(app, inv));
 }
 

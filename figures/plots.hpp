@@ -35,4 +35,16 @@ void plot_pareto(const std::string& csv, int x_column, int y_column, int group_c
                  const std::string& title, const std::string& xlabel, const std::string& ylabel,
                  const std::string& output_stem);
 
+/// The Taylor bar's Figure 6: the equivalent plastic strain on the mid-section at several times,
+/// one panel each, from mid_section_*.csv (columns X, Z, x, z, eps_p in m); `mirror` draws the
+/// quarter model's section on both sides of the axis. Writes <stem>.png, <stem>.svg, <stem>.gp.
+void plot_taylor_sections(const std::vector<std::string>& csvs,
+                          const std::vector<std::string>& titles, bool mirror,
+                          const std::string& output_stem);
+
+/// The Taylor bar's time history (its run's time_series.csv): length and impact-face radius, and
+/// the energies (kinetic, elastic, plastic work, wall, their sum), against time.
+void plot_taylor_history(const std::string& csv, double energy_factor, const std::string& title,
+                         const std::string& output_stem);
+
 } // namespace mfstab::figures

@@ -16,6 +16,7 @@ add_library(mfstab_solver
   mfstab/patch_scene.cpp
   mfstab/bar_scene.cpp
   mfstab/plate_scene.cpp
+  mfstab/taylor_bar_scene.cpp
   mfstab/run.cpp)
 add_library(mfstab::solver ALIAS mfstab_solver)
 set_target_properties(mfstab_solver PROPERTIES EXPORT_NAME solver) # mfstab::solver when installed

@@ -29,4 +29,16 @@ void Leapfrog::advance(SecondOrderSystem& system, LeapfrogState& s) const {
   system.constrain_velocity(s.t, s.v);
 }
 
+void Leapfrog::advance(SecondOrderSystem& system, LeapfrogState& s, double dt) const {
+  const double half = 0.5 * dt;
+  s.v += half * s.a;
+  system.constrain_velocity(s.t + half, s.v);
+  s.x += dt * s.v;
+  ++s.step;
+  s.t += dt;
+  system.acceleration(s.t, s.x, s.a);
+  s.v += half * s.a;
+  system.constrain_velocity(s.t, s.v);
+}
+
 } // namespace mfstab

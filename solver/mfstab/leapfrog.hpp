@@ -24,6 +24,8 @@ public:
   void start(SecondOrderSystem& system, LeapfrogState& s) const;
   /// One step n -> n + 1.
   void advance(SecondOrderSystem& system, LeapfrogState& s) const;
+  /// One step of length dt (s) instead of dt(): t_{n+1} = t_n + dt (a variable step).
+  void advance(SecondOrderSystem& system, LeapfrogState& s, double dt) const;
 
 private:
   double dt_;

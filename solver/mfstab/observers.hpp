@@ -39,6 +39,8 @@ struct Observer {
   virtual void load(const Checkpoint&) {}
   virtual nlohmann::json summary() const { return nlohmann::json::object(); }
   virtual std::optional<PerturbationGrowth> growth() const { return std::nullopt; }
+  /// Files the measurement adds to the run's folder at the end: (name, contents).
+  virtual std::vector<std::pair<std::string, std::string>> files() const { return {}; }
 };
 
 /// RMS perturbation |x - x_hom - mean| over the particles (m).

@@ -1,5 +1,7 @@
 #include "mfstab/particle_system.hpp"
 
+#include <Eigen/Eigenvalues>
+
 #include <algorithm>
 #include <cmath>
 
@@ -94,6 +96,18 @@ void ParticleSystem<dim>::set_committed_history(const std::vector<double>& h) {
     throw InvalidInput("history of " + std::to_string(h.size()) + " numbers; this model holds " +
                        std::to_string(committed_history_.size()));
   committed_history_ = h;
+}
+
+template <int dim>
+double ParticleSystem<dim>::smallest_stretch() const {
+  double lo = 1.0;
+  for (const Mat<dim>& F : F_q_) {
+    const Mat<dim> C = F.transpose() * F;
+    Eigen::SelfAdjointEigenSolver<Mat<dim>> eig;
+    eig.computeDirect(C, Eigen::EigenvaluesOnly);
+    lo = std::min(lo, eig.eigenvalues()(0));
+  }
+  return std::sqrt(std::max(lo, 0.0));
 }
 
 template <int dim>

@@ -99,6 +99,9 @@ public:
   double external_power(const Eigen::VectorXd& v) const;
   /// F at every quadrature point, of the last acceleration() call (stresses follow from it).
   const std::vector<Mat<dim>>& quadrature_F() const { return F_q_; }
+  /// The smallest principal stretch sqrt(min eig F^T F) over the quadrature points, of the last
+  /// acceleration() call (1 at rest): the current spacing relative to the reference one.
+  double smallest_stretch() const;
   /// P at every quadrature point, of the last acceleration() call.
   const std::vector<Mat<dim>>& quadrature_P() const { return P_q_; }
   /// History of the last acceleration() call (history_size() per quadrature point; empty without

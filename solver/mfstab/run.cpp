@@ -2,6 +2,7 @@
 
 #include "mfstab/bar_scene.hpp"
 #include "mfstab/plate_scene.hpp"
+#include "mfstab/taylor_bar_scene.hpp"
 
 #include <filesystem>
 
@@ -17,7 +18,7 @@ bool is_run_file(const std::string& name) {
   };
   return name == "summary.json" || name == "time_series.csv" || name == "checkpoint.bin" ||
          name == "particles.pvd" || name == "stress_points.pvd" || frame("particles") ||
-         frame("stress_points");
+         frame("stress_points") || (name.rfind("mid_section_", 0) == 0); // taylor_bar
 }
 
 // A folder holding another run (no checkpoint to resume) is refused unless opt.overwrite, which
@@ -88,7 +89,11 @@ SceneSystem2D scene_system_2d(Scene scene) {
 
 RunResult run_scene(Scene scene, const RunOptions& opt, const PatchSeed& seed) {
   const std::string kind = scene.text("scene.kind", "");
-  const long dim = scene.integer("scene.dimension", kind == "bar" ? 1 : 2, 1, 3);
+  const long dim = scene.integer("scene.dimension",
+                                 kind == "bar"          ? 1
+                                 : kind == "taylor_bar" ? 3
+                                                        : 2,
+                                 1, 3);
   std::string stem = std::filesystem::path(scene.name()).stem().string();
   if (stem.empty() || stem[0] == '<') stem = kind;
   const RunSettings rs = read_run(scene, "out/" + stem);
@@ -125,7 +130,14 @@ RunResult run_scene(Scene scene, const RunOptions& opt, const PatchSeed& seed) {
     throw InvalidInput("scene.dimension = " + std::to_string(dim) +
                        " for plate: allowed 2, 3 (a block)");
   }
-  throw InvalidInput("scene.kind = '" + kind + "': allowed are periodic_patch, bar, plate");
+  if (kind == "taylor_bar") {
+    if (dim != 3)
+      throw InvalidInput("scene.dimension = " + std::to_string(dim) + " for taylor_bar: allowed 3");
+    SceneSetup<3> st = setup_taylor_bar(scene, rs, info);
+    return finish<3>(std::move(st), scene, rs, opt, info);
+  }
+  throw InvalidInput("scene.kind = '" + kind +
+                     "': allowed are periodic_patch, bar, plate, taylor_bar");
 }
 
 } // namespace mfstab

@@ -14,9 +14,9 @@ RunLoop<dim>::RunLoop(SceneSetup<dim>& setup, const RunSettings& settings, std::
                       std::string fingerprint, const RunOptions& options)
     : setup_(setup), sys_(*setup.system), obs_(*setup.observer), settings_(settings),
       options_(options), dir_(std::move(dir)), fingerprint_(std::move(fingerprint)),
-      checkpoint_path_(dir_ + "/checkpoint.bin"), integrator_(setup.dt), s_(setup.initial),
-      csv_("step,time_s,kinetic_J,stored_J,external_work_J,energy_balance_J" + obs_.csv_header() +
-           "\n") {}
+      checkpoint_path_(dir_ + "/checkpoint.bin"), integrator_(setup.dt), step_dt_(setup.dt),
+      s_(setup.initial), csv_("step,time_s,kinetic_J,stored_J,external_work_J,energy_balance_J" +
+                              obs_.csv_header() + "\n") {}
 
 template <int dim>
 double RunLoop<dim>::kinetic() const {
@@ -90,7 +90,10 @@ void RunLoop<dim>::write_output() {
 template <int dim>
 std::string RunLoop<dim>::advance() {
   try {
-    integrator_.advance(sys_, s_);
+    if (settings_.adaptive_dt)
+      integrator_.advance(sys_, s_, step_dt_);
+    else
+      integrator_.advance(sys_, s_);
     if (!s_.x.allFinite() || !s_.a.allFinite()) {
       Eigen::Index bad = 0;
       for (; bad < s_.a.size(); ++bad)
@@ -106,7 +109,7 @@ std::string RunLoop<dim>::advance() {
 template <int dim>
 void RunLoop<dim>::accumulate_work() {
   const double power = sys_.external_power(s_.v);
-  work_ += 0.5 * setup_.dt * (power + power_prev_); // trapezoidal rule
+  work_ += 0.5 * step_dt_ * (power + power_prev_); // trapezoidal rule
   power_prev_ = power;
 }
 
@@ -121,11 +124,21 @@ RunResult RunLoop<dim>::run(nlohmann::json summary) {
   double t_step = 0.0, t_out = 0.0;
   const long steps_at_start = s_.step;
   // in double first: a long end time over a short step must not overflow the cast
-  const long last_step = static_cast<long>(
-      std::min<double>(double(settings_.max_steps), std::ceil(setup_.end_time / setup_.dt - 1e-9)));
+  const long last_step =
+      settings_.adaptive_dt
+          ? settings_.max_steps
+          : static_cast<long>(std::min<double>(double(settings_.max_steps),
+                                               std::ceil(setup_.end_time / setup_.dt - 1e-9)));
+  // an adaptive step ends at the end time exactly
+  auto at_end = [&] {
+    return s_.step >= last_step || (settings_.adaptive_dt && s_.t >= setup_.end_time);
+  };
   RunResult result;
   LeapfrogState good = s_;
-  while (s_.step < last_step && !obs_.done(s_)) {
+  while (!at_end() && !obs_.done(s_)) {
+    if (settings_.adaptive_dt) // from the F_q of the last evaluation, at x_n
+      step_dt_ =
+          std::min(setup_.dt * std::min(1.0, sys_.smallest_stretch()), setup_.end_time - s_.t);
     if (options_.stop && options_.stop->load()) {
       save_checkpoint();
       result.status = RunResult::Status::interrupted;
@@ -141,7 +154,7 @@ RunResult RunLoop<dim>::run(nlohmann::json summary) {
     if (!fault.empty()) { // roll back to the last good state, write it and stop
       result.status = RunResult::Status::fault;
       result.message = "fault at step " + std::to_string(good.step + 1) +
-                       ", t = " + num(good.t + setup_.dt) + " s: " + fault +
+                       ", t = " + num(good.t + step_dt_) + " s: " + fault +
                        "; the last good state (step " + std::to_string(good.step) + ") was written";
       s_ = good;
       sys_.acceleration(s_.t, s_.x, s_.a);
@@ -155,14 +168,15 @@ RunResult RunLoop<dim>::run(nlohmann::json summary) {
     accumulate_work();
     obs_.record(s_, sys_);
     t_step += seconds_since(t0);
-    if (s_.step % settings_.output_every == 0 || s_.step == last_step || obs_.done(s_)) {
+    if (s_.step % settings_.output_every == 0 || at_end() || obs_.done(s_)) {
       const auto t1 = Clock::now();
       write_output();
       t_out += seconds_since(t1);
     }
     if (s_.step % settings_.checkpoint_every == 0) save_checkpoint();
     if (options_.progress && s_.step % 64 == 0)
-      options_.progress(double(s_.step) / double(last_step));
+      options_.progress(settings_.adaptive_dt ? s_.t / setup_.end_time
+                                              : double(s_.step) / double(last_step));
   }
   if (options_.progress) options_.progress(1.0);
   summarise(result, summary, s_.step - steps_at_start, seconds_since(t_start), t_step, t_out);
@@ -193,6 +207,8 @@ void RunLoop<dim>::summarise(RunResult& result, nlohmann::json& summary, long st
                        {"output_s", t_out},
                        {"steps_this_session", steps},
                        {"particle_steps_per_s", wall > 0 ? n_particles * steps / wall : 0.0}};
+  for (const auto& [name, text] : obs_.files())
+    write_file_atomically(dir_ + "/" + name, text);
   write_file_atomically(dir_ + "/summary.json", summary.dump(2) + "\n");
   result.summary = summary;
   result.growth = obs_.growth();

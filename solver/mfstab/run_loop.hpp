@@ -60,6 +60,7 @@ private:
   const RunOptions& options_;
   const std::string dir_, fingerprint_, checkpoint_path_;
   const Leapfrog integrator_;
+  double step_dt_; // the step being taken: setup.dt, or its adaptive value
   LeapfrogState s_;
   double work_ = 0.0, power_prev_ = 0.0, energy0_ = 0.0, max_energy_error_ = 0.0,
          energy_scale_ = 0.0;

@@ -41,6 +41,7 @@ RunSettings read_run(const Scene& s, const std::string& default_output) {
   r.dt_safety = s.number("run.dt_safety", 0.5);
   r.force_dt = s.boolean("run.force_dt", false);
   r.vtk = s.boolean("run.vtk", true);
+  r.adaptive_dt = s.boolean("run.adaptive_dt", false);
   r.output_every = s.integer("run.output_every", 50, 1, max_steps);
   r.checkpoint_every = s.integer("run.checkpoint_every", 5000, 1, max_steps);
   r.max_steps = s.integer("run.max_steps", 5000000, 1, max_steps);

@@ -20,6 +20,9 @@ Material read_material(const Scene& s);
 struct RunSettings {
   double end_time = 0.0, periods = 100.0, dt = 0.0, dt_safety = 0.5;
   bool force_dt = false, vtk = true;
+  /// dt_n = dt * min(1, smallest principal stretch of F over the quadrature points): the critical
+  /// step of a total-Lagrangian model shrinks with the current spacing (large compression).
+  bool adaptive_dt = false;
   long output_every = 50, checkpoint_every = 5000, max_steps = 5000000, threads = 1;
   std::string output;
 };

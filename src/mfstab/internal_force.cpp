@@ -157,6 +157,7 @@ InternalForce<dim>::InternalForce(ParticleModel<dim> model, KernelSettings setti
 
 template <int dim>
 std::vector<double> InternalForce<dim>::initial_history() const {
+  if (!history_) return {};
   const int n = history_size();
   std::vector<double> h(model_.quadrature.size() * std::size_t(n));
   for (std::size_t q = 0; q < model_.quadrature.size(); ++q)

@@ -1,0 +1,196 @@
+// mfstab taylor-bar: the paper's Taylor bar (section 4.1) at one or more resolutions: runs the
+// scene (solver/scenes/taylor_bar.toml), draws Figure 6 (equivalent plastic strain on the
+// mid-section at 15, 30, 60 us) and the time history, and writes Table 1 beside ours into
+// <output-dir>/paper_numbers.json. With --methods the same bar also with the Eulerian kernel and
+// with nodal integration (where the methods fail), in the same table.
+//   mfstab taylor-bar --resolution coarse --output-dir figures/taylor_bar
+//   mfstab taylor-bar --resolution coarse,paper --methods --output-dir figures/taylor_bar
+#include "command.hpp"
+#include "plots.hpp"
+
+#include "mfstab/atomic_file.hpp"
+#include "mfstab/run.hpp"
+
+#include <filesystem>
+#include <iostream>
+#include <sstream>
+
+namespace mfstab::cli {
+
+namespace {
+
+struct TableRow {
+  const char* resolution;
+  double radius, length, eps_p; // the paper's Table 1
+  const char* what;
+};
+const TableRow paper_rows[] = {
+    {"coarse", 6.88, 21.70, 2.10, "paper, 520 particles / 1920 stress points"},
+    {"paper", 7.02, 21.47, 3.16, "paper, 6171 particles / 30000 stress points"},
+    {"fine", 7.02, 21.47, 3.16, "paper, 6171 particles / 30000 stress points"}};
+constexpr double dyna_radius = 7.03, dyna_length = 21.47, dyna_eps_p = 2.96;
+
+class TaylorBarCommand : public Command {
+public:
+  TaylorBarCommand(CLI::App& app, Invocation inv)
+      : Command(app.add_subcommand("taylor-bar",
+                                   "the paper's Taylor bar (Table 1, Figure 6): run, draw the "
+                                   "mid-section and time history, compare with Table 1"),
+                inv) {
+    app_->add_option("--scene", scene_, "the scene file")->capture_default_str();
+    app_->add_option("--resolution", resolutions_,
+                     "coarse, paper, fine (comma-separated for several)")
+        ->delimiter(',')
+        ->capture_default_str();
+    app_->add_option("--model", model_, "quarter or full")->capture_default_str();
+    app_->add_option("--set", sets_, "override a scene key: section.key=value (repeatable)");
+    app_->add_option("--output-dir", dir_, "folder for figures, data and runs")
+        ->capture_default_str();
+    app_->add_option("--threads", threads_, "threads of the force assembly")->capture_default_str();
+    app_->add_flag("--methods", methods_,
+                   "also the Eulerian kernel and nodal integration at the first resolution");
+  }
+
+  int run() override {
+    if (model_ != "quarter" && model_ != "full")
+      throw InvalidInput("--model = '" + model_ + "': allowed are quarter, full");
+    for (const std::string& r : resolutions_)
+      if (r != "coarse" && r != "paper" && r != "fine")
+        throw InvalidInput("--resolution '" + r + "': allowed are coarse, paper, fine");
+    if (threads_ < 1 || threads_ > 256)
+      throw InvalidInput("--threads = " + std::to_string(threads_) + ": allowed 1 to 256");
+    std::filesystem::create_directories(dir_);
+    nlohmann::json rows = nlohmann::json::array(), runs = nlohmann::json::array();
+    for (const std::string& res : resolutions_) {
+      const nlohmann::json s = run_one(res, "lagrangian", "stress-points", true);
+      runs.push_back(s);
+      add_rows(rows, s, res, "Lagrangian kernel, stress points");
+    }
+    if (methods_) {
+      const std::string res = resolutions_.front();
+      for (const auto& [kernel, integration] :
+           {std::pair<std::string, std::string>{"eulerian", "stress-points"},
+            {"lagrangian", "nodal"}}) {
+        const nlohmann::json s = run_one(res, kernel, integration, false);
+        runs.push_back(s);
+        add_rows(rows, s, res, kernel + " kernel, " + integration + " integration");
+      }
+    }
+    nlohmann::json table = {{"source", "Xiao & Yang 2006, section 4.1, Table 1 (Taylor bar); "
+                                       "initial kinetic energy 239.8 J from rho pi R^2 L v^2 / 2"},
+                            {"rows", rows}};
+    write_file_atomically(dir_ + "/paper_numbers.json", table.dump(2) + "\n");
+    write_file_atomically(dir_ + "/runs.json", runs.dump(2) + "\n");
+    std::cout << "wrote " << dir_ << "/paper_numbers.json and figures in " << dir_ << "\n";
+    return 0;
+  }
+
+private:
+  std::string scene_ = "solver/scenes/taylor_bar.toml", model_ = "quarter",
+              dir_ = "figures/taylor_bar";
+  std::vector<std::string> resolutions_{"coarse"}, sets_;
+  long threads_ = 2;
+  bool methods_ = false;
+
+  nlohmann::json run_one(const std::string& res, const std::string& kernel,
+                         const std::string& integration, bool figures) {
+    Scene scene = Scene::from_file(scene_);
+    scene.set("taylor.resolution=\"" + res + "\"");
+    scene.set("taylor.model=\"" + model_ + "\"");
+    scene.set("discretisation.kernel=\"" + kernel + "\"");
+    scene.set("discretisation.integration=\"" + integration + "\"");
+    scene.set("run.threads=" + std::to_string(threads_));
+    scene.set("run.vtk=false");
+    for (const std::string& a : sets_)
+      scene.set(a);
+    const std::string tag = res + "_" + model_ + (kernel == "lagrangian" ? "" : "_" + kernel) +
+                            (integration == "nodal" ? "_nodal" : "");
+    RunOptions opt;
+    opt.output_dir = dir_ + "/runs/" + tag;
+    opt.overwrite = true;
+    opt.resume = false;
+    opt.log = [](const std::string& l) { std::cerr << "mfstab: " << l << "\n"; };
+    std::cerr << "mfstab: taylor bar " << tag << " ...\n";
+    const RunResult r = run_scene(std::move(scene), opt);
+    nlohmann::json s = r.summary;
+    s["tag"] = tag;
+    s["kernel"] = kernel;
+    s["integration"] = integration;
+    if (r.status == RunResult::Status::fault) s["fault"] = r.message;
+    const auto& t = s["taylor_bar"];
+    std::cerr << "mfstab: " << tag << ": " << s["status"].get<std::string>() << ", length "
+              << t["final_length_mm"].get<double>() << " mm, radius "
+              << t["impact_face_radius_mm"].get<double>() << " mm, max eps_p "
+              << t["max_equivalent_plastic_strain"].get<double>() << ", energy error "
+              << s["energy"]["relative_balance_error"].get<double>() << ", "
+              << s["timing"]["wall_s_this_session"].get<double>() << " s\n";
+    if (figures && r.status == RunResult::Status::finished) {
+      std::vector<std::string> csvs, titles;
+      for (const char* t_us : {"015", "030", "060"}) {
+        const std::string f = opt.output_dir + "/mid_section_" + t_us + "us.csv";
+        if (!std::filesystem::exists(f)) continue;
+        csvs.push_back(f);
+        titles.push_back("t = " + std::to_string(std::stoi(t_us)) + " us");
+      }
+      if (!csvs.empty())
+        figures::plot_taylor_sections(csvs, titles, model_ == "quarter",
+                                      dir_ + "/figure6_" + res + "_" + model_);
+      figures::plot_taylor_history(
+          opt.output_dir + "/time_series.csv", 1.0 / t["modelled_fraction"].get<double>(),
+          "Taylor bar, " + res + " " + model_ + " model", dir_ + "/history_" + res + "_" + model_);
+    }
+    return s;
+  }
+
+  static void add_rows(nlohmann::json& rows, const nlohmann::json& s, const std::string& res,
+                       const std::string& method) {
+    const auto& t = s["taylor_bar"];
+    const TableRow* p = nullptr;
+    for (const TableRow& row : paper_rows)
+      if (res == row.resolution) p = &row;
+    const std::string status = s["status"].get<std::string>();
+    const std::string run = res + " " + t.value("model", std::string()) + ", " + method + " (" +
+                            std::to_string(s["scene"].value("particles", 0)) + ")";
+    const std::string desc =
+        res + " " + s["taylor_bar"]["modelled_fraction"].dump() + " of the bar, " + method +
+        (status == "finished" ? "" : "; " + status + ": " + s.value("fault", std::string()));
+    auto add = [&](const std::string& q, const std::string& unit, nlohmann::json paper, double ours,
+                   const std::string& note) {
+      rows.push_back({{"quantity", q},
+                      {"unit", unit},
+                      {"paper", paper},
+                      {"ours", ours},
+                      {"note", note + "; ours: " + desc}});
+    };
+    (void)run;
+    const double L = t["final_length_mm"], R = t["impact_face_radius_mm"],
+                 e = t["max_equivalent_plastic_strain"];
+    add("Taylor bar final length (" + res + ")", "mm", p->length, L, p->what);
+    add("Taylor bar final length vs DYNA3D (" + res + ")", "mm", dyna_length, L, "DYNA3D");
+    add("Taylor bar final impact-face radius (" + res + ")", "mm", p->radius, R, p->what);
+    add("Taylor bar final radius vs DYNA3D (" + res + ")", "mm", dyna_radius, R, "DYNA3D");
+    add("Taylor bar max equivalent plastic strain (" + res + ")", "", p->eps_p, e, p->what);
+    add("Taylor bar max plastic strain vs DYNA3D (" + res + ")", "", dyna_eps_p, e, "DYNA3D");
+    if (method.rfind("Lagrangian kernel, stress", 0) == 0) {
+      add("Taylor bar energy balance error (" + res + ")", "of initial KE", nullptr,
+          s["energy"]["relative_balance_error"].get<double>(),
+          "acceptance < 0.01; max |E_kin + E_el + W_p + E_wall - E0| / E0 over the run");
+      add("Taylor bar initial kinetic energy, full bar (" + res + ")", "J", 239.8,
+          s["taylor_bar"].contains("full_bar_initial_kinetic_J")
+              ? s["taylor_bar"]["full_bar_initial_kinetic_J"].get<double>()
+              : s["energy"]["initial_J"].get<double>() / t["modelled_fraction"].get<double>(),
+          "derived 1/2 rho pi R^2 L v^2 (not printed in the paper); ours on the faceted mesh");
+      add("Taylor bar particle-steps per second (" + res + ")", "1/s", nullptr,
+          s["timing"]["particle_steps_per_s"].get<double>(),
+          "2-core machine, " + std::to_string(s.value("threads", 1)) + " threads");
+    }
+  }
+};
+
+} // namespace
+
+std::unique_ptr<Command> add_taylor_bar_command(CLI::App& app, Invocation inv) {
+  return std::make_unique<TaylorBarCommand>(app, inv);
+}
+
+} // namespace mfstab::cli

@@ -1,0 +1,197 @@
+// The Taylor bar's pieces in the solver: the rigid frictionless wall (an elastic block bouncing
+// obliquely), the history through a run (energy balance, symmetry planes, bit-identical resume),
+// and the scene's bad inputs.
+#include "mfstab/arrangement.hpp"
+#include "mfstab/leapfrog.hpp"
+#include "mfstab/run.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <unistd.h>
+
+using namespace mfstab;
+
+namespace {
+
+std::string temp_dir(const std::string& name) {
+  const auto d = std::filesystem::temp_directory_path() /
+                 ("mfstab_taylor_" + name + "_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(d);
+  return d.string();
+}
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// The shipped scene, coarse quarter bar, to `end` s; meshes cached in the build's temp folder.
+Scene taylor(double end, const std::vector<std::string>& sets = {}) {
+  Scene s = Scene::from_file(std::string(MFSTAB_SOURCE_DIR) + "/solver/scenes/taylor_bar.toml");
+  s.set("run.end_time=" + std::to_string(end));
+  s.set("run.vtk=false");
+  s.set("run.output_every=20");
+  s.set("mesh.cache=\"" +
+        (std::filesystem::temp_directory_path() / "mfstab_taylor_meshes").string() + "\"");
+  for (const auto& a : sets)
+    s.set(a);
+  return s;
+}
+
+RunResult run(Scene s, const std::string& dir, const std::atomic<bool>* stop = nullptr,
+              std::function<void(double)> progress = nullptr) {
+  RunOptions o;
+  o.output_dir = dir;
+  o.stop = stop;
+  o.progress = std::move(progress);
+  return run_scene(std::move(s), o);
+}
+
+} // namespace
+
+TEST_CASE("a block bouncing off the rigid wall keeps its tangential momentum and rebounds",
+          "[wall]") {
+  // neo-Hookean block, 4 x 4 x 4 cells of 1 mm; stiff against a soft wall (omega_wall ~ 1/10 of
+  // the block's lowest frequency), so the bounce is nearly rigid.
+  const double h = 1e-3, rho = 1000.0;
+  ParticleModel<3> model = make_cubic_lattice(4, 4, 4, h, Integration::stress_points, false);
+  for (Vec3& X : model.X)
+    X(2) += 0.5 * h; // clear of the wall z = 0
+  for (auto& q : model.quadrature)
+    q.X(2) += 0.5 * h;
+  ParticleSystem<3> sys(InternalForce<3>(model, KernelSettings{}, NeoHookean{1e8, 1e8}), rho,
+                        Mat3::Identity());
+  const double c = std::sqrt(3e8 / rho), omega_block = M_PI * c / (4 * h); // lowest mode ~
+  RigidWall wall;
+  wall.component = 2, wall.position = 0.0, wall.side = 1, wall.frequency = 0.1 * omega_block;
+  sys.add_rigid_wall(wall);
+  LeapfrogState s;
+  s.x = sys.homogeneous_positions();
+  s.v = Eigen::VectorXd::Zero(s.x.size());
+  const double vx = 3.0, vz = -5.0; // m/s, oblique
+  for (int I = 0; I < s.x.size() / 3; ++I)
+    s.v(3 * I) = vx, s.v(3 * I + 2) = vz;
+  const double dt = 0.2 / (2 * c / h * 3);
+  Leapfrog lf(dt);
+  lf.start(sys, s);
+  auto momentum = [&](int a) {
+    double p = 0.0;
+    for (int I = 0; I < s.x.size() / 3; ++I)
+      p += sys.mass()(3 * I + a) * s.v(3 * I + a);
+    return p;
+  };
+  auto energy = [&] { return 0.5 * s.v.cwiseProduct(sys.mass()).dot(s.v) + sys.stored_energy(); };
+  const double px0 = momentum(0), pz0 = momentum(2), E0 = energy();
+  double deepest = 0.0, worst_energy = 0.0;
+  bool touched = false;
+  long steps = 0;
+  while (steps < 200000) {
+    lf.advance(sys, s);
+    sys.accept_step();
+    ++steps;
+    for (int I = 0; I < s.x.size() / 3; ++I)
+      deepest = std::max(deepest, -s.x(3 * I + 2));
+    worst_energy = std::max(worst_energy, std::abs(energy() - E0) / E0);
+    if (sys.wall_forces()[0] > 0) touched = true;
+    if (touched && sys.wall_forces()[0] == 0.0 && momentum(2) > 0) break;
+  }
+  // fly on for a while: nothing holds it (no sticking)
+  for (int k = 0; k < 2000; ++k)
+    lf.advance(sys, s), sys.accept_step();
+  INFO("steps " << steps << ", px " << momentum(0) / px0 << " of px0, pz " << momentum(2) / pz0
+                << " of pz0, deepest " << deepest / h << " h, energy error " << worst_energy);
+  CHECK(touched);
+  CHECK(momentum(0) == Approx(px0).epsilon(1e-12)); // frictionless: no tangential impulse
+  CHECK(-momentum(2) / pz0 > 0.97);                 // rebound: normal momentum reversed
+  CHECK(-momentum(2) / pz0 < 1.0 + 1e-9);
+  CHECK(sys.wall_forces()[0] == 0.0);
+  // a block stiff against the wall meets it as a rigid mass M on the springs of its bottom layer
+  // (mass m_b, stiffness m_b omega^2): stroke |v_z| / (omega sqrt(m_b / M))
+  double m_b = 0.0, M = 0.0;
+  for (std::size_t I = 0; I < model.X.size(); ++I) {
+    M += sys.mass()(3 * I);
+    if (model.X[I](2) < 0.5 * h + 1e-9) m_b += sys.mass()(3 * I);
+  }
+  CHECK(deepest == Approx(-vz / (wall.frequency * std::sqrt(m_b / M))).epsilon(0.03));
+  CHECK(worst_energy < 1e-3);
+}
+
+TEST_CASE("the coarse quarter Taylor bar: energy balance, symmetry planes, plastic flow",
+          "[taylor]") {
+  const std::string dir = temp_dir("short");
+  const RunResult r = run(taylor(1.0e-5), dir);
+  REQUIRE(r.status == RunResult::Status::finished);
+  const auto& t = r.summary["taylor_bar"];
+  const double E0 = r.summary["energy"]["initial_J"].get<double>();
+  INFO(r.summary.dump(1));
+  // the quarter of the faceted bar: about a quarter of the cylinder's 239.8 J
+  CHECK(E0 == Approx(239.8 / 4).epsilon(0.05));
+  CHECK(r.summary["energy"]["relative_balance_error"].get<double>() < 0.01);
+  CHECK(t["energy_at_end_J"]["plastic_work"].get<double>() > 0.1 * E0);
+  CHECK(t["energy_at_end_J"]["kinetic"].get<double>() < 0.9 * E0);
+  CHECK(t["max_equivalent_plastic_strain"].get<double>() > 0.5);
+  CHECK(t["final_length_mm"].get<double>() < 32.4);
+  CHECK(t["impact_face_radius_mm"].get<double>() > 3.2);
+  CHECK(t["max_wall_penetration_mm"].get<double>() < 0.1 * 1.5);
+  // the symmetry planes stand for the rest of the bar: the full bar's length and face radius (its
+  // coarse mesh is another mesh, and the radius the position of one corner node)
+  const RunResult f = run(taylor(1.0e-5, {"taylor.model=\"full\""}), temp_dir("full"));
+  REQUIRE(f.status == RunResult::Status::finished);
+  const auto& tf = f.summary["taylor_bar"];
+  INFO("full bar: " << tf.dump());
+  CHECK(tf["final_length_mm"].get<double>() ==
+        Approx(t["final_length_mm"].get<double>()).epsilon(0.01));
+  CHECK(tf["impact_face_radius_mm"].get<double>() ==
+        Approx(t["impact_face_radius_mm"].get<double>()).epsilon(0.15)); // other mesh, one node
+}
+
+TEST_CASE("an interrupted Taylor bar resumes to bit-identical results (history in checkpoints)",
+          "[taylor]") {
+  const std::string whole = temp_dir("whole"), part = temp_dir("part");
+  const RunResult a = run(taylor(6e-6, {"run.checkpoint_every=25"}), whole);
+  REQUIRE(a.status == RunResult::Status::finished);
+  std::atomic<bool> stop{false};
+  const RunResult b1 = run(taylor(6e-6, {"run.checkpoint_every=25"}), part, &stop,
+                           [&](double f) { stop = stop || f > 0.5; });
+  REQUIRE(b1.status == RunResult::Status::interrupted);
+  stop = false;
+  const RunResult b2 = run(taylor(6e-6, {"run.checkpoint_every=25"}), part);
+  REQUIRE(b2.status == RunResult::Status::finished);
+  CHECK(slurp(whole + "/time_series.csv") == slurp(part + "/time_series.csv"));
+  CHECK(a.summary["taylor_bar"] == b2.summary["taylor_bar"]);
+  CHECK(a.summary["energy"] == b2.summary["energy"]);
+}
+
+TEST_CASE("Taylor bar bad inputs are refused by name", "[taylor]") {
+  auto refused = [](std::vector<std::string> sets) {
+    try {
+      run(taylor(1e-6, sets), temp_dir("bad"));
+    } catch (const InvalidInput& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  CHECK_THAT(refused({"material.poisson_ratio=0.5"}), Catch::Contains("nu = 0.5"));
+  CHECK_THAT(refused({"material.yield_stress=-400"}), Catch::Contains("sigma_y = -4e+08"));
+  CHECK_THAT(refused({"wall.position=0.001"}), Catch::Contains("already penetrates"));
+  CHECK_THAT(refused({"taylor.resolution=\"medium\""}), Catch::Contains("allowed are coarse"));
+  // a mesh with an inverted and with a zero-volume tetrahedron
+  const auto p = std::filesystem::temp_directory_path() /
+                 ("mfstab_bad_tets_" + std::to_string(::getpid()) + ".msh");
+  const std::string head = "$MeshFormat\n2.2 0 8\n$EndMeshFormat\n$Nodes\n5\n1 0 0 0\n2 1 0 0\n"
+                           "3 0 1 0\n4 0 0 1\n5 0.3 0.3 ";
+  std::ofstream(p) << head << "0.1\n$EndNodes\n$Elements\n2\n1 4 2 0 1 1 2 3 4\n"
+                   << "2 4 2 0 1 1 3 2 5\n$EndElements\n";
+  CHECK_THAT(refused({"mesh.file=\"" + p.string() + "\"", "taylor.model=\"full\""}),
+             Catch::Contains("inverted element 1"));
+  std::ofstream(p) << head << "0\n$EndNodes\n$Elements\n2\n1 4 2 0 1 1 2 3 4\n"
+                   << "2 4 2 0 1 1 2 3 5\n$EndElements\n";
+  CHECK_THAT(refused({"mesh.file=\"" + p.string() + "\"", "taylor.model=\"full\""}),
+             Catch::Contains("degenerate element 1"));
+  std::filesystem::remove(p);
+}
