@@ -149,10 +149,11 @@ private:
     for (const TableRow& row : paper_rows)
       if (res == row.resolution) p = &row;
     const std::string status = s["status"].get<std::string>();
-    const std::string run = res + " " + t.value("model", std::string()) + ", " + method + " (" +
-                            std::to_string(s["scene"].value("particles", 0)) + ")";
+    const auto& m = s["taylor_bar_model"];
     const std::string desc =
-        res + " " + s["taylor_bar"]["modelled_fraction"].dump() + " of the bar, " + method +
+        res + " " + m["model"].get<std::string>() + " model (" +
+        std::to_string(m["particles"].get<long>()) + " particles, " +
+        std::to_string(m["tetrahedra"].get<long>()) + " tetrahedra), " + method +
         (status == "finished" ? "" : "; " + status + ": " + s.value("fault", std::string()));
     auto add = [&](const std::string& q, const std::string& unit, nlohmann::json paper, double ours,
                    const std::string& note) {
@@ -162,7 +163,6 @@ private:
                       {"ours", ours},
                       {"note", note + "; ours: " + desc}});
     };
-    (void)run;
     const double L = t["final_length_mm"], R = t["impact_face_radius_mm"],
                  e = t["max_equivalent_plastic_strain"];
     add("Taylor bar final length (" + res + ")", "mm", p->length, L, p->what);
@@ -176,9 +176,7 @@ private:
           s["energy"]["relative_balance_error"].get<double>(),
           "acceptance < 0.01; max |E_kin + E_el + W_p + E_wall - E0| / E0 over the run");
       add("Taylor bar initial kinetic energy, full bar (" + res + ")", "J", 239.8,
-          s["taylor_bar"].contains("full_bar_initial_kinetic_J")
-              ? s["taylor_bar"]["full_bar_initial_kinetic_J"].get<double>()
-              : s["energy"]["initial_J"].get<double>() / t["modelled_fraction"].get<double>(),
+          s["taylor_bar_model"]["full_bar_initial_kinetic_J"].get<double>(),
           "derived 1/2 rho pi R^2 L v^2 (not printed in the paper); ours on the faceted mesh");
       add("Taylor bar particle-steps per second (" + res + ")", "1/s", nullptr,
           s["timing"]["particle_steps_per_s"].get<double>(),

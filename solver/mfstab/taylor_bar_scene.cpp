@@ -27,8 +27,6 @@ double taylor_bar_element_size(const std::string& resolution) {
 
 namespace {
 
-constexpr double radius0 = 3.2e-3, length0 = 32.4e-3; // m, the paper's bar
-
 // A relative path is taken from the scene file's folder if it exists there, else as given.
 std::string resolve(const Scene& s, const std::string& path) {
   if (path.empty() || fs::path(path).is_absolute()) return path;
@@ -307,7 +305,6 @@ SceneSetup<3> setup_taylor_bar(const Scene& s, const RunSettings& rs, nlohmann::
         {"yield_stress_Pa", j2.yield_stress},
         {"hardening_modulus_Pa", j2.hardening_modulus}}},
       {"wall", {{"position_m", wall_z}, {"omega_rad_s", wall.frequency}}}};
-  (void)radius0, (void)length0;
   st.observer = std::move(obs);
   return st;
 }

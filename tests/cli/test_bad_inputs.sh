@@ -198,6 +198,17 @@ cp "$work/t1.csv" "$work/gridn1.csv"; sed 's/"n": 3/"n": "three"/' "$work/t1.csv
 bad "gridn.csv.json': record 'grid'" merge "$work/gridn.csv" "$work/gridn1.csv" --output "$csv"
 bad "no sidecar" merge "$work/t0.csv" "$work/missing.csv" --output "$csv"
 
+# the Taylor bar (issue 11): material constants, a wall inside the bar, inverted/flat tetrahedra
+taylor=(run "$scenes/taylor_bar.toml" --output "$out/run" --set "mesh.cache=\"$work/meshes\"")
+bad "nu = 0.5" "${taylor[@]}" --set material.poisson_ratio=0.5
+bad "sigma_y = -4e+08" "${taylor[@]}" --set material.yield_stress=-400
+bad "already penetrates" "${taylor[@]}" --set wall.position=0.001
+tets='$MeshFormat\n2.2 0 8\n$EndMeshFormat\n$Nodes\n5\n1 0 0 0\n2 1 0 0\n3 0 1 0\n4 0 0 1\n'
+printf "${tets}5 0.3 0.3 0.1\n\$EndNodes\n\$Elements\n2\n1 4 2 0 1 1 2 3 4\n2 4 2 0 1 1 3 2 5\n\$EndElements\n" > "$work/inverted.msh"
+bad "inverted element 1" "${taylor[@]}" --set "mesh.file=\"$work/inverted.msh\"" --set 'taylor.model="full"'
+printf "${tets}5 0.3 0.3 0\n\$EndNodes\n\$Elements\n2\n1 4 2 0 1 1 2 3 4\n2 4 2 0 1 1 2 3 5\n\$EndElements\n" > "$work/flat.msh"
+bad "degenerate element 1" "${taylor[@]}" --set "mesh.file=\"$work/flat.msh\"" --set 'taylor.model="full"'
+
 echo "$cases bad inputs"
 if [ "$cases" -lt 60 ]; then echo "FAILED: fewer than 60 cases"; fail=1; fi
 exit "$fail"
