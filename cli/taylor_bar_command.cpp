@@ -155,8 +155,12 @@ private:
         std::to_string(m["particles"].get<long>()) + " particles, " +
         std::to_string(m["tetrahedra"].get<long>()) + " tetrahedra), " + method +
         (status == "finished" ? "" : "; " + status + ": " + s.value("fault", std::string()));
-    auto add = [&](const std::string& q, const std::string& unit, nlohmann::json paper, double ours,
+    const bool main_method = method.rfind("Lagrangian kernel, stress", 0) == 0;
+    const std::string when =
+        status == "finished" ? "" : ", at t = " + num(s["final_time_s"].get<double>()) + " s";
+    auto add = [&](std::string q, const std::string& unit, nlohmann::json paper, double ours,
                    const std::string& note) {
+      if (!main_method) q.insert(q.size() - 1, ", " + method + when); // "(coarse, ...)"
       rows.push_back({{"quantity", q},
                       {"unit", unit},
                       {"paper", paper},
@@ -171,7 +175,7 @@ private:
     add("Taylor bar final radius vs DYNA3D (" + res + ")", "mm", dyna_radius, R, "DYNA3D");
     add("Taylor bar max equivalent plastic strain (" + res + ")", "", p->eps_p, e, p->what);
     add("Taylor bar max plastic strain vs DYNA3D (" + res + ")", "", dyna_eps_p, e, "DYNA3D");
-    if (method.rfind("Lagrangian kernel, stress", 0) == 0) {
+    if (main_method) {
       add("Taylor bar energy balance error (" + res + ")", "of initial KE", nullptr,
           s["energy"]["relative_balance_error"].get<double>(),
           "acceptance < 0.01; max |E_kin + E_el + W_p + E_wall - E0| / E0 over the run");

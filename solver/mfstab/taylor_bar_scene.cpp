@@ -78,11 +78,11 @@ double kinetic_energy(const LeapfrogState& s, const ParticleSystem<3>& sys) {
 
 void TaylorBarObserver::record(const LeapfrogState& s, const ParticleSystem<3>& sys) {
   const Eigen::Index n = s.x.size() / 3;
-  double top = -INFINITY, pen = max_penetration;
-  for (Eigen::Index I = 0; I < n; ++I) {
-    top = std::max(top, s.x(3 * I + 2));
+  double pen = max_penetration, top = 0.0;
+  for (Eigen::Index I = 0; I < n; ++I)
     pen = std::max(pen, wall - s.x(3 * I + 2));
-  }
+  for (int I : free_end) // the mean height of the particles that started on the free end
+    top += s.x(3 * I + 2) / double(free_end.size());
   length = top - wall;
   max_penetration = pen;
   radius = 0.0, max_radius = 0.0;
@@ -260,6 +260,7 @@ SceneSetup<3> setup_taylor_bar(const Scene& s, const RunSettings& rs, nlohmann::
   for (std::size_t I = 0; I < m.num_particles(); ++I) {
     const Vec3& X = m.X[I];
     if (X(2) < z_min + 1e-6 * h) obs->face.push_back(int(I));
+    if (X(2) > z_max - 1e-6 * h) obs->free_end.push_back(int(I));
     if (quarter && std::abs(X(0)) < 1e-6 * h) plane_x.particles.push_back(int(I));
     if (quarter && std::abs(X(1)) < 1e-6 * h) plane_y.particles.push_back(int(I));
   }
@@ -285,7 +286,7 @@ SceneSetup<3> setup_taylor_bar(const Scene& s, const RunSettings& rs, nlohmann::
   double mass = 0.0;
   for (std::size_t I = 0; I < m.num_particles(); ++I)
     mass += st.system->mass()(3 * I);
-  info["taylor_bar"] = {
+  info["taylor_bar_model"] = {
       {"resolution", resolution},
       {"model", model_kind},
       {"mesh", msh},

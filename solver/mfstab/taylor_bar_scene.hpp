@@ -13,7 +13,8 @@
 // model = quarter (default: x >= 0, y >= 0, symmetry planes x = 0 and y = 0 holding the normal
 // velocity) or full. The wall is a penalty plane (RigidWall, omega = wall.omega_dt / dt).
 //
-// Measured (TaylorBarObserver): length (highest particle above the wall), radius of the impact
+// Measured (TaylorBarObserver): length (mean height above the wall of the particles that started
+// on the free end: one particle's elastic rattle at the coarse end is not the length), radius of the impact
 // face (largest distance from the axis of the particles that started on it), largest equivalent
 // plastic strain and where, energies (kinetic, elastic, plastic work, wall), a time history in
 // time_series.csv, and the mid-section (reference 0 <= Y <= h/2) at [taylor] snapshots (15, 30,
