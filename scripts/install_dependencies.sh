@@ -7,6 +7,7 @@ packages=(
   libgnuplot-iostream-dev libboost-iostreams-dev libboost-filesystem-dev gnuplot-nox
   catch2 libcli11-dev nlohmann-json3-dev libtomlplusplus-dev
   libsuitesparse-dev libopenblas0-pthread libopenmpi-dev openmpi-bin
+  gmsh # meshes the Taylor bar (solver/meshes/taylor_bar.geo) on its first run
 )
 missing=()
 for p in "${packages[@]}"; do
