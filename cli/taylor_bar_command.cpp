@@ -1,8 +1,9 @@
 // mfstab taylor-bar: the paper's Taylor bar (section 4.1) at one or more resolutions: runs the
 // scene (solver/scenes/taylor_bar.toml), draws Figure 6 (equivalent plastic strain on the
 // mid-section at 15, 30, 60 us) and the time history, and writes Table 1 beside ours into
-// <output-dir>/paper_numbers.json. With --methods the same bar also with the Eulerian kernel and
-// with nodal integration (where the methods fail), in the same table.
+// <output-dir>/paper_numbers.json, the runs' cost and error in speed_accuracy.csv. With --methods
+// the same bar also with the Eulerian kernel and with nodal integration (where the methods fail),
+// in the same table.
 //   mfstab taylor-bar --resolution coarse --output-dir figures/taylor_bar
 //   mfstab taylor-bar --resolution coarse,paper --methods --output-dir figures/taylor_bar
 #include "command.hpp"
@@ -81,6 +82,22 @@ public:
                             {"rows", rows}};
     write_file_atomically(dir_ + "/paper_numbers.json", table.dump(2) + "\n");
     write_file_atomically(dir_ + "/runs.json", runs.dump(2) + "\n");
+    // the data of the speed-accuracy chart: errors against DYNA3D and the time each run took
+    std::string csv = "tag,status,particles,quadrature_points,steps,wall_s,particle_steps_per_s,"
+                      "length_error_vs_dyna3d,radius_error_vs_dyna3d\n";
+    for (const nlohmann::json& r : runs) {
+      const auto& t = r["taylor_bar"];
+      const auto& m = r["taylor_bar_model"];
+      csv += r["tag"].get<std::string>() + "," + r["status"].get<std::string>() + "," +
+             std::to_string(m["particles"].get<long>()) + "," +
+             std::to_string(m["quadrature_points"].get<long>()) + "," +
+             std::to_string(r["steps"].get<long>()) + "," +
+             fmt(r["timing"]["wall_s_this_session"].get<double>()) + "," +
+             fmt(r["timing"]["particle_steps_per_s"].get<double>()) + "," +
+             fmt(t["final_length_mm"].get<double>() / dyna_length - 1.0) + "," +
+             fmt(t["impact_face_radius_mm"].get<double>() / dyna_radius - 1.0) + "\n";
+    }
+    write_file_atomically(dir_ + "/speed_accuracy.csv", csv);
     std::cout << "wrote " << dir_ << "/paper_numbers.json and figures in " << dir_ << "\n";
     return 0;
   }
