@@ -21,11 +21,12 @@ Commands::Commands(CLI::App& app, int argc, char** argv) {
                  "model-size budget in GB (before the subcommand): maps, scenes and meshes "
                  "estimated above it are refused before anything is allocated (default: the "
                  "machine's memory)");
-  for (auto add : {add_map_command, add_merge_command, add_charts_command, add_exact_command,
-                   add_point_command, add_figure1_command, add_chain_command, add_run_command,
-                   add_modes_command, add_audit_command, add_advise_command,
-                   add_paper_table_command, add_lattice_map_command, add_nanoplate_mm_command,
-                   add_bridging_command, add_compare_command, add_report_command})
+  for (auto add :
+       {add_map_command, add_merge_command, add_charts_command, add_exact_command,
+        add_point_command, add_figure1_command, add_chain_command, add_run_command,
+        add_modes_command, add_audit_command, add_advise_command, add_paper_table_command,
+        add_lattice_map_command, add_nanoplate_mm_command, add_bridging_command,
+        add_compare_command, add_report_command, add_taylor_bar_command})
     commands_.push_back(add(app, inv));
 }
 
