@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # One command from a fresh Debian 12 checkout:
-#   bash scripts/bootstrap.sh figures   install, build, reproduce the paper's Figure 1 under figures/
+#   bash scripts/bootstrap.sh figures   install, build, reproduce the paper's figures and tables under
+#                                       figures/ (scripts/figures.sh), ending with the paper's numbers
+#                                       beside ours
 #   bash scripts/bootstrap.sh test      install, build, run the whole test suite with ctest
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -14,7 +16,7 @@ bash scripts/install_dependencies.sh
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release
 cmake --build build -j "$(nproc)"
 if [ "$what" = figures ]; then
-  ./build/cli/mfstab figure1 --output-dir figures
+  bash scripts/figures.sh
 else
   ctest --test-dir build --output-on-failure -j "$(nproc)"
 fi

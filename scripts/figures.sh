@@ -1,0 +1,39 @@
+#!/usr/bin/env bash
+# The main job: every figure and table of the paper that mfstab reproduces, then one table of the
+# paper's numbers beside ours (figures/paper_table.md). Run from the top of a built checkout
+# (scripts/bootstrap.sh figures does the installing and building first).
+#   bash scripts/figures.sh          the quick default (a few minutes on 2 cores)
+#   bash scripts/figures.sh --full   also the long studies: the Taylor bar at the paper's
+#                                    resolution and the 86,940-atom LAMMPS nanoplate (an hour)
+set -euo pipefail
+cd "$(dirname "${BASH_SOURCE[0]}")/.."
+full=0
+case "${1:-}" in
+  "") ;;
+  --full) full=1 ;;
+  *) echo "usage: bash scripts/figures.sh [--full]" >&2; exit 2 ;;
+esac
+m=./build/cli/mfstab
+export OPENBLAS_NUM_THREADS=1 # see the README's Limits (OpenBLAS 0.3.21 on this kind of machine)
+step() { echo; echo "== $* ($(date -u +%H:%M:%S))"; }
+t0=$SECONDS
+step "Figure 1: stable domains, Lagrangian and Eulerian kernels"
+"$m" figure1 --output-dir figures
+step "Three stable domains of the LJ lattice (section 3.1)"
+"$m" lattice-map --output-dir figures/nanoscale
+step "Figures 7-8: the molecular chain, bridging domain against handshake (section 3.2, 4.2)"
+for what in figure7 figure8 energy spectrum; do "$m" bridging "$what" --output-dir figures/bridging; done
+step "Table 1, Figure 6: the Taylor bar (section 4.1)"
+if [ "$full" = 1 ]; then
+  "$m" taylor-bar --resolution coarse,paper --methods --output-dir figures/taylor_bar
+else
+  "$m" taylor-bar --resolution coarse --methods --output-dir figures/taylor_bar
+fi
+if [ "$full" = 1 ]; then
+  step "The nanoplate's molecular-mechanics reference on LAMMPS (section 4.2)"
+  "$m" nanoplate-mm --output-dir figures/nanoplate
+fi
+step "The paper's numbers beside ours"
+"$m" paper-table --input-dir figures --output figures/paper_table.md
+echo
+echo "figures: done in $((SECONDS - t0)) s"
