@@ -127,7 +127,8 @@ std::pair<int, int> MapRequest::tile_rows() const {
 }
 
 int StabilityMap::count(Verdict v) const {
-  const auto [row0, row1] = request.tile_rows();
+  const std::pair<int, int> rows = request.tile_rows(); // (a lambda cannot capture bindings)
+  const int row0 = rows.first, row1 = rows.second;
   const long n1 = request.lambda1.n;
   return static_cast<int>(std::count_if(states.begin() + row0 * n1, states.begin() + row1 * n1,
                                         [&](const StateResult<2>& s) { return s.verdict == v; }));
@@ -165,7 +166,8 @@ StabilityMap compute_map(const MapRequest& request, const StateFunction& state) 
   StabilityMap map;
   map.request = request;
   const int n1 = request.lambda1.n, n2 = request.lambda2.n;
-  const auto [row0, row1] = request.tile_rows();
+  const std::pair<int, int> rows = request.tile_rows(); // (a lambda cannot capture bindings)
+  const int row0 = rows.first, row1 = rows.second;
   map.states.resize(static_cast<std::size_t>(n1) * n2);
   parallel_for(n1 * (row1 - row0), request.threads, [&](int k) {
     const int idx = row0 * n1 + k;
