@@ -65,7 +65,8 @@ public:
     write_map(output_, r.map, j);
     if (!vtk_.empty()) write_file_atomically(vtk_, map_vti(r.map));
     if (!plot_.empty()) plot(spec, request, r);
-    const auto [row0, row1] = request.tile_rows();
+    const std::pair<int, int> rows = request.tile_rows();
+    const int row0 = rows.first, row1 = rows.second;
     if (request.tile_count > 1) {
       std::cout << "map tile " << request.tile_index << "/" << request.tile_count
                 << ": lambda2 rows " << row0 << " to " << row1 - 1 << ", "

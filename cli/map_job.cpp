@@ -82,7 +82,8 @@ MapRun run_method_map(const DiscretisationSpec& spec, const Material& material,
   const auto t0 = std::chrono::steady_clock::now();
   const MapStates states = map_states(spec, material, options, request.lambda3);
   // a terminal bar over the grid's states; the boundary's bisections follow as a count
-  const auto [row0, row1] = request.tile_rows();
+  const std::pair<int, int> rows = request.tile_rows();
+  const int row0 = rows.first, row1 = rows.second;
   Progress bar(to_string(spec.kernel.frame) + " map", long(row1 - row0) * request.lambda1.n);
   const StateFunction& method = states.method;
   r.map = compute_map(request, [&](const Mat<2>& F) {

@@ -19,7 +19,8 @@ std::string map_csv(const StabilityMap& map, const std::string& header) {
   std::ostringstream s;
   s << (header.empty() ? map_csv_header(map.request) : header) << '\n';
   const int n1 = map.request.lambda1.n;
-  const auto [row0, row1] = map.request.tile_rows();
+  const std::pair<int, int> rows = map.request.tile_rows();
+  const int row0 = rows.first, row1 = rows.second;
   for (int i2 = row0; i2 < row1; ++i2)
     for (int i1 = 0; i1 < n1; ++i1) {
       const StateResult<2>& r = map.at(i1, i2);
@@ -96,7 +97,8 @@ nlohmann::json exact_columns(const MapRequest& r) {
 nlohmann::json degenerate_states(const StabilityMap& map, std::size_t limit) {
   nlohmann::json list = nlohmann::json::array();
   const int n1 = map.request.lambda1.n;
-  const auto [row0, row1] = map.request.tile_rows();
+  const std::pair<int, int> rows = map.request.tile_rows();
+  const int row0 = rows.first, row1 = rows.second;
   for (int i2 = row0; i2 < row1 && list.size() < limit; ++i2)
     for (int i1 = 0; i1 < n1 && list.size() < limit; ++i1) {
       const StateResult<2>& r = map.at(i1, i2);
@@ -110,7 +112,8 @@ nlohmann::json degenerate_states(const StabilityMap& map, std::size_t limit) {
 
 std::string map_vti(const StabilityMap& map) {
   const MapRequest& r = map.request;
-  const auto [row0, row1] = r.tile_rows();
+  const std::pair<int, int> rows = r.tile_rows();
+  const int row0 = rows.first, row1 = rows.second;
   const int n1 = r.lambda1.n;
   std::ostringstream s;
   s.precision(12);
