@@ -284,6 +284,8 @@ JoinedTiles join_tiles(const std::vector<std::string>& paths, int threads) {
     } catch (const nlohmann::json::parse_error& e) {
       throw InvalidInput("sidecar '" + t.json + "' is not valid JSON (byte " +
                          std::to_string(e.byte) + ")");
+    } catch (const nlohmann::json::exception& e) { // e.g. a number beyond double (1e+706)
+      throw InvalidInput("sidecar '" + t.json + "' is not valid JSON (" + e.what() + ")");
     }
     if (!t.sidecar.is_object() || !t.sidecar.contains("tile"))
       throw InvalidInput("'" + t.json + "' is not the sidecar of a tile (mfstab map --tile i/n)");
@@ -364,6 +366,8 @@ LoadedMap load_map(const std::string& path, int threads) {
   } catch (const nlohmann::json::parse_error& e) {
     throw InvalidInput("sidecar '" + json + "' is not valid JSON (byte " + std::to_string(e.byte) +
                        ")");
+  } catch (const nlohmann::json::exception& e) { // e.g. a number beyond double (1e+706)
+    throw InvalidInput("sidecar '" + json + "' is not valid JSON (" + e.what() + ")");
   }
   if (out.sidecar.is_object() && out.sidecar.contains("tile"))
     throw InvalidInput("'" + path + "' is one tile of a map: join the tiles with mfstab merge");

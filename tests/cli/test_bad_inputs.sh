@@ -132,6 +132,9 @@ bad "det F = -1" advise --states=-1,0,0,1 --output-dir "$out/adv"
 mkdir -p "$work/notarun"
 bad "is not a run of mfstab run" advise --run "$work/notarun" --output-dir "$out/adv"
 bad "give the deformation range once" advise --lambda1 1:1.1:2 --states 1,0,0,1 --output-dir "$out/adv"
+# a sidecar holding a number beyond double (found by the tile fuzzer: it ended in std::terminate)
+printf 'x\n' > "$work/big.csv"; printf '{"tile": {"index": 1e+706}}' > "$work/big.csv.json"
+bad "big.csv.json' is not valid JSON" merge "$work/big.csv" --output "$out/m.csv"
 # the model-size budget of --max-memory (GB), before the subcommand
 bad "more than the budget --max-memory = 1e-05 GB" --max-memory 0.00001 "${plate[@]}"
 bad "--max-memory = -1 GB" --max-memory -1 "${plate[@]}"

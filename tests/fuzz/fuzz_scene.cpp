@@ -16,9 +16,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   (void)budget;
   try {
     Scene scene = Scene::from_string(std::string(reinterpret_cast<const char*>(data), size));
-    RunOptions dry;
-    dry.dry_run = true; // parse and set up (with the model-size budget), never integrate
-    run_scene(std::move(scene), dry);
+    // parse, read and check every key, build the model (with the model-size budget) and evaluate
+    // its internal force once; the dry run's power iteration for the time step is left out, which
+    // under the sanitizers took over 10 s for the shipped 3D block
+    scene_initial_states(std::move(scene));
   } catch (const InvalidInput&) {
   } catch (const DegenerateDiscretisation&) { // a scene whose model breaks: reported, not a bug
   }
