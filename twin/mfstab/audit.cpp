@@ -127,13 +127,13 @@ AuditedState StateAuditor<dim>::analyse(const Mat<dim>& F) const {
 template <int dim>
 std::vector<int> StateAuditor<dim>::audit(const std::vector<Mat<dim>>& F) {
   std::vector<int> cluster(F.size());
-  std::vector<std::vector<long>> fresh;
+  std::vector<Key> fresh;
   const double tol = options_.tolerance;
   for (std::size_t p = 0; p < F.size(); ++p) {
     if (!F[p].allFinite() || !(F[p].determinant() > 0.0))
       throw InvalidInput("point " + std::to_string(p) + ": det F = " + num(F[p].determinant()) +
                          " (F must be finite with det F > 0)");
-    std::vector<long> key(dim * dim);
+    Key key{};
     for (int i = 0; i < dim; ++i)
       for (int j = 0; j < dim; ++j) {
         const double q = F[p](i, j) / tol;
@@ -187,10 +187,12 @@ bool StateAuditor<dim>::load_cache(const std::string& path) {
     in >> j;
     if (j.at("key").get<std::string>() != key_) return false;
     for (const auto& e : j.at("states")) {
-      std::vector<long> c = e.at("c").get<std::vector<long>>();
-      if (c.size() != std::size_t(dim * dim))
-        throw InvalidInput(path + ": a cached state has " + std::to_string(c.size()) +
+      const std::vector<long> entries = e.at("c").get<std::vector<long>>();
+      if (entries.size() != std::size_t(dim * dim))
+        throw InvalidInput(path + ": a cached state has " + std::to_string(entries.size()) +
                            " entries, expected " + std::to_string(dim * dim));
+      Key c{};
+      std::copy(entries.begin(), entries.end(), c.begin());
       AuditedState s;
       s.verdict = verdict_from_code(e.at("v").get<int>(), path);
       s.material = verdict_from_code(e.at("m").get<int>(), path);

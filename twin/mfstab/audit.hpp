@@ -29,6 +29,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <array>
 #include <functional>
 #include <map>
 #include <memory>
@@ -114,8 +115,9 @@ private:
   double density_;
   AuditOptions options_;
   std::string key_;
-  std::map<std::vector<long>, int> index_; // rounded F -> cluster
-  std::map<std::vector<long>, AuditedState> cached_;
+  using Key = std::array<long, dim * dim>; // F rounded to multiples of the tolerance
+  std::map<Key, int> index_;               // -> cluster
+  std::map<Key, AuditedState> cached_;
   std::vector<Mat<dim>> centres_;
   std::vector<AuditedState> states_;
   long analysed_ = 0, from_cache_ = 0;
