@@ -2,6 +2,7 @@
 // against finite differences of the energy; Newton's third law; the virial of a uniformly
 // stretched periodic triangular lattice against phi'(r) r per bond; the cutoff and the skin.
 #include "mfstab/atoms.hpp"
+#include "test_helpers.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -27,22 +28,7 @@ TEST_CASE("LJ: eq. 19 derivatives by finite differences, minimum at 2^(1/6) sigm
   CHECK_THROWS_AS((LennardJones{-1.0, 1.0, 2.0}.check()), InvalidInput);
 }
 
-namespace {
-
-/// A periodic n x n triangular lattice of spacing a, deformed by F.
-std::vector<Vec<2>> triangular(int n, double a, const Mat<2>& F, PeriodicBox<2>& box) {
-  const Vec<2> a1(a, 0.0), a2(0.5 * a, 0.5 * std::sqrt(3.0) * a);
-  std::vector<Vec<2>> x;
-  for (int j = 0; j < n; ++j)
-    for (int i = 0; i < n; ++i)
-      x.push_back(F * (i * a1 + j * a2));
-  box.cell.col(0) = F * (n * a1);
-  box.cell.col(1) = F * (n * a2);
-  box.periodic = {true, true};
-  return x;
-}
-
-} // namespace
+using test::triangular_lattice;
 
 TEST_CASE("Pair forces are -dE/dx and sum to zero; the triangular lattice's virial", "[atoms]") {
   const LennardJones lj; // sigma = 1, cutoff 1.5 r0: nearest neighbours only
@@ -50,7 +36,7 @@ TEST_CASE("Pair forces are -dE/dx and sum to zero; the triangular lattice's viri
   PeriodicBox<2> box;
   Mat<2> F;
   F << 1.03, 0.02, -0.01, 0.98;
-  std::vector<Vec<2>> x = triangular(6, r0, F, box);
+  std::vector<Vec<2>> x = triangular_lattice(6, r0, F, box);
   const std::vector<Bond<2>> bonds = find_bonds(x, box, lj.cutoff);
   REQUIRE(bonds.size() == 3u * x.size()); // three bonds per atom in the triangular lattice
 

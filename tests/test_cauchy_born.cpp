@@ -4,6 +4,7 @@
 // reference with mu = lambda = sqrt(3)/4 phi''(r0), the lattice's 60-degree symmetry, bad input.
 #include "mfstab/atoms.hpp"
 #include "mfstab/material.hpp"
+#include "test_helpers.hpp"
 
 #include <catch2/catch.hpp>
 #include <unsupported/Eigen/AutoDiff>
@@ -18,19 +19,6 @@ Mat3 plane_F(double a, double b, double c, double d) {
   Mat3 F = Mat3::Identity();
   F(0, 0) = a, F(0, 1) = b, F(1, 0) = c, F(1, 1) = d;
   return F;
-}
-
-/// n x n periodic triangular lattice of spacing a (bond along x), deformed by F.
-std::vector<Vec<2>> deformed_lattice(int n, double a, const Mat<2>& F, PeriodicBox<2>& box) {
-  const Vec<2> a1(a, 0.0), a2(0.5 * a, 0.5 * std::sqrt(3.0) * a);
-  std::vector<Vec<2>> x;
-  for (int j = 0; j < n; ++j)
-    for (int i = 0; i < n; ++i)
-      x.push_back(F * (i * a1 + j * a2));
-  box.cell.col(0) = F * (n * a1);
-  box.cell.col(1) = F * (n * a2);
-  box.periodic = {true, true};
-  return x;
 }
 
 const Mat3 test_states[] = {plane_F(1.0, 0.0, 0.0, 1.0), plane_F(1.04, 0.03, -0.02, 0.97),
@@ -101,7 +89,7 @@ TEST_CASE("Cauchy-Born LJ: w_c and P F^T are the periodic lattice's energy and v
   for (const Mat3& F3 : test_states) {
     const Mat<2> F = F3.topLeftCorner<2, 2>();
     PeriodicBox<2> box;
-    const std::vector<Vec<2>> x = deformed_lattice(8, a, F, box);
+    const std::vector<Vec<2>> x = test::triangular_lattice(8, a, F, box);
     const std::vector<Bond<2>> bonds = find_bonds(x, box, cb.potential.cutoff);
     PairOutputs<2> out;
     const double E = pair_energy(cb.potential, bonds, x, box.cell, &out);
@@ -180,7 +168,8 @@ TEST_CASE("Cauchy-Born LJ: compressed far enough, second neighbours enter as in 
   CauchyBornTriangular cb;
   const Mat3 F = plane_F(0.8, 0.0, 0.0, 0.8);
   PeriodicBox<2> box;
-  const std::vector<Vec<2>> x = deformed_lattice(8, cb.spacing, F.topLeftCorner<2, 2>(), box);
+  const std::vector<Vec<2>> x =
+      test::triangular_lattice(8, cb.spacing, F.topLeftCorner<2, 2>(), box);
   const std::vector<Bond<2>> bonds = find_bonds(x, box, cb.potential.cutoff);
   CHECK(bonds.size() == 6u * x.size());
   const double E = pair_energy(cb.potential, bonds, x, box.cell);

@@ -2,9 +2,17 @@
 #pragma once
 
 #include "mfstab/arrangement.hpp"
+#include "mfstab/particle_model.hpp"
 #include "mfstab/types.hpp"
 
+#include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <random>
+#include <sstream>
+#include <string>
+#include <unistd.h>
+#include <vector>
 
 namespace mfstab::test {
 
@@ -31,6 +39,36 @@ inline SimplexMesh<2> perturbed_mesh(int n, double h, double jitter, unsigned se
     if (!boundary) x += Vec<2>(u(rng), u(rng));
   }
   return mesh;
+}
+
+/// A periodic n x n triangular lattice of spacing a (bond along x), deformed by F; its cell in box.
+inline std::vector<Vec<2>> triangular_lattice(int n, double a, const Mat<2>& F,
+                                              PeriodicBox<2>& box) {
+  const Vec<2> a1(a, 0.0), a2(0.5 * a, 0.5 * std::sqrt(3.0) * a);
+  std::vector<Vec<2>> x;
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i)
+      x.push_back(F * (i * a1 + j * a2));
+  box.cell.col(0) = F * (n * a1);
+  box.cell.col(1) = F * (n * a2);
+  box.periodic = {true, true};
+  return x;
+}
+
+/// An empty temporary folder name for one test (removed if it exists), unique to this process.
+inline std::string temp_dir(const std::string& name) {
+  const auto d = std::filesystem::temp_directory_path() /
+                 ("mfstab_test_" + name + "_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(d);
+  return d.string();
+}
+
+/// A file's bytes.
+inline std::string slurp(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
 }
 
 } // namespace mfstab::test

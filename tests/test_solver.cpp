@@ -3,6 +3,8 @@
 #include "mfstab/leapfrog.hpp"
 #include "mfstab/twin_check.hpp"
 
+#include "test_helpers.hpp"
+
 #include <catch2/catch.hpp>
 
 #include <filesystem>
@@ -14,19 +16,8 @@ using namespace mfstab;
 
 namespace {
 
-std::string temp_dir(const std::string& name) {
-  const auto d = std::filesystem::temp_directory_path() /
-                 ("mfstab_test_" + name + "_" + std::to_string(::getpid()));
-  std::filesystem::remove_all(d);
-  return d.string();
-}
-
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using test::slurp;
+using test::temp_dir;
 
 Scene patch(const std::string& kernel, double l1, double l2, const std::string& extra = "") {
   return Scene::from_string("[scene]\nkind = \"periodic_patch\"\ndimension = 2\n"

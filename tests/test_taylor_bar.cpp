@@ -5,6 +5,8 @@
 #include "mfstab/leapfrog.hpp"
 #include "mfstab/run.hpp"
 
+#include "test_helpers.hpp"
+
 #include <catch2/catch.hpp>
 
 #include <filesystem>
@@ -16,19 +18,8 @@ using namespace mfstab;
 
 namespace {
 
-std::string temp_dir(const std::string& name) {
-  const auto d = std::filesystem::temp_directory_path() /
-                 ("mfstab_taylor_" + name + "_" + std::to_string(::getpid()));
-  std::filesystem::remove_all(d);
-  return d.string();
-}
-
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using test::slurp;
+using test::temp_dir;
 
 // The shipped scene, coarse quarter bar, to `end` s; meshes cached in the build's temp folder.
 Scene taylor(double end, const std::vector<std::string>& sets = {}) {
