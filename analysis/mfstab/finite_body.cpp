@@ -1,5 +1,7 @@
 #include "mfstab/finite_body.hpp"
 
+#include <Eigen/Eigenvalues>
+
 #include "mfstab/arpack_eigen.hpp"
 #include "mfstab/eigenvalues.hpp"
 #include "mfstab/tangent.hpp"
@@ -117,10 +119,19 @@ ModesResult<dim> lowest_modes(const InternalForce<dim>& force, const Configurati
   if (dense) {
     ComplexDynMat V;
     const Eigen::MatrixXd Ad(A);
-    const std::vector<std::complex<double>> all = lapack_eigenvalues(
-        symmetric ? ComplexDynMat(0.5 * (Ad + Ad.transpose()).cast<std::complex<double>>())
-                  : ComplexDynMat(Ad.cast<std::complex<double>>()),
-        symmetric, &V);
+    std::vector<std::complex<double>> all;
+    if (symmetric) {
+      // real symmetric: Eigen's solver (LAPACK's complex zheev crashed inside Debian 12's
+      // OpenBLAS zgemv on this kind of machine, README Limits)
+      const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(0.5 * (Ad + Ad.transpose()));
+      if (es.info() != Eigen::Success)
+        throw DegenerateDiscretisation("the dense symmetric eigen-solve did not converge");
+      for (Eigen::Index j = 0; j < es.eigenvalues().size(); ++j)
+        all.emplace_back(es.eigenvalues()(j), 0.0);
+      V = es.eigenvectors().cast<std::complex<double>>();
+    } else {
+      all = lapack_eigenvalues(ComplexDynMat(Ad.cast<std::complex<double>>()), false, &V);
+    }
     std::vector<int> order(all.size());
     for (std::size_t j = 0; j < all.size(); ++j)
       order[j] = static_cast<int>(j);
