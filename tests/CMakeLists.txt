@@ -23,7 +23,8 @@ add_executable(mfstab_tests
   test_lammps.cpp
   test_bridging.cpp
   test_j2_plasticity.cpp
-  test_taylor_bar.cpp)
+  test_taylor_bar.cpp
+  test_vtk_io.cpp)
 target_link_libraries(mfstab_tests PRIVATE mfstab::analysis mfstab::solver mfstab::twin mfstab_cli Catch2::Catch2
                       mfstab_warnings)
 target_compile_definitions(mfstab_tests PRIVATE MFSTAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -71,6 +72,9 @@ add_test(NAME report_in_chromium
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/report/test_report.sh $<TARGET_FILE:mfstab>
                  ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties(report_in_chromium PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
+# The run's and the audit's frames read by VTK itself (python3-vtk9); skipped (77) without it.
+add_test(NAME vtk_files COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_vtk_files.sh $<TARGET_FILE:mfstab>)
+set_tests_properties(vtk_files PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
 add_subdirectory(bench)
 add_test(NAME clang_format COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_format.sh ${PROJECT_SOURCE_DIR})
 add_test(NAME architecture COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_architecture.sh ${PROJECT_SOURCE_DIR})

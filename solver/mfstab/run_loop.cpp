@@ -83,7 +83,9 @@ void RunLoop<dim>::write_output() {
           fmt(sys_.stored_energy()) + "," + fmt(work_) + "," + fmt(E - energy0_) +
           obs_.csv_row(s_, sys_) + "\n";
   write_file_atomically(dir_ + "/time_series.csv", csv_);
-  if (settings_.vtk) write_vtk_frame<dim>(dir_, frame_, s_, sys_, particle_series_, stress_series_);
+  if (settings_.vtk)
+    write_vtk_frame<dim>(dir_, frame_, s_, sys_, particle_series_, stress_series_,
+                         settings_.vtk_binary);
   if (options_.frame_hook) {
     const auto& qps = sys_.force().model().quadrature;
     std::vector<Mat3> F;

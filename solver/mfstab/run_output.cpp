@@ -11,7 +11,7 @@ namespace mfstab {
 template <int dim>
 void write_vtk_frame(const std::string& dir, long frame, const LeapfrogState& s,
                      const ParticleSystem<dim>& sys, FrameSeries& particle_series,
-                     FrameSeries& stress_series) {
+                     FrameSeries& stress_series, bool binary) {
   const ParticleModel<dim>& m = sys.force().model();
   const Material& mat = sys.force().material();
   const HistoryMaterial* hm = sys.force().history_material();
@@ -74,7 +74,7 @@ void write_vtk_frame(const std::string& dir, long frame, const LeapfrogState& s,
       pf.push_back(f);
   char name[64];
   std::snprintf(name, sizeof name, "particles_%06ld.vtu", frame);
-  write_vtu(dir + "/" + name, pts, pf);
+  write_vtu(dir + "/" + name, pts, pf, {}, VtuEncoding{binary});
   particle_series.emplace_back(s.t, name);
   write_pvd(dir + "/particles.pvd", particle_series);
   if (stress_q.empty()) return;
@@ -89,7 +89,7 @@ void write_vtk_frame(const std::string& dir, long frame, const LeapfrogState& s,
   for (std::size_t q : stress_q)
     qid.values.push_back(static_cast<double>(q));
   sf.push_back(qid);
-  write_vtu(dir + "/" + name, sp, sf);
+  write_vtu(dir + "/" + name, sp, sf, {}, VtuEncoding{binary});
   stress_series.emplace_back(s.t, name);
   write_pvd(dir + "/stress_points.pvd", stress_series);
 }
@@ -113,10 +113,10 @@ FrameSeries split_series(const std::string& text) {
 }
 
 template void write_vtk_frame<1>(const std::string&, long, const LeapfrogState&,
-                                 const ParticleSystem<1>&, FrameSeries&, FrameSeries&);
+                                 const ParticleSystem<1>&, FrameSeries&, FrameSeries&, bool);
 template void write_vtk_frame<2>(const std::string&, long, const LeapfrogState&,
-                                 const ParticleSystem<2>&, FrameSeries&, FrameSeries&);
+                                 const ParticleSystem<2>&, FrameSeries&, FrameSeries&, bool);
 template void write_vtk_frame<3>(const std::string&, long, const LeapfrogState&,
-                                 const ParticleSystem<3>&, FrameSeries&, FrameSeries&);
+                                 const ParticleSystem<3>&, FrameSeries&, FrameSeries&, bool);
 
 } // namespace mfstab

@@ -17,11 +17,12 @@ namespace mfstab {
 /// (time s, file name) of each frame written so far.
 using FrameSeries = std::vector<std::pair<double, std::string>>;
 
-/// Writes frame `frame` of state s into dir and appends it to the series and their .pvd files.
+/// Writes frame `frame` of state s into dir and appends it to the series and their .pvd files;
+/// `binary`: inline base64 arrays (exact) instead of ASCII.
 template <int dim>
 void write_vtk_frame(const std::string& dir, long frame, const LeapfrogState& s,
                      const ParticleSystem<dim>& sys, FrameSeries& particle_series,
-                     FrameSeries& stress_series);
+                     FrameSeries& stress_series, bool binary);
 
 /// A frame series as text ("t file" per line, t to 17 digits) for a checkpoint, and back.
 std::string join_series(const FrameSeries& s);

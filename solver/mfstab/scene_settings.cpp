@@ -43,6 +43,10 @@ RunSettings read_run(const Scene& s, const std::string& default_output) {
   r.dt_safety = s.number("run.dt_safety", 0.5);
   r.force_dt = s.boolean("run.force_dt", false);
   r.vtk = s.boolean("run.vtk", true);
+  const std::string format = s.text("run.vtk_format", "binary");
+  if (format != "binary" && format != "ascii")
+    throw InvalidInput("run.vtk_format = '" + format + "': allowed binary, ascii");
+  r.vtk_binary = format == "binary";
   r.adaptive_dt = s.boolean("run.adaptive_dt", false);
   r.output_every = s.integer("run.output_every", 50, 1, max_steps);
   r.checkpoint_every = s.integer("run.checkpoint_every", 5000, 1, max_steps);

@@ -20,6 +20,9 @@ Material read_material(const Scene& s);
 struct RunSettings {
   double end_time = 0.0, periods = 100.0, dt = 0.0, dt_safety = 0.5;
   bool force_dt = false, vtk = true;
+  /// run.vtk_format: "binary" (inline base64, exact, the default: several times faster to write
+  /// and to read back) or "ascii" (12 significant digits, readable as text).
+  bool vtk_binary = true;
   /// dt_n = dt * min(1, smallest principal stretch of F over the quadrature points): the critical
   /// step of a total-Lagrangian model shrinks with the current spacing (large compression).
   bool adaptive_dt = false;

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <Eigen/Dense>
+#include <charconv>
 #include <cstdio>
 #include <stdexcept>
 #include <string>
@@ -50,11 +51,12 @@ inline std::string num(double v) {
   return buf;
 }
 
-/// Formats a number for data files and reports with 12 significant digits ("%.12g").
+/// Formats a number for data files and reports with 12 significant digits (as "%.12g" does;
+/// to_chars is several times faster than snprintf for tables of many numbers).
 inline std::string fmt(double v) {
   char buf[40];
-  std::snprintf(buf, sizeof buf, "%.12g", v);
-  return buf;
+  const auto r = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::general, 12);
+  return std::string(buf, r.ptr);
 }
 
 /// Formats a vector as "(a, b, c)" for error messages.

@@ -1,5 +1,5 @@
-// Reading back the VTK XML files mfstab writes (vtk_writer.hpp): the points and the Float64 point
-// data of an ASCII .vtu piece, and the (time, file) list of a .pvd collection. Not a general VTK
+// Reading back the VTK XML files mfstab writes (vtk_writer.hpp): the points and the point data
+// (Float64, Float32 or UInt8; ASCII or inline base64 binary) of a .vtu piece, and the (time, file) list of a .pvd collection. Not a general VTK
 // reader: it accepts what write_vtu and write_pvd produce (and files edited by hand in the same
 // form) and throws InvalidInput naming the file and what it expected for anything else.
 #pragma once

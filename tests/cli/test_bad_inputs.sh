@@ -94,6 +94,7 @@ bad "run.periods = inf" "${patch[@]}" --set run.periods=inf
 bad "run.dt_safety = nan" "${patch[@]}" --set run.dt_safety=nan
 bad "run.output_every = 0" "${patch[@]}" --set run.output_every=0
 bad "run.output_every must be an integer" "${patch[@]}" --set run.output_every=2.5
+bad "run.vtk_format = 'xml': allowed binary, ascii" "${patch[@]}" --set run.vtk_format=xml
 bad "run.max_steps = 9223372036854775807" "${patch[@]}" --set run.max_steps=9223372036854775807
 bad "run.checkpoint_every = -1" "${patch[@]}" --set run.checkpoint_every=-1
 bad "run.threads = 0" "${patch[@]}" --set run.threads=0

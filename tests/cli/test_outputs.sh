@@ -22,8 +22,9 @@ fail=0
   { echo "FAILED: point at a degenerate state"; fail=1; }
 "$mfstab" modes --mesh "$source_dir/analysis/meshes/plate_with_hole.msh" --modes 4 --output modes \
   > modes.txt 2>&1 || { echo "FAILED: modes"; cat modes.txt; fail=1; }
+# (ASCII frames, parsed as XML below; tests/cli/test_vtk_files.sh reads the binary ones with VTK)
 "$mfstab" run "$source_dir/solver/scenes/periodic_patch.toml" --set patch.cells=4 \
-  --set run.vtk=true --output run > run.txt 2>&1 || { echo "FAILED: run"; cat run.txt; fail=1; }
+  --set run.vtk=true --set run.vtk_format=ascii --output run > run.txt 2>&1 || { echo "FAILED: run"; cat run.txt; fail=1; }
 /usr/bin/python3 - "$source_dir" <<'PY' || fail=1
 import csv, glob, json, re, sys
 import xml.etree.ElementTree as ET
