@@ -180,19 +180,35 @@ LagrangianSymbol<dim>::LagrangianSymbol(const DiscretisationSpec& spec) {
     if (!in_first_cell<dim>(m.quadrature[q].X, spec.spacing)) continue;
     const ReferenceStencil<dim>& st = force.stencil(q);
     if (!one_group || groups_.empty()) groups_.push_back(st.deformation_offset);
-    points_.push_back({m.quadrature[q].volume, st.offset, st.grad, groups_.size() - 1});
+    Point p{m.quadrature[q].volume, st.offset, st.grad, groups_.size() - 1, m.quadrature[q].X, {}};
+    // the particles the point's stencil reaches, by their (unwrapped) reference positions: the
+    // cell's points share most of them, so each phase factor is computed once per k
+    for (const Vec<dim>& d : st.offset) {
+      const Vec<dim> Y = p.X + d;
+      std::size_t site = 0;
+      while (site < sites_.size() && (sites_[site] - Y).norm() > 1e-9 * spec.spacing)
+        ++site;
+      if (site == sites_.size()) sites_.push_back(Y);
+      p.site.push_back(site);
+    }
+    points_.push_back(std::move(p));
   }
 }
 
 template <int dim>
 std::vector<ComplexVec<dim>> LagrangianSymbol<dim>::beta(const Vec<dim>& k) const {
+  // beta_s = sum_J g_J e^{i k.(X_J - X_s)} = e^{-i k.X_s} sum_J g_J e^{i k.X_J}
+  std::vector<std::complex<double>> site_phase(sites_.size());
+  for (std::size_t j = 0; j < sites_.size(); ++j)
+    site_phase[j] = std::polar(1.0, k.dot(sites_[j]));
   std::vector<ComplexVec<dim>> b(points_.size(), ComplexVec<dim>::Zero());
-  for (std::size_t s = 0; s < points_.size(); ++s)
-    for (std::size_t J = 0; J < points_[s].offset.size(); ++J) {
-      const double phase = k.dot(points_[s].offset[J]);
-      b[s] += points_[s].grad[J].template cast<std::complex<double>>() *
-              std::complex<double>(std::cos(phase), std::sin(phase));
-    }
+  for (std::size_t s = 0; s < points_.size(); ++s) {
+    const Point& p = points_[s];
+    ComplexVec<dim> sum = ComplexVec<dim>::Zero();
+    for (std::size_t J = 0; J < p.grad.size(); ++J)
+      sum += p.grad[J].template cast<std::complex<double>>() * site_phase[p.site[J]];
+    b[s] = std::polar(1.0, -k.dot(p.X)) * sum;
+  }
   return b;
 }
 

@@ -116,8 +116,11 @@ private:
     std::vector<Vec<dim>> offset; // X_J - X_s
     std::vector<Vec<dim>> grad;   // g_J(X_s)
     std::size_t group;
+    Vec<dim> X;                    // X_s
+    std::vector<std::size_t> site; // J -> index of X_J in sites_
   };
   std::vector<Point> points_;
+  std::vector<Vec<dim>> sites_;  // the reference positions X_J the cell's stencils reach
   std::vector<Mat<dim>> groups_; // C_g
 };
 
