@@ -41,7 +41,7 @@ public:
     app_->add_option("--threads", options_.threads, "analysis threads (0: all)")
         ->capture_default_str();
     app_->add_flag("--no-cache", no_cache_,
-                   "analyse every state afresh (ignore and do not write audit_cache.json)");
+                   "analyse every state afresh (ignore and do not write audit_cache.bin)");
     app_->add_option("--fail-on", fail_on_,
                      "exit with code 4 when some point is unstable by the discretisation where "
                      "the material is stable (unstable), or also neutral there (neutral)");

@@ -6,6 +6,8 @@
 #include "mfstab/audit.hpp"
 #include "mfstab/twin_check.hpp"
 
+#include "test_helpers.hpp"
+
 #include <catch2/catch.hpp>
 
 #include <filesystem>
@@ -117,7 +119,7 @@ TEST_CASE("Audit: a material instability is not the method's", "[audit]") {
 
 TEST_CASE("Audit: the cache returns what was analysed; another key is ignored", "[audit]") {
   const std::string path =
-      (std::filesystem::temp_directory_path() / "mfstab_test_audit_cache.json").string();
+      (std::filesystem::temp_directory_path() / "mfstab_test_audit_cache.bin").string();
   const DiscretisationSpec spec = triangles(KernelFrame::eulerian);
   const Material m = PaperHyperelastic{};
   const std::vector<Mat<2>> F{stretch(1.1, 1.0), stretch(0.95, 1.02, 0.01), stretch(1.0, 1.0)};
@@ -137,8 +139,15 @@ TEST_CASE("Audit: the cache returns what was analysed; another key is ignored", 
   other.tolerance = 2e-3;
   StateAuditor<2> third(spec, m, other);
   CHECK_FALSE(third.load_cache(path));
-  std::ofstream(path) << "{\"key\": 3}";
+  // a truncated cache is refused by name; an earlier version's JSON cache is ignored
+  first.save_cache(path);
+  const std::string bytes = test::slurp(path);
+  std::ofstream(path, std::ios::binary) << bytes.substr(0, bytes.size() - 9);
+  CHECK_THROWS_WITH(second.load_cache(path), Catch::Contains(path) && Catch::Contains("truncated"));
+  std::ofstream(path) << "not a cache";
   CHECK_THROWS_AS(second.load_cache(path), InvalidInput);
+  std::ofstream(path) << "{\"key\": 3}";
+  CHECK_FALSE(second.load_cache(path));
   std::filesystem::remove(path);
 }
 

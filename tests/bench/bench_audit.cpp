@@ -2,12 +2,13 @@
 // cells, triangles: 3111 particles and 6000 stress points), 2000 steps with 100 output frames (one
 // every 20 steps), then its audit
 // (clustering, analysis, reading and writing frames), fresh and again from the cache. Prints the
-// absolute times and the ratio audit / run (the target: under 10 %).
+// absolute times and the ratios audit / run, wall and processor time (the target: under 10 %).
 //   build/tests/bench/mfstab_bench_audit [output folder]
 #include "mfstab/audit.hpp"
 #include "mfstab/twin_check.hpp"
 
 #include <cstdio>
+#include <ctime>
 #include <filesystem>
 
 using namespace mfstab;
@@ -36,22 +37,30 @@ output_every = 20
                                    "<bench>");
   RunOptions o;
   o.output_dir = dir;
+  const std::clock_t c0 = std::clock();
   const RunResult r = run_scene_with_twin_check(std::move(scene), o);
+  const double run_cpu = double(std::clock() - c0) / CLOCKS_PER_SEC;
   const double run_s = r.summary["timing"]["wall_s_this_session"].get<double>();
   const long steps = r.summary["steps"].get<long>();
-  for (int pass = 0; pass < 2; ++pass) {
+  // wall times (what a user waits; the audit uses every core, the run one) and processor times
+  // (summed over threads: the cost, and a figure that a loaded machine disturbs less)
+  std::printf("run: %ld steps, wall %.3f s, processor %.3f s (%ld thread)\n", steps, run_s, run_cpu,
+              r.summary["threads"].get<long>());
+  for (int pass = 0; pass < 4; ++pass) {
+    const std::clock_t a0 = std::clock();
     const RunAudit a = audit_run(dir, AuditOptions{});
+    const double cpu = double(std::clock() - a0) / CLOCKS_PER_SEC;
     const auto& t = a.report["timing"];
     const auto& c = a.report["clusters"];
     std::printf(
         "audit %s: %zu frames x %ld points, %ld distinct states (%ld analysed); read %.3f s, "
-        "analysis %.3f s, write %.3f s, total %.3f s; run %.3f s (%ld steps): audit / run "
-        "= %.1f %%\n",
+        "analysis %.3f s, write %.3f s, cache %.3f s; wall %.3f s = %.1f %% of the run's, "
+        "processor %.3f s = %.1f %% of the run's\n",
         pass == 0 ? "fresh     " : "from cache", a.report["frames"].size(),
         a.report["points_per_frame"].get<long>(), c["distinct_states"].get<long>(),
         c["analysed"].get<long>(), t["read_s"].get<double>(), t["analysis_s"].get<double>(),
-        t["write_s"].get<double>(), t["total_s"].get<double>(), run_s, steps,
-        100.0 * t["total_s"].get<double>() / run_s);
+        t["write_s"].get<double>(), t["cache_s"].get<double>(), t["total_s"].get<double>(),
+        100.0 * t["total_s"].get<double>() / run_s, cpu, 100.0 * cpu / run_cpu);
   }
   return 0;
 }

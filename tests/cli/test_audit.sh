@@ -30,7 +30,7 @@ expect() { # expect <exit code> <what> <command...>
 expect 0 "audit of the failing run without a gate" "$mfstab" audit "$work/eulerian" --no-plot
 expect 4 "audit --fail-on unstable, Eulerian plate" "$mfstab" audit "$work/eulerian" --fail-on unstable --no-plot
 expect 0 "audit --fail-on neutral, Lagrangian plate" "$mfstab" audit "$work/lagrangian" --fail-on neutral --no-plot
-for f in audit.json audit.pvd audit_000000.vtu audit_states.csv audit_cache.json; do
+for f in audit.json audit.pvd audit_000000.vtu audit_states.csv audit_cache.bin; do
   [ -f "$work/eulerian/$f" ] || { echo "FAILED: audit wrote no $f"; fail=1; }
 done
 grep -q 'Name="verdict_2_unstable"' "$work/eulerian/audit_000001.vtu" ||
@@ -72,8 +72,19 @@ bad "is missing" "$work/changed"
 cp -r "$work/lagrangian" "$work/mixed"
 cp "$work/small/stress_points_000001.vtu" "$work/mixed/stress_points_000001.vtu"
 bad "frames of one run share their points" "$work/mixed"
-# det F <= 0 in a frame
-cp -r "$work/lagrangian" "$work/inverted"
+# frames written as ASCII are audited alike (the same counts as the binary frames' audit)
+"$mfstab" run "$scene" --output "$work/ascii" "${compressible[@]}" --set run.vtk_format=ascii > /dev/null 2>&1
+expect 0 "audit of a run with ASCII frames" "$mfstab" audit "$work/ascii" --no-plot
+"$mfstab" audit "$work/lagrangian" --no-plot > /dev/null 2>&1
+/usr/bin/python3 - "$work" <<'PY' || fail=1
+import json, sys
+a, b = (json.load(open(sys.argv[1] + "/%s/audit.json" % r)) for r in ("ascii", "lagrangian"))
+same = [x["count"] for x in a["frames"]] == [x["count"] for x in b["frames"]]
+print("ok: ASCII and binary frames give the same audit" if same else "FAILED: ASCII and binary audits differ")
+sys.exit(0 if same else 1)
+PY
+# det F <= 0 in a frame (edited in the ASCII run's text)
+cp -r "$work/ascii" "$work/inverted"
 # (the F array's first entry, F11 of point 0, made negative)
 awk '/Name="F"/ { print; getline; sub(/^ */, "-"); print; next } { print }' \
   "$work/inverted/stress_points_000002.vtu" > "$work/f.vtu" && mv "$work/f.vtu" "$work/inverted/stress_points_000002.vtu"

@@ -10,8 +10,11 @@
 
 #include <Eigen/Eigenvalues>
 
+#include <charconv>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -142,23 +145,25 @@ std::vector<int> StateAuditor<dim>::audit(const std::vector<Mat<dim>>& F) {
                              " too large for the clustering tolerance " + num(tol));
         key[i * dim + j] = std::lround(q);
       }
-    auto [it, inserted] = index_.emplace(key, int(centres_.size()));
-    if (inserted) {
-      Mat<dim> c;
-      for (int i = 0; i < dim; ++i)
-        for (int j = 0; j < dim; ++j)
-          c(i, j) = double(key[i * dim + j]) * tol;
-      centres_.push_back(c);
-      const auto hit = cached_.find(key);
-      if (hit != cached_.end()) {
-        states_.push_back(hit->second);
-        ++from_cache_;
-      } else {
-        states_.emplace_back();
-        fresh.push_back(key);
-      }
+    if (const auto known = index_.find(key); known != index_.end()) { // most points
+      cluster[p] = known->second;
+      continue;
     }
-    cluster[p] = it->second;
+    cluster[p] = int(centres_.size());
+    index_.emplace(key, cluster[p]);
+    Mat<dim> c;
+    for (int i = 0; i < dim; ++i)
+      for (int j = 0; j < dim; ++j)
+        c(i, j) = double(key[i * dim + j]) * tol;
+    centres_.push_back(c);
+    const auto hit = cached_.find(key);
+    if (hit != cached_.end()) {
+      states_.push_back(hit->second);
+      ++from_cache_;
+    } else {
+      states_.emplace_back();
+      fresh.push_back(key);
+    }
   }
   if (!fresh.empty()) {
     const auto t0 = Clock::now();
@@ -178,60 +183,103 @@ std::vector<int> StateAuditor<dim>::audit(const std::vector<Mat<dim>>& F) {
   return cluster;
 }
 
+// The cache file: a text line naming the format, then little-endian binary: the key's length and
+// bytes, the tolerance, the number of states, and per state its rounded F (dim^2 int64), the two
+// verdict codes (one byte each), growth rate, min normalised Re(mu), k (3 doubles) and the length
+// and bytes of the degenerate reason. Binary because a run's audit holds thousands of states and
+// the cache is read and written on every audit.
+namespace {
+
+constexpr const char* cache_format = "mfstab audit cache 2\n";
+
+template <class T>
+void put(std::string& out, const T& v) {
+  out.append(reinterpret_cast<const char*>(&v), sizeof v);
+}
+
+struct CacheReader {
+  const std::string& bytes;
+  const std::string& path;
+  std::size_t at = 0;
+  template <class T>
+  T get() {
+    T v;
+    if (bytes.size() - at < sizeof v) fail();
+    std::memcpy(&v, bytes.data() + at, sizeof v);
+    at += sizeof v;
+    return v;
+  }
+  std::string text(std::size_t n) {
+    if (bytes.size() - at < n) fail();
+    at += n;
+    return bytes.substr(at - n, n);
+  }
+  [[noreturn]] void fail() const {
+    throw InvalidInput(path + ": a truncated or damaged audit cache; delete it to start afresh");
+  }
+};
+
+} // namespace
+
 template <int dim>
 bool StateAuditor<dim>::load_cache(const std::string& path) {
-  std::ifstream in(path);
+  std::ifstream in(path, std::ios::binary);
   if (!in) return false;
-  nlohmann::json j;
-  try {
-    in >> j;
-    if (j.at("key").get<std::string>() != key_) return false;
-    for (const auto& e : j.at("states")) {
-      const std::vector<long> entries = e.at("c").get<std::vector<long>>();
-      if (entries.size() != std::size_t(dim * dim))
-        throw InvalidInput(path + ": a cached state has " + std::to_string(entries.size()) +
-                           " entries, expected " + std::to_string(dim * dim));
-      Key c{};
-      std::copy(entries.begin(), entries.end(), c.begin());
-      AuditedState s;
-      s.verdict = verdict_from_code(e.at("v").get<int>(), path);
-      s.material = verdict_from_code(e.at("m").get<int>(), path);
-      // JSON has no NaN: a degenerate state's undefined numbers are stored as null
-      auto number = [](const nlohmann::json& x) {
-        return x.is_null() ? std::nan("") : x.get<double>();
-      };
-      s.growth_rate = number(e.at("g"));
-      s.min_normalised = number(e.at("r"));
-      const auto& k = e.at("k");
-      for (std::size_t a = 0; a < 3 && a < k.size(); ++a)
-        s.k_critical(a) = number(k[a]);
-      s.reason = e.value("why", "");
-      cached_[c] = s;
-    }
-  } catch (const nlohmann::json::exception& e) {
-    throw InvalidInput(path + ": not an audit cache (" + e.what() + "); delete it to start afresh");
+  std::ostringstream buffer;
+  buffer << in.rdbuf();
+  const std::string bytes = buffer.str();
+  const std::string head(cache_format);
+  if (bytes.compare(0, head.size(), head) != 0) {
+    if (bytes.rfind("{", 0) == 0) return false; // the JSON cache of earlier versions: analyse again
+    throw InvalidInput(path + ": not an audit cache (no '" + head.substr(0, head.size() - 1) +
+                       "' line); delete it to start afresh");
   }
+  CacheReader r{bytes, path, head.size()};
+  const auto key_size = r.get<std::uint64_t>();
+  if (key_size > bytes.size()) r.fail();
+  if (r.text(key_size) != key_) return false;
+  r.get<double>(); // the tolerance, part of the key
+  const auto count = r.get<std::uint64_t>();
+  if (count > bytes.size()) r.fail();
+  for (std::uint64_t e = 0; e < count; ++e) {
+    Key c{};
+    for (long& x : c)
+      x = long(r.get<std::int64_t>());
+    AuditedState s;
+    s.verdict = verdict_from_code(r.get<std::uint8_t>(), path);
+    s.material = verdict_from_code(r.get<std::uint8_t>(), path);
+    s.growth_rate = r.get<double>();
+    s.min_normalised = r.get<double>();
+    for (int a = 0; a < 3; ++a)
+      s.k_critical(a) = r.get<double>();
+    const auto reason_size = r.get<std::uint32_t>();
+    s.reason = r.text(reason_size);
+    cached_[c] = s;
+  }
+  if (r.at != bytes.size()) r.fail();
   return true;
 }
 
 template <int dim>
 void StateAuditor<dim>::save_cache(const std::string& path) const {
-  nlohmann::json states = nlohmann::json::array();
+  std::string out(cache_format);
+  put(out, std::uint64_t(key_.size()));
+  out += key_;
+  put(out, options_.tolerance);
+  put(out, std::uint64_t(cached_.size()));
   for (const auto& [c, s] : cached_) {
-    nlohmann::json e{{"c", c},
-                     {"v", verdict_code(s.verdict)},
-                     {"m", verdict_code(s.material)},
-                     {"g", s.growth_rate},
-                     {"r", s.min_normalised},
-                     {"k", {s.k_critical(0), s.k_critical(1), s.k_critical(2)}}};
-    if (!s.reason.empty()) e["why"] = s.reason;
-    states.push_back(e);
+    for (const long x : c)
+      put(out, std::int64_t(x));
+    put(out, std::uint8_t(verdict_code(s.verdict)));
+    put(out, std::uint8_t(verdict_code(s.material)));
+    put(out, s.growth_rate);
+    put(out, s.min_normalised);
+    for (int a = 0; a < 3; ++a)
+      put(out, double(s.k_critical(a)));
+    put(out, std::uint32_t(s.reason.size()));
+    out += s.reason;
   }
-  const nlohmann::json j{{"format", "mfstab audit cache 1"},
-                         {"key", key_},
-                         {"tolerance", options_.tolerance},
-                         {"states", states}};
-  write_file_atomically(path, j.dump() + "\n");
+  write_file_atomically(path, out);
 }
 
 template class StateAuditor<1>;
@@ -483,7 +531,7 @@ FrameAudit audit_frame(detail::AnyAuditor& auditor, const std::vector<Mat3>& F,
                        const std::vector<double>& volume, long frame, double t) {
   FrameAudit fa;
   fa.cluster = auditor.audit(F);
-  std::map<int, std::size_t> sample_of;
+  std::vector<long> sample_of(std::size_t(auditor.clusters()), -1); // cluster -> its sample
   for (std::size_t p = 0; p < F.size(); ++p) {
     const int c = fa.cluster[p];
     const AuditedState& s = auditor.state(c);
@@ -495,8 +543,9 @@ FrameAudit audit_frame(detail::AnyAuditor& auditor, const std::vector<Mat3>& F,
     fa.stats.method_only_neutral += s.method_only_neutral();
     fa.stats.material_unstable += !in_stable_domain(s.material);
     fa.stats.max_growth = std::max(fa.stats.max_growth, s.growth_rate);
-    auto [it, inserted] = sample_of.emplace(c, fa.samples.size());
-    if (inserted) {
+    long& slot = sample_of[std::size_t(c)];
+    if (slot < 0) {
+      slot = long(fa.samples.size());
       AuditSample a;
       a.time = t;
       a.frame = frame;
@@ -504,8 +553,8 @@ FrameAudit audit_frame(detail::AnyAuditor& auditor, const std::vector<Mat3>& F,
       a.state = s;
       fa.samples.push_back(a);
     }
-    fa.samples[it->second].points += 1;
-    fa.samples[it->second].volume_fraction += volume[p];
+    fa.samples[std::size_t(slot)].points += 1;
+    fa.samples[std::size_t(slot)].volume_fraction += volume[p];
   }
   for (AuditSample& a : fa.samples)
     a.volume_fraction = fa.total_volume > 0 ? a.volume_fraction / fa.total_volume : 0.0;
@@ -513,21 +562,38 @@ FrameAudit audit_frame(detail::AnyAuditor& auditor, const std::vector<Mat3>& F,
 }
 
 std::string states_csv(const std::vector<AuditSample>& samples, int dim, double dt) {
-  std::ostringstream s;
-  s << "time_s,frame,lambda1,lambda2,verdict,material_verdict,method_only,growth_rate_1_s,"
-       "e_foldings_per_step,points,volume_fraction,F11,F12,F13,F21,F22,F23,F31,F32,F33\n";
+  std::string s =
+      "time_s,frame,lambda1,lambda2,verdict,material_verdict,method_only,growth_rate_1_s,"
+      "e_foldings_per_step,points,volume_fraction,F11,F12,F13,F21,F22,F23,F31,F32,F33\n";
+  s.reserve(s.size() + samples.size() * 160);
+  char buf[40];
+  auto number = [&](double v) { // 12 digits, as fmt(); straight into the table
+    s.append(buf, std::to_chars(buf, buf + sizeof buf, v, std::chars_format::general, 12).ptr);
+    s.push_back(',');
+  };
+  auto integer = [&](long v) {
+    s.append(buf, std::to_chars(buf, buf + sizeof buf, v).ptr);
+    s.push_back(',');
+  };
   for (const AuditSample& a : samples) {
     const auto [l1, l2] = principal_stretches(a.F, dim);
-    s << fmt(a.time) << ',' << a.frame << ',' << fmt(l1) << ',' << fmt(l2) << ','
-      << to_string(a.state.verdict) << ',' << to_string(a.state.material) << ','
-      << (a.state.method_only_unstable() ? 1 : 0) << ',' << fmt(a.state.growth_rate) << ','
-      << fmt(a.state.growth_rate * dt) << ',' << a.points << ',' << fmt(a.volume_fraction);
+    number(a.time);
+    integer(a.frame);
+    number(l1);
+    number(l2);
+    ((s += to_string(a.state.verdict)) += ',') += to_string(a.state.material);
+    s.push_back(',');
+    integer(a.state.method_only_unstable() ? 1 : 0);
+    number(a.state.growth_rate);
+    number(a.state.growth_rate * dt);
+    integer(a.points);
+    number(a.volume_fraction);
     for (int i = 0; i < 3; ++i)
       for (int j = 0; j < 3; ++j)
-        s << ',' << fmt(a.F(i, j));
-    s << '\n';
+        number(a.F(i, j));
+    s.back() = '\n';
   }
-  return s.str();
+  return s;
 }
 
 nlohmann::json discretisation_json(const DiscretisationSpec& s, const Material& m) {
@@ -601,8 +667,10 @@ RunAudit audit_run(const std::string& folder, const AuditOptions& options) {
                          pvds.front() + " " + std::to_string(frames.size()));
 
   auto auditor = detail::make_auditor(out.dim, out.spec, out.material, options);
-  const std::string cache_path = folder + "/audit_cache.json";
+  const std::string cache_path = folder + "/audit_cache.bin";
+  auto t_cache0 = Clock::now();
   if (options.cache) auditor->load_cache(cache_path);
+  double t_cache = seconds_since(t_cache0);
 
   const fs::path tmp = fs::path(folder) / ".audit-partial";
   fs::remove_all(tmp);
@@ -632,6 +700,7 @@ RunAudit audit_run(const std::string& folder, const AuditOptions& options) {
         if (!frame.fields.count("F")) continue; // particles that are not quadrature points
         const std::vector<double>& F9 = frame.field("F", 9);
         const std::size_t n = frame.points.size();
+        in.F.reserve(in.F.size() + n), in.points.reserve(in.points.size() + n);
         for (std::size_t p = 0; p < n; ++p) {
           Mat3 x;
           for (int i = 0; i < 3; ++i)
@@ -700,9 +769,17 @@ RunAudit audit_run(const std::string& folder, const AuditOptions& options) {
       t0 = Clock::now();
       parallel_for(int(nc), options.threads, [&](int i) {
         const std::size_t n = in[i].points.size();
-        VtkField verdict{"verdict", 1, {}}, growth{"growth_rate_1_s", 1, {}},
-            efold{"e_foldings_per_step", 1, {}}, k{"critical_k_rad_m", 3, {}},
-            material{"material_verdict", 1, {}}, method{"method_only", 1, {}};
+        // codes in one byte, derived rates in Float32 (7 digits): a picture's file, half the
+        // bytes of Float64 throughout
+        VtkField verdict{"verdict", 1, {}, VtkType::uint8},
+            growth{"growth_rate_1_s", 1, {}, VtkType::float32},
+            efold{"e_foldings_per_step", 1, {}, VtkType::float32},
+            k{"critical_k_rad_m", 3, {}, VtkType::float32},
+            material{"material_verdict", 1, {}, VtkType::uint8},
+            method{"method_only", 1, {}, VtkType::uint8};
+        for (VtkField* f : {&verdict, &growth, &efold, &material, &method})
+          f->values.reserve(n);
+        k.values.reserve(3 * n);
         for (std::size_t p = 0; p < n; ++p) {
           const AuditedState& s = auditor->state(audited[i].cluster[p]);
           verdict.values.push_back(verdict_code(s.verdict));
@@ -714,7 +791,7 @@ RunAudit audit_run(const std::string& folder, const AuditOptions& options) {
           method.values.push_back(s.method_only_unstable() ? 1.0 : 0.0);
         }
         write_vtu((tmp / series[c0 + i].second).string(), in[i].points,
-                  {verdict, growth, efold, k, material, method}, legend(), true);
+                  {verdict, growth, efold, k, material, method}, legend(), VtuEncoding{true, true});
       });
       t_write += seconds_since(t0);
       if (options.progress) options.progress(double(c0 + nc) / double(frames.size()));
@@ -749,13 +826,14 @@ RunAudit audit_run(const std::string& folder, const AuditOptions& options) {
     r["legend"] = {{"verdict", "0 stable, 1 neutral, 2 unstable, 3 degenerate"},
                    {"method_only", "1: discretisation unstable where the material is stable"}};
     t_write += seconds_since(t0);
+    t_cache0 = Clock::now();
+    if (options.cache) auditor->save_cache((tmp / "audit_cache.bin").string()); // moved in below
+    t_cache += seconds_since(t_cache0);
     const double run_wall =
         summary.contains("timing") ? summary["timing"].value("wall_s_this_session", 0.0) : 0.0;
-    r["timing"] = {{"read_s", t_read},
-                   {"analysis_s", auditor->seconds()},
-                   {"write_s", t_write},
-                   {"total_s", seconds_since(t_start)},
-                   {"run_wall_s", run_wall}};
+    r["timing"] = {
+        {"read_s", t_read},   {"analysis_s", auditor->seconds()},  {"write_s", t_write},
+        {"cache_s", t_cache}, {"total_s", seconds_since(t_start)}, {"run_wall_s", run_wall}};
     write_file_atomically((tmp / "audit.json").string(), r.dump(2) + "\n");
     // all files are in place: move them in together, and drop frames of an earlier, longer audit
     for (const fs::directory_entry& e : fs::directory_iterator(folder)) {
@@ -771,7 +849,6 @@ RunAudit audit_run(const std::string& folder, const AuditOptions& options) {
     fs::remove_all(tmp);
     throw;
   }
-  if (options.cache) auditor->save_cache(cache_path);
   return out;
 }
 

@@ -34,6 +34,7 @@
 #include <map>
 #include <memory>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 namespace mfstab {
@@ -42,7 +43,7 @@ struct AuditOptions {
   double tolerance = 1e-3; // clustering: F entries rounded to multiples of this
   StabilityOptions stability = default_stability();
   int threads = 0;                      // analysis and file threads (0: all hardware threads)
-  bool cache = true;                    // read and write the run folder's audit_cache.json
+  bool cache = true;                    // read and write the run folder's audit_cache.bin
   std::function<void(double)> progress; // fraction of the frames done
   /// Throws InvalidInput naming the value: tolerance in [1e-8, 0.1], threads >= 0.
   void validate() const;
@@ -116,7 +117,15 @@ private:
   AuditOptions options_;
   std::string key_;
   using Key = std::array<long, dim * dim>; // F rounded to multiples of the tolerance
-  std::map<Key, int> index_;               // -> cluster
+  struct KeyHash {
+    std::size_t operator()(const Key& k) const {
+      std::size_t h = 0;
+      for (const long e : k) // boost's hash_combine
+        h ^= std::hash<long>()(e) + 0x9e3779b97f4a7c15ull + (h << 6) + (h >> 2);
+      return h;
+    }
+  };
+  std::unordered_map<Key, int, KeyHash> index_; // -> cluster, in order of first appearance
   std::map<Key, AuditedState> cached_;
   std::vector<Mat<dim>> centres_;
   std::vector<AuditedState> states_;
