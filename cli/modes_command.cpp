@@ -5,6 +5,7 @@
 #include "output.hpp"
 
 #include "mfstab/finite_body.hpp"
+#include "mfstab/finite_body_problem.hpp"
 #include "mfstab/gmsh_reader.hpp"
 #include "mfstab/mode_output.hpp"
 #include "mfstab/run.hpp"
@@ -51,65 +52,28 @@ public:
   int run() override {
     if (int(!mesh_.empty()) + int(lattice_ != 0) + int(!scene_.empty()) != 1)
       throw InvalidInput("give one of --mesh FILE, --lattice N, --scene FILE");
-    if (fix_ != "none" && fix_ != "boundary")
-      throw InvalidInput("--fix = '" + fix_ + "': allowed are none, boundary");
     const ModesOptions o = modes_options();
-    if (!(l1_ > 0.0) || !(l2_ > 0.0))
-      throw InvalidInput("stretches (" + num(l1_) + ", " + num(l2_) + "): must be positive");
     const Material material = material_.to_material();
-    DiscretisationSpec spec = disc_.to_spec(2);
-    ParticleModel<2> model;
-    std::vector<char> fixed;
-    VtkCells cells; // a mesh's triangles, for the mode files
-    const Mat<2> F = plane_stretch(l1_, l2_);
+    FiniteBodyRequest request;
+    request.spec = disc_.to_spec(2);
+    request.spacing_given = spacing_option_->count() > 0;
+    request.material = material;
+    request.mesh = mesh_, request.scene = scene_, request.lattice = lattice_, request.sets = sets_;
+    request.fix = fix_, request.lambda1 = l1_, request.lambda2 = l2_;
+    const FiniteBody body = make_finite_body(request);
+    const DiscretisationSpec& spec = body.spec;
+    const Configuration<2>& c = body.configuration;
     nlohmann::json j = provenance(invocation_.argc, invocation_.argv);
-    if (!mesh_.empty()) {
-      const SimplexMesh<2> mesh = read_gmsh<2>(mesh_);
-      if (spacing_option_->count() == 0) spec.spacing = mean_edge_length<2>(mesh);
-      model = model_from_mesh(mesh, spec.integration, spec.spacing);
-      for (const auto& e : mesh.elements)
-        cells.push_back({e[0], e[1], e[2]});
-      if (fix_ == "boundary") {
-        fixed.assign(model.num_particles() * 2, 0);
-        for (int n : boundary_nodes<2>(mesh))
-          fixed[2 * n] = fixed[2 * n + 1] = 1;
-      } else if (l1_ != 1.0 || l2_ != 1.0) {
-        throw InvalidInput("a stretched free mesh is not in equilibrium: use --fix boundary with "
-                           "--lambda1/--lambda2");
-      }
-      j["mesh"] = {
-          {"file", mesh_}, {"nodes", mesh.nodes.size()}, {"triangles", mesh.elements.size()}};
-    } else if (lattice_ != 0) {
-      if (lattice_ < 3 || lattice_ > 2000)
-        throw InvalidInput("--lattice = " + std::to_string(lattice_) + ": allowed 3 to 2000");
-      model =
-          make_lattice(spec.arrangement, lattice_, lattice_, spec.spacing, spec.integration, true);
+    if (!mesh_.empty())
+      j["mesh"] = {{"file", mesh_}, {"nodes", body.mesh_nodes}, {"triangles", body.mesh_triangles}};
+    else if (lattice_ != 0)
       j["lattice"] = {{"cells", lattice_}, {"arrangement", to_string(spec.arrangement)}};
-    }
-    std::unique_ptr<InternalForce<2>> owned;
-    std::unique_ptr<ParticleSystem<2>> scene_system;
-    Configuration<2> c;
-    double density = spec.density;
-    if (!scene_.empty()) {
-      Scene scene = Scene::from_file(scene_);
-      for (const std::string& a : sets_)
-        scene.set(a);
-      SceneSystem2D ss = scene_system_2d(std::move(scene));
-      scene_system = std::move(ss.system);
-      c = scene_system->configuration(ss.x);
-      fixed = scene_system->prescribed();
-      density = ss.density;
+    else
       j["scene"] = scene_;
-    } else {
-      owned = std::make_unique<InternalForce<2>>(std::move(model), spec.kernel, material);
-      c = homogeneous_configuration(owned->model(), F);
-    }
-    const InternalForce<2>& force = scene_system ? scene_system->force() : *owned;
-    if (std::find(fixed.begin(), fixed.end(), 1) == fixed.end()) fixed.clear();
     const auto t0 = Clock::now();
-    const ModesResult<2> r = lowest_modes<2>(force, c, density, fixed, o);
+    const ModesResult<2> r = lowest_modes<2>(body.force(), c, body.density, body.fixed, o);
     const double seconds = seconds_since(t0);
-    write_modes(output_, r, c, cells);
+    write_modes(output_, r, c, body.cells);
     j["what"] = "lowest modes of a finite particle model";
     if (scene_.empty()) {
       j["discretisation"] = to_json(spec);

@@ -17,6 +17,7 @@
 #include "mfstab/dispersion.hpp"
 #include "mfstab/eigenvalues.hpp"
 #include "mfstab/finite_body.hpp"
+#include "mfstab/finite_body_problem.hpp"
 #include "mfstab/finite_element_mapping.hpp"
 #include "mfstab/gmsh_reader.hpp"
 #include "mfstab/growth_rate.hpp"
@@ -612,8 +613,6 @@ py::dict modes(const py::kwargs& kw) {
   o.finish();
   if (int(!mesh_file.empty()) + int(lattice != 0) + int(!scene_file.empty()) != 1)
     throw InvalidInput("give one of mesh=FILE, lattice=N, scene=FILE");
-  if (fix != "none" && fix != "boundary")
-    throw InvalidInput("fix = '" + fix + "': allowed are none, boundary");
   if (solver == "auto")
     mo.solver = ModesOptions::Solver::automatic;
   else if (solver == "dense")
@@ -623,54 +622,19 @@ py::dict modes(const py::kwargs& kw) {
   else
     throw InvalidInput("solver = '" + solver + "': allowed are auto, dense, arpack");
   mo.validate();
-  if (!(l1 > 0.0) || !(l2 > 0.0))
-    throw InvalidInput("stretches (" + num(l1) + ", " + num(l2) + "): must be positive");
-  ParticleModel<2> model;
-  std::vector<char> fixed;
-  VtkCells cells; // a mesh's triangles, for the mode files
-  if (!mesh_file.empty()) {
-    const SimplexMesh<2> mesh = read_gmsh<2>(mesh_file);
-    if (!spacing_given) spec.spacing = mean_edge_length<2>(mesh);
-    model = model_from_mesh(mesh, spec.integration, spec.spacing);
-    for (const auto& e : mesh.elements)
-      cells.push_back({e[0], e[1], e[2]});
-    if (fix == "boundary") {
-      fixed.assign(model.num_particles() * 2, 0);
-      for (int n : boundary_nodes<2>(mesh))
-        fixed[2 * n] = fixed[2 * n + 1] = 1;
-    } else if (l1 != 1.0 || l2 != 1.0) {
-      throw InvalidInput("a stretched free mesh is not in equilibrium: use fix='boundary' with "
-                         "lambda1/lambda2");
-    }
-  } else if (lattice != 0) {
-    if (lattice < 3 || lattice > 2000)
-      throw InvalidInput("lattice = " + std::to_string(lattice) + ": allowed 3 to 2000");
-    model = make_lattice(spec.arrangement, lattice, lattice, spec.spacing, spec.integration, true);
-  }
-  std::unique_ptr<InternalForce<2>> owned;
-  std::unique_ptr<ParticleSystem<2>> scene_system;
-  Configuration<2> c;
-  double density = spec.density;
-  if (!scene_file.empty()) {
-    Scene scene = Scene::from_file(scene_file);
-    for (const std::string& a : sets)
-      scene.set(a);
-    SceneSystem2D ss = scene_system_2d(std::move(scene));
-    scene_system = std::move(ss.system);
-    c = scene_system->configuration(ss.x);
-    fixed = scene_system->prescribed();
-    density = ss.density;
-  } else {
-    owned = std::make_unique<InternalForce<2>>(std::move(model), spec.kernel, mat);
-    c = homogeneous_configuration(owned->model(), plane_stretch(l1, l2));
-  }
-  const InternalForce<2>& force = scene_system ? scene_system->force() : *owned;
-  if (std::find(fixed.begin(), fixed.end(), 1) == fixed.end()) fixed.clear();
+  FiniteBodyRequest request;
+  request.spec = spec;
+  request.spacing_given = spacing_given;
+  request.material = mat;
+  request.mesh = mesh_file, request.scene = scene_file, request.lattice = lattice;
+  request.sets = sets, request.fix = fix, request.lambda1 = l1, request.lambda2 = l2;
+  const FiniteBody body = make_finite_body(request);
+  const Configuration<2>& c = body.configuration;
   ModesResult<2> r;
   {
     py::gil_scoped_release free;
-    r = lowest_modes<2>(force, c, density, fixed, mo);
-    if (!output.empty()) write_modes(output, r, c, cells);
+    r = lowest_modes<2>(body.force(), c, body.density, body.fixed, mo);
+    if (!output.empty()) write_modes(output, r, c, body.cells);
   }
   const py::ssize_t n = r.modes.size(), u = n ? r.modes[0].shape.size() : 0;
   py::array_t<std::complex<double>> omega2(n), shapes({n, u});

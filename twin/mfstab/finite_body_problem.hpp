@@ -1,0 +1,48 @@
+// The finite body whose lowest modes `mfstab modes` and the Python module's modes() compute: a Gmsh
+// mesh of triangles (particles at the nodes), a periodic lattice under a plane stretch, or a 2D
+// scene's own system; with its held unknowns, its density and the mesh's triangles for the mode
+// files. One set-up for both front ends, which only name their options differently.
+#pragma once
+
+#include "mfstab/discretisation.hpp"
+#include "mfstab/internal_force.hpp"
+#include "mfstab/particle_system.hpp"
+#include "mfstab/vtk_writer.hpp"
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace mfstab {
+
+struct FiniteBodyRequest {
+  DiscretisationSpec spec;    // dim 2
+  bool spacing_given = false; // false: a mesh's spacing is its mean edge length
+  Material material = PaperHyperelastic{};
+  std::string mesh, scene;       // a Gmsh file, or a 2D scene file (one of mesh, scene, lattice)
+  int lattice = 0;               // n x n periodic cells
+  std::vector<std::string> sets; // scene overrides, section.key=value
+  std::string fix = "none";      // none | boundary (a mesh's boundary nodes held)
+  double lambda1 = 1.0,
+         lambda2 = 1.0; // plane stretch of a lattice, or of a mesh held at its boundary
+};
+
+struct FiniteBody {
+  DiscretisationSpec spec; // the request's, with a mesh's spacing
+  Configuration<2> configuration;
+  std::vector<char> fixed; // per unknown, 1 held; empty when nothing is held
+  double density = 0.0;    // kg/m^3
+  VtkCells cells;          // a mesh's triangles (empty otherwise)
+  std::size_t mesh_nodes = 0, mesh_triangles = 0;
+  const InternalForce<2>& force() const { return system ? system->force() : *owned; }
+
+  std::unique_ptr<InternalForce<2>> owned;   // a mesh or a lattice
+  std::unique_ptr<ParticleSystem<2>> system; // a scene's
+};
+
+/// Builds the body; throws InvalidInput naming the value for a lattice outside 3 to 2000 cells,
+/// an unknown `fix`, non-positive stretches, a stretched mesh that is free (not in equilibrium)
+/// and none or more than one of mesh, lattice and scene.
+FiniteBody make_finite_body(const FiniteBodyRequest& request);
+
+} // namespace mfstab
