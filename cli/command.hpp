@@ -45,6 +45,7 @@ std::unique_ptr<Command> add_advise_command(CLI::App& app, Invocation invocation
 std::unique_ptr<Command> add_paper_table_command(CLI::App& app, Invocation invocation);
 std::unique_ptr<Command> add_lattice_map_command(CLI::App& app, Invocation invocation);
 std::unique_ptr<Command> add_nanoplate_mm_command(CLI::App& app, Invocation invocation);
+std::unique_ptr<Command> add_nanoplate_command(CLI::App& app, Invocation invocation);
 std::unique_ptr<Command> add_bridging_command(CLI::App& app, Invocation invocation);
 std::unique_ptr<Command> add_taylor_bar_command(CLI::App& app, Invocation invocation);
 

@@ -1,19 +1,23 @@
-// mfstab nanoplate-mm: the molecular-mechanics reference of the paper's cracked nanoplate
-// (section 4.2) on LAMMPS: the atomic plate (reduced LJ units, spacing r0; 270 x 322 atoms for
-// the paper's 270 x 280 nm and 86,915 atoms), the crack's bonds excluded, bottom row fixed, top
-// row displaced in steps up to the final strain, energy minimised at each step. Writes
-// <dir>/mm_energy.csv (potential energy per step), <dir>/mm.json (times, model) and keeps LAMMPS'
-// files and per-atom frames in --work-dir.
+// mfstab nanoplate: the meshfree Cauchy-Born nanoplate against molecular mechanics on LAMMPS, side
+// by side in one run (paper section 4.2, Figures 9-11; nanoplate_comparison.hpp). Reads the scene
+// (solver/scenes/nanoplate.toml: material constants, discretisation, plate, loading), runs LAMMPS
+// on the atomic plate and the meshfree models for each --particles count, and writes into
+// --output-dir: energy.csv, l2_error.csv, convergence.csv, stress_yy.csv, nanoplate.json, the
+// figures fig9_energy, fig10_l2_error, fig11_stress_yy (.png, .svg, .gp), and rows into
+// --paper-numbers (the rows of other runs are kept; this run's label replaces its own rows).
 //
-//   mfstab nanoplate-mm --output-dir figures/nanoplate            (the full plate: minutes)
-//   mfstab nanoplate-mm --nx 40 --ny 46 --output-dir /tmp/small   (seconds)
+//   mfstab nanoplate --nx 90 --ny 108 --output-dir figures/nanoplate/quick   (a minute)
+//   mfstab nanoplate --output-dir figures/nanoplate                          (the paper's plate)
 #include "command.hpp"
 #include "output.hpp"
 
 #include "mfstab/atomic_file.hpp"
-#include "mfstab/lammps_driver.hpp"
+#include "mfstab/nanoplate_comparison.hpp"
+#include "nanoplate_plots.hpp"
 
+#include <algorithm>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <sstream>
 
@@ -21,89 +25,305 @@ namespace mfstab::cli {
 
 namespace {
 
-class NanoplateMmCommand : public Command {
+// Least squares of log e = log C + rate log N over the points with e > 0.
+std::pair<double, double> power_fit(const std::vector<double>& N, const std::vector<double>& e) {
+  double sx = 0, sy = 0, sxx = 0, sxy = 0;
+  int n = 0;
+  for (std::size_t i = 0; i < N.size(); ++i) {
+    if (!(e[i] > 0.0)) continue;
+    const double x = std::log(N[i]), y = std::log(e[i]);
+    sx += x, sy += y, sxx += x * x, sxy += x * y, ++n;
+  }
+  if (n < 2) return {std::nan(""), std::nan("")};
+  const double rate = (n * sxy - sx * sy) / (n * sxx - sx * sx);
+  return {std::exp((sy - rate * sx) / n), rate};
+}
+
+class NanoplateCommand : public Command {
 public:
-  NanoplateMmCommand(CLI::App& app, Invocation inv)
-      : Command(app.add_subcommand("nanoplate-mm",
-                                   "molecular mechanics of the cracked nanoplate on LAMMPS "
-                                   "(paper section 4.2, the reference of Figures 9-11)"),
+  NanoplateCommand(CLI::App& app, Invocation inv)
+      : Command(app.add_subcommand("nanoplate",
+                                   "the meshfree Cauchy-Born nanoplate against molecular "
+                                   "mechanics on LAMMPS, side by side (paper Figures 9-11)"),
                 inv) {
-    app_->add_option("--nx", nx_, "atoms per row (270: the paper's 270 nm at a = 1.002 nm)")
+    app_->add_option("--scene", scene_, "the nanoplate scene")->capture_default_str();
+    app_->add_option("--set", sets_, "override a scene key: section.key=value (repeatable)");
+    app_->add_option("--nx", nx_, "atoms per row (0: the scene's plate.atoms_x)");
+    app_->add_option("--ny", ny_, "rows of atoms (0: the scene's plate.atoms_y)");
+    app_->add_option("--steps", steps_, "load steps (0: the scene's loading.steps)");
+    app_->add_option("--particles", particles_, "meshfree particles per side, comma separated")
+        ->delimiter(',')
         ->capture_default_str();
-    app_->add_option("--ny", ny_, "rows (322: 280 nm)")->capture_default_str();
-    app_->add_option("--crack-fraction", crack_fraction_,
-                     "crack length over plate width (135 / 270 nm)")
+    app_->add_option("--stress-particles", stress_particles_,
+                     "the meshfree model (particles per side) of Figure 11")
         ->capture_default_str();
-    app_->add_option("--strain", strain_, "final nominal strain of the top row")
+    app_->add_option("--stress-radius", stress_radius_,
+                     "MM stress: average the virials over this radius (lattice spacings)")
         ->capture_default_str();
-    app_->add_option("--steps", steps_, "load steps")->capture_default_str();
     app_->add_option("--ftol", ftol_, "LAMMPS minimize force tolerance (epsilon/sigma)")
         ->capture_default_str();
     app_->add_option("--lmp", lmp_, "LAMMPS executable")->capture_default_str();
-    app_->add_option("--work-dir", work_, "folder for LAMMPS' files and per-atom frames")
+    app_->add_option("--work-dir", work_, "folder for LAMMPS' files")->capture_default_str();
+    app_->add_option("--output-dir", dir_, "folder for the CSVs, JSON and figures")
         ->capture_default_str();
-    app_->add_option("--output-dir", dir_, "folder for mm_energy.csv and mm.json")
-        ->capture_default_str();
+    app_->add_option(
+        "--paper-numbers", paper_numbers_,
+        "the paper_numbers.json to add rows to (default <output-dir>/paper_numbers.json)");
   }
 
   int run() override {
-    if (steps_ < 1 || steps_ > 1000)
-      throw InvalidInput("--steps = " + std::to_string(steps_) + ": allowed 1 to 1000");
-    if (!(strain_ > 0.0 && strain_ < 0.2))
-      throw InvalidInput("--strain = " + num(strain_) + ": allowed (0, 0.2)");
-    if (!(crack_fraction_ >= 0.0 && crack_fraction_ < 1.0))
-      throw InvalidInput("--crack-fraction = " + num(crack_fraction_) +
-                         ": must lie inside the plate, [0, 1)");
-    if (!lammps_available(lmp_))
-      throw InvalidInput("--lmp = '" + lmp_ + "': not an executable (apt-get install lammps)");
-    const LennardJones lj;
-    const double a = lj.equilibrium_distance();
-    AtomicPlate probe = make_atomic_plate(nx_, ny_, a, 0.0);
-    const AtomicPlate plate = make_atomic_plate(nx_, ny_, a, crack_fraction_ * probe.width());
-    LammpsLoading load;
-    load.force_tolerance = ftol_;
-    for (int k = 1; k <= steps_; ++k)
-      load.top_displacement.push_back(strain_ * plate.height() * k / steps_);
-    std::filesystem::create_directories(dir_);
-    const LammpsRun run = run_lammps_plate(lmp_, work_, plate, lj, load);
-    std::ostringstream csv;
-    csv << "step,top_displacement_sigma,strain,potential_energy_epsilon,"
-           "strain_energy_epsilon,minimiser_iterations\n";
-    for (std::size_t k = 0; k < run.frames.size(); ++k) {
-      const LammpsFrame& f = run.frames[k];
-      csv << k << "," << fmt(f.top_displacement) << "," << fmt(f.top_displacement / plate.height())
-          << "," << fmt(f.energy) << "," << fmt(f.energy - run.frames[0].energy) << ","
-          << f.iterations << "\n";
+    Scene scene = Scene::from_file(scene_);
+    for (const std::string& a : sets_)
+      scene.set(a);
+    if (nx_ < 0 || ny_ < 0 || steps_ < 0)
+      throw InvalidInput("--nx, --ny, --steps: must be >= 0 (0: the scene's value)");
+    if (nx_ > 0) scene.set("plate.atoms_x=" + std::to_string(nx_));
+    if (ny_ > 0) scene.set("plate.atoms_y=" + std::to_string(ny_));
+    if (steps_ > 0) scene.set("loading.steps=" + std::to_string(steps_));
+    const std::string kind = scene.text("scene.kind", "nanoplate");
+    if (kind != "nanoplate" || scene.integer("scene.dimension", 2, 1, 3) != 2)
+      throw InvalidInput("--scene '" + scene_ + "': scene.kind = '" + kind +
+                         "', allowed a 2D nanoplate scene");
+    const NanoplateSettings p = read_nanoplate_settings(scene);
+    scene.reject_unused();
+    NanoplateComparisonOptions o;
+    o.particles = particles_;
+    o.lmp = lmp_, o.work_dir = work_, o.force_tolerance = ftol_;
+    o.stress_radius = stress_radius_, o.stress_particles = stress_particles_;
+    o.validate();
+    if (std::find(particles_.begin(), particles_.end(), stress_particles_) == particles_.end())
+      throw InvalidInput("--stress-particles = " + std::to_string(stress_particles_) +
+                         ": must be one of --particles");
+    for (int n : particles_)
+      (void)build_nanoplate(p, n); // a count that puts a particle on the crack fails here
+    const std::string numbers =
+        paper_numbers_.empty() ? dir_ + "/paper_numbers.json" : paper_numbers_;
+    nlohmann::json table;
+    if (std::filesystem::exists(numbers)) {
+      std::ifstream in(numbers);
+      try {
+        table = nlohmann::json::parse(in);
+      } catch (const std::exception& e) {
+        throw InvalidInput("--paper-numbers '" + numbers + "': not JSON (" + e.what() + ")");
+      }
     }
-    write_file_atomically(dir_ + "/mm_energy.csv", csv.str());
+
+    const NanoplateComparison c = compare_nanoplate(p, o);
+    std::filesystem::create_directories(dir_);
+    const std::size_t steps = c.mm.frames.size();
+    const bool paper_size = p.atoms_x == 270 && p.atoms_y == 322;
+    const std::string label =
+        paper_size
+            ? "paper-size plate, " + std::to_string(c.plate.x.size()) + " atoms"
+            : "quick plate " + std::to_string(p.atoms_x) + " x " + std::to_string(p.atoms_y) +
+                  " = " + std::to_string(c.plate.x.size()) + " atoms, not the paper's size";
+    // the first step whose MM strain energy falls: the crack has run (the comparison ends there)
+    std::size_t intact = steps - 1;
+    for (std::size_t k = 1; k < steps; ++k)
+      if (c.mm_strain_energy[k] < c.mm_strain_energy[k - 1]) {
+        intact = k - 1;
+        break;
+      }
+
+    // energy.csv, l2_error.csv
+    std::ostringstream e, l2;
+    e << "step,top_displacement_sigma,strain,mm_strain_energy_epsilon";
+    l2 << "step,top_displacement_sigma,strain";
+    for (const MeshfreeComparison& m : c.meshfree)
+      e << ",pm" << m.run.particles << "_strain_energy_epsilon", l2 << ",pm" << m.run.particles;
+    for (const MeshfreeComparison& m : c.meshfree)
+      e << ",pm" << m.run.particles << "_relative_difference";
+    e << ",mm_minimiser_iterations\n";
+    l2 << "\n";
+    for (std::size_t k = 0; k < steps; ++k) {
+      const double d = c.mm.frames[k].top_displacement;
+      e << k << "," << fmt(d) << "," << fmt(d / p.height()) << "," << fmt(c.mm_strain_energy[k]);
+      l2 << k << "," << fmt(d) << "," << fmt(d / p.height());
+      for (const MeshfreeComparison& m : c.meshfree)
+        e << "," << fmt(m.run.steps[k].energy - m.run.steps[0].energy),
+            l2 << "," << fmt(m.l2_error[k]);
+      for (const MeshfreeComparison& m : c.meshfree) {
+        const double w = m.run.steps[k].energy - m.run.steps[0].energy;
+        e << "," << (k == 0 ? "0" : fmt(w / c.mm_strain_energy[k] - 1.0));
+      }
+      e << "," << c.mm.frames[k].iterations << "\n";
+      l2 << "\n";
+    }
+    write_file_atomically(dir_ + "/energy.csv", e.str());
+    write_file_atomically(dir_ + "/l2_error.csv", l2.str());
+
+    // convergence.csv at the last intact step
+    std::vector<double> N, err;
+    std::ostringstream cv;
+    cv << "particles,l2_error_step_" << intact << ",l2_error_last_step,stress_points,seconds\n";
+    for (const MeshfreeComparison& m : c.meshfree) {
+      N.push_back(m.run.particles), err.push_back(m.l2_error[intact]);
+      cv << m.run.particles << "," << fmt(m.l2_error[intact]) << "," << fmt(m.l2_error.back())
+         << "," << m.run.stress_points << "," << fmt(m.run.seconds) << "\n";
+    }
+    write_file_atomically(dir_ + "/convergence.csv", cv.str());
+    const auto [C, rate] = power_fit(N, err);
+
+    // stress_yy.csv: the atoms of every s-th even row and s-th column (at most ~12,000 points)
+    const MeshfreeComparison* ms = nullptr;
+    for (const MeshfreeComparison& m : c.meshfree)
+      if (!m.stress_at_atoms.empty()) ms = &m;
+    int stride = 1;
+    while (double(p.atoms_x / stride) * (p.atoms_y / stride) > 12000.0)
+      ++stride;
+    const int row_stride = stride % 2 ? stride + 1 : stride; // even rows only: a regular grid
+    std::ostringstream st;
+    st << "x_sigma,y_sigma,mm_sigma_yy,pm_sigma_yy\n";
+    std::vector<double> mm_values;
+    for (int j = 0; j < p.atoms_y; j += row_stride)
+      for (int i = 0; i < p.atoms_x; i += stride) {
+        const std::size_t a = std::size_t(j) * p.atoms_x + i;
+        st << fmt(c.plate.x[a](0)) << "," << fmt(c.plate.x[a](1)) << ","
+           << fmt(c.mm_stress[a](1, 1)) << "," << fmt(ms->stress_at_atoms[a](1, 1)) << "\n";
+        mm_values.push_back(c.mm_stress[a](1, 1));
+      }
+    write_file_atomically(dir_ + "/stress_yy.csv", st.str());
+    std::vector<double> sorted = mm_values;
+    std::sort(sorted.begin(), sorted.end());
+    const double lo = sorted[std::size_t(0.01 * (sorted.size() - 1))],
+                 hi = sorted[std::size_t(0.99 * (sorted.size() - 1))];
+
+    // figures
+    std::vector<std::string> names;
+    for (const MeshfreeComparison& m : c.meshfree)
+      names.push_back("meshfree, " + std::to_string(m.run.particles) + " particles");
+    figures::plot_nanoplate_energy(dir_ + "/energy.csv", names, "Figure 9: strain energy, " + label,
+                                   dir_ + "/fig9_energy");
+    write_file_atomically(dir_ + "/fig10_points.csv", [&] {
+      std::ostringstream f;
+      f << "particles,l2_error\n";
+      for (std::size_t k = 0; k < N.size(); ++k)
+        f << fmt(N[k]) << "," << fmt(err[k]) << "\n";
+      return f.str();
+    }());
+    figures::plot_nanoplate_convergence(dir_ + "/fig10_points.csv", C, rate,
+                                        "Figure 10: l2 error at strain " +
+                                            fmt(c.mm.frames[intact].top_displacement / p.height()) +
+                                            ", " + label,
+                                        dir_ + "/fig10_l2_error");
+    const double ps = std::max(0.15, 70.0 / std::sqrt(double(mm_values.size())));
+    figures::plot_nanoplate_stress(
+        dir_ + "/stress_yy.csv", lo, hi, ps, "MM: virial over " + fmt(o.stress_radius) + " a discs",
+        "meshfree, " + std::to_string(stress_particles_ * stress_particles_) + " particles",
+        "Figure 11: sigma_{yy} (epsilon/sigma^2) at strain " +
+            fmt(c.mm.frames.back().top_displacement / p.height()) + ", " + label,
+        dir_ + "/fig11_stress_yy");
+
+    // nanoplate.json
     nlohmann::json j = provenance(invocation_.argc, invocation_.argv);
-    j["what"] = "molecular mechanics of the cracked nanoplate on LAMMPS";
-    j["atoms"] = plate.x.size();
-    j["nx"] = nx_, j["ny"] = ny_;
-    j["spacing_sigma"] = a;
-    j["width_sigma"] = plate.width(), j["height_sigma"] = plate.height();
-    j["crack_length_sigma"] = plate.crack_length;
-    j["lammps_seconds"] = run.seconds;
-    j["force_tolerance"] = ftol_;
-    j["work_dir"] = work_;
-    write_file_atomically(dir_ + "/mm.json", j.dump(2) + "\n");
-    std::cout << "nanoplate-mm: " << plate.x.size() << " atoms, " << steps_ << " steps to strain "
-              << fmt(strain_) << ": LAMMPS " << fmt(run.seconds) << " s; strain energy at the end "
-              << fmt(run.frames.back().energy - run.frames[0].energy) << " epsilon; wrote " << dir_
-              << "/mm_energy.csv, mm.json\n";
+    j["what"] = "meshfree Cauchy-Born nanoplate against molecular mechanics (LAMMPS)";
+    j["label"] = label;
+    j["atoms"] = c.plate.x.size();
+    j["atoms_x"] = p.atoms_x, j["atoms_y"] = p.atoms_y;
+    j["width_sigma"] = p.width(), j["height_sigma"] = p.height();
+    j["crack_length_sigma"] = p.crack_length();
+    j["steps"] = steps - 1;
+    j["lammps_seconds"] = c.mm_seconds;
+    j["last_intact_step"] = intact;
+    j["stress_radius_spacings"] = o.stress_radius;
+    j["fit"] = {{"C", C}, {"rate", rate}, {"step", intact}};
+    for (const MeshfreeComparison& m : c.meshfree) {
+      double worst = 0.0, worst_intact = 0.0;
+      for (std::size_t k = 1; k < steps; ++k) {
+        const double w = m.run.steps[k].energy - m.run.steps[0].energy;
+        const double r = std::abs(w / c.mm_strain_energy[k] - 1.0);
+        worst = std::max(worst, r);
+        if (k <= intact) worst_intact = std::max(worst_intact, r);
+      }
+      int newton = 0;
+      for (const NanoplateStep& s : m.run.steps)
+        newton += s.newton.iterations;
+      j["meshfree"].push_back({{"particles", m.run.particles},
+                               {"stress_points", m.run.stress_points},
+                               {"seconds", m.run.seconds},
+                               {"probe_seconds", m.probe_seconds},
+                               {"speed_up", c.mm_seconds / m.run.seconds},
+                               {"newton_iterations", newton},
+                               {"l2_error_intact", m.l2_error[intact]},
+                               {"l2_error_last", m.l2_error.back()},
+                               {"max_energy_difference", worst},
+                               {"max_energy_difference_intact", worst_intact}});
+    }
+    write_file_atomically(dir_ + "/nanoplate.json", j.dump(2) + "\n");
+
+    // paper_numbers.json: this run's rows (by label) replaced, the others kept
+    if (!table.is_object()) table = nlohmann::json::object();
+    if (!table.contains("source"))
+      table["source"] = "Xiao & Yang 2006, section 4.2 (cracked nanoplate)";
+    nlohmann::json rows = nlohmann::json::array();
+    const std::string tag = " [" + label + "]";
+    if (table.contains("rows"))
+      for (const auto& r : table["rows"])
+        if (r.value("quantity", "").find(tag) == std::string::npos) rows.push_back(r);
+    auto row = [&](const std::string& q, const std::string& unit, nlohmann::json paper, double ours,
+                   const std::string& note) {
+      rows.push_back({{"quantity", q + tag},
+                      {"unit", unit},
+                      {"paper", paper},
+                      {"ours", ours},
+                      {"note", note}});
+    };
+    row("molecular mechanics time, side by side", "s", 2400, c.mm_seconds,
+        "LAMMPS serial, " + std::to_string(steps - 1) +
+            " load steps, in the same run as the meshfree models");
+    for (const MeshfreeComparison& m : c.meshfree) {
+      const std::string n = std::to_string(m.run.particles);
+      const bool p400 = m.run.particles == 400, p900 = m.run.particles == 900;
+      row("meshfree time, " + n + " particles", "s", p400 ? nlohmann::json(10) : nlohmann::json(),
+          m.run.seconds, "model construction and every Newton solve (exact tangent, CHOLMOD)");
+      row("speed-up MM / meshfree, " + n + " particles", "1",
+          p400 ? nlohmann::json(240) : nlohmann::json(), c.mm_seconds / m.run.seconds,
+          "issue 12 target: >= 240");
+      row("l2 displacement error (eq. 20), " + n + " particles", "1", nlohmann::json(),
+          m.l2_error[intact],
+          "at strain " + fmt(c.mm.frames[intact].top_displacement / p.height()) +
+              (p900 ? "; issue 12 target: < 0.05" : ""));
+      double worst = 0.0;
+      for (std::size_t k = 1; k <= intact; ++k)
+        worst = std::max(worst, std::abs((m.run.steps[k].energy - m.run.steps[0].energy) /
+                                             c.mm_strain_energy[k] -
+                                         1.0));
+      row("max relative strain-energy difference to MM, " + n + " particles", "1", nlohmann::json(),
+          worst,
+          "over steps 1-" + std::to_string(intact) + (p900 ? "; issue 12 target: < 0.03" : ""));
+    }
+    row("l2 error rate in N (Figure 10 fit)", "1", nlohmann::json(), rate,
+        "least squares of log error on log N");
+    table["rows"] = rows;
+    write_file_atomically(numbers, table.dump(2) + "\n");
+
+    std::cout << "nanoplate (" << label << "): LAMMPS " << fmt(c.mm_seconds) << " s";
+    for (const MeshfreeComparison& m : c.meshfree)
+      std::cout << "; " << m.run.particles << " particles " << fmt(m.run.seconds) << " s (x"
+                << fmt(c.mm_seconds / m.run.seconds) << "), l2 error " << fmt(m.l2_error[intact]);
+    std::cout << "\n  l2 error ~ N^" << fmt(rate) << " at step " << intact << "; MM "
+              << (intact + 1 == steps ? "intact to the last step"
+                                      : "crack runs at step " + std::to_string(intact + 1))
+              << "\nwrote " << dir_ << "/energy.csv, l2_error.csv, convergence.csv, stress_yy.csv, "
+              << "nanoplate.json, fig9_energy, fig10_l2_error, fig11_stress_yy; " << numbers
+              << "\n";
     return 0;
   }
 
 private:
-  int nx_ = 270, ny_ = 322, steps_ = 10;
-  double crack_fraction_ = 0.5, strain_ = 0.02, ftol_ = 1e-6;
-  std::string lmp_ = "/usr/bin/lmp", work_ = "build/nanoplate_mm", dir_ = "figures/nanoplate";
+  std::string scene_ = "solver/scenes/nanoplate.toml";
+  std::vector<std::string> sets_;
+  int nx_ = 0, ny_ = 0, steps_ = 0, stress_particles_ = 30;
+  std::vector<int> particles_ = {20, 30, 40, 60};
+  double stress_radius_ = 2.0, ftol_ = 1e-6;
+  std::string lmp_ = "/usr/bin/lmp", work_ = "build/nanoplate", dir_ = "figures/nanoplate",
+              paper_numbers_;
 };
 
 } // namespace
 
-std::unique_ptr<Command> add_nanoplate_mm_command(CLI::App& app, Invocation inv) {
-  return std::make_unique<NanoplateMmCommand>(app, inv);
+std::unique_ptr<Command> add_nanoplate_command(CLI::App& app, Invocation inv) {
+  return std::make_unique<NanoplateCommand>(app, inv);
 }
 
 } // namespace mfstab::cli

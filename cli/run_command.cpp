@@ -157,6 +157,18 @@ private:
                 << s["output_dir"].get<std::string>() << "/summary.json\n";
       return;
     }
+    if (s.contains("result") && s["result"].contains("stress_points")) { // the nanoplate
+      const auto& r = s["result"];
+      std::cout << "nanoplate: " << r["particles"].get<long>() << " particles, "
+                << r["stress_points"].get<long>() << " stress points, quasi-static in "
+                << fmt(r["seconds"].get<double>()) << " s; final strain energy "
+                << fmt(r["final_strain_energy_epsilon"].get<double>()) << " epsilon"
+                << (r["newton_converged_every_step"].get<bool>() ? ""
+                                                                 : " (Newton did NOT converge)")
+                << "\nwrote " << s["output_dir"].get<std::string>()
+                << "/energy.csv, summary.json\n";
+      return;
+    }
     const auto& t = s["timing"];
     std::cout << "run: " << s["steps"].get<long>()
               << " steps to t = " << fmt(s["final_time_s"].get<double>()) << " s; "

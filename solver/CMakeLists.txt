@@ -22,10 +22,13 @@ add_library(mfstab_solver
   mfstab/chain_coupling.cpp
   mfstab/chain_scene.cpp
   mfstab/taylor_bar_scene.cpp
+  mfstab/quasi_static.cpp
+  mfstab/nanoplate_scene.cpp
+  mfstab/nanoplate_comparison.cpp
   mfstab/run.cpp)
 add_library(mfstab::solver ALIAS mfstab_solver)
 set_target_properties(mfstab_solver PROPERTIES EXPORT_NAME solver) # mfstab::solver when installed
 target_include_directories(mfstab_solver PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
                            $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(mfstab_solver PUBLIC mfstab::core PkgConfig::TOMLPP
-                      nlohmann_json::nlohmann_json PRIVATE $<BUILD_INTERFACE:mfstab_warnings>)
+                      nlohmann_json::nlohmann_json PRIVATE mfstab_cholmod $<BUILD_INTERFACE:mfstab_warnings>)

@@ -14,6 +14,7 @@ add_library(mfstab_core
   mfstab/arrangement.cpp
   mfstab/discretisation.cpp
   mfstab/internal_force.cpp
+  mfstab/sparse_tangent.cpp
   mfstab/atoms.cpp
   mfstab/vtk_reader.cpp
   mfstab/atomic_plate.cpp

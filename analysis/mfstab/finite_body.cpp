@@ -26,40 +26,6 @@ void ModesOptions::validate() const {
 }
 
 template <int dim>
-Eigen::SparseMatrix<double> assemble_tangent(const InternalForce<dim>& force,
-                                             const Configuration<dim>& c) {
-  const int n = static_cast<int>(force.model().num_particles()) * dim;
-  std::optional<NeighbourSearch<dim>> search;
-  if (force.settings().frame == KernelFrame::eulerian) search.emplace(force.current_search(c));
-  Eigen::SparseMatrix<double> K(n, n);
-  std::vector<Eigen::Triplet<double>> triplets;
-  TangentScratch scratch;
-  const std::size_t nq = force.model().quadrature.size();
-  auto flush = [&] { // compress batches to bound the memory of the triplet list
-    Eigen::SparseMatrix<double> part(n, n);
-    part.setFromTriplets(triplets.begin(), triplets.end());
-    K += part;
-    triplets.clear();
-  };
-  for (std::size_t q = 0; q < nq; ++q) {
-    const LocalTangent<dim> t =
-        quadrature_tangent<dim>(force, q, c, search ? &*search : nullptr, scratch);
-    for (std::size_t r = 0; r < t.receivers.size(); ++r)
-      for (std::size_t s = 0; s < t.sources.size(); ++s) {
-        const Mat<dim>& B = t.blocks[r * t.sources.size() + s];
-        for (int a = 0; a < dim; ++a)
-          for (int b = 0; b < dim; ++b)
-            if (B(a, b) != 0.0)
-              triplets.emplace_back(t.receivers[r] * dim + a, t.sources[s] * dim + b, B(a, b));
-      }
-    if (triplets.size() > 20000000) flush();
-  }
-  flush();
-  K.makeCompressed();
-  return K;
-}
-
-template <int dim>
 ModesResult<dim> lowest_modes(const InternalForce<dim>& force, const Configuration<dim>& c,
                               double density, const std::vector<char>& fixed,
                               const ModesOptions& options) {
@@ -217,12 +183,6 @@ ModesResult<dim> lowest_modes(const InternalForce<dim>& force, const Configurati
   return res;
 }
 
-template Eigen::SparseMatrix<double> assemble_tangent<1>(const InternalForce<1>&,
-                                                         const Configuration<1>&);
-template Eigen::SparseMatrix<double> assemble_tangent<2>(const InternalForce<2>&,
-                                                         const Configuration<2>&);
-template Eigen::SparseMatrix<double> assemble_tangent<3>(const InternalForce<3>&,
-                                                         const Configuration<3>&);
 template ModesResult<1> lowest_modes<1>(const InternalForce<1>&, const Configuration<1>&, double,
                                         const std::vector<char>&, const ModesOptions&);
 template ModesResult<2> lowest_modes<2>(const InternalForce<2>&, const Configuration<2>&, double,

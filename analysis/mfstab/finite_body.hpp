@@ -15,6 +15,7 @@
 #pragma once
 
 #include "mfstab/internal_force.hpp"
+#include "mfstab/sparse_tangent.hpp"
 #include "mfstab/stability.hpp"
 
 #include <Eigen/Sparse>
@@ -23,12 +24,6 @@
 #include <vector>
 
 namespace mfstab {
-
-/// Sparse K = d f_int / d x (row I*dim+a, column J*dim+b), assembled quadrature point by quadrature
-/// point from quadrature_tangent (tangent.hpp).
-template <int dim>
-Eigen::SparseMatrix<double> assemble_tangent(const InternalForce<dim>& force,
-                                             const Configuration<dim>& c);
 
 struct ModesOptions {
   int modes = 10;

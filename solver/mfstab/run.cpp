@@ -2,6 +2,7 @@
 
 #include "mfstab/bar_scene.hpp"
 #include "mfstab/chain_scene.hpp"
+#include "mfstab/nanoplate_scene.hpp"
 #include "mfstab/plate_scene.hpp"
 #include "mfstab/taylor_bar_scene.hpp"
 
@@ -17,9 +18,9 @@ bool is_run_file(const std::string& name) {
     return name.rfind(stem + "_", 0) == 0 && name.size() > 4 &&
            name.compare(name.size() - 4, 4, ".vtu") == 0;
   };
-  return name == "summary.json" || name == "time_series.csv" || name == "snapshots.csv" ||
-         name == "checkpoint.bin" || name == "particles.pvd" || name == "stress_points.pvd" ||
-         frame("particles") || frame("stress_points") ||
+  return name == "summary.json" || name == "energy.csv" || name == "time_series.csv" ||
+         name == "snapshots.csv" || name == "checkpoint.bin" || name == "particles.pvd" ||
+         name == "stress_points.pvd" || frame("particles") || frame("stress_points") ||
          (name.rfind("mid_section_", 0) == 0); // taylor_bar
 }
 
@@ -207,6 +208,25 @@ RunResult run_scene(Scene scene, const RunOptions& opt, const PatchSeed& seed) {
     r.summary = info;
     return r;
   }
+  if (kind == "nanoplate") { // quasi-static, Newton on the exact tangent (nanoplate_scene.hpp)
+    if (dim != 2)
+      throw InvalidInput("scene.dimension = " + std::to_string(dim) + " for nanoplate: allowed 2");
+    const NanoplateSettings ns = read_nanoplate_settings(scene);
+    scene.reject_unused();
+    info["scene_values"] = scene.used();
+    RunResult r;
+    if (opt.dry_run) {
+      r.status = RunResult::Status::dry_run;
+      r.summary = info;
+      return r;
+    }
+    const std::string dir = opt.output_dir.empty() ? ns.output : opt.output_dir;
+    prepare_output_dir(dir, opt);
+    info["result"] = run_nanoplate_scene(ns, dir);
+    info["output_dir"] = dir;
+    r.summary = info;
+    return r;
+  }
   if (kind == "taylor_bar") {
     if (dim != 3)
       throw InvalidInput("scene.dimension = " + std::to_string(dim) + " for taylor_bar: allowed 3");
@@ -214,7 +234,7 @@ RunResult run_scene(Scene scene, const RunOptions& opt, const PatchSeed& seed) {
     return finish<3>(std::move(st), scene, rs, opt, info);
   }
   throw InvalidInput("scene.kind = '" + kind +
-                     "': allowed are periodic_patch, bar, plate, chain, taylor_bar");
+                     "': allowed are periodic_patch, bar, plate, chain, taylor_bar, nanoplate");
 }
 
 } // namespace mfstab
