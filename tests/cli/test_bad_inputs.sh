@@ -45,6 +45,22 @@ bad "would not be covered by the continuum" "${chain[@]}" --set chain.particles=
 bad "multiplier matrix 'exact'" "${chain[@]}" --set bridging.multipliers=exact
 bad "run.dt = 0.5 tau" "${chain[@]}" --set run.dt=0.5
 
+# the nanoplate (issue 12): lattice spacing, LJ constants, crack, load step, particles on the crack
+nano=(run "$scenes/nanoplate.toml" --output "$out/run" --set plate.atoms_x=20 --set plate.atoms_y=24)
+bad "material.spacing = -1" "${nano[@]}" --set material.spacing=-1
+bad "material.spacing = 0" "${nano[@]}" --set material.spacing=0
+bad "material.epsilon = 0" "${nano[@]}" --set material.epsilon=0
+bad "material.sigma = -2" "${nano[@]}" --set material.sigma=-2
+bad "material.cutoff = -1" "${nano[@]}" --set material.cutoff=-1
+bad "plate.crack_fraction = 1.2" "${nano[@]}" --set plate.crack_fraction=1.2
+bad "plate.crack_fraction = -0.1" "${nano[@]}" --set plate.crack_fraction=-0.1
+bad "loading.strain / loading.steps = -1: the step's stretch" "${nano[@]}" --set loading.strain=-1 --set loading.steps=1
+bad "lies on the crack line" "${nano[@]}" --set plate.particles=21
+bad "plate.particles = 2" "${nano[@]}" --set plate.particles=2
+bad "material.spacing = -1" nanoplate --set material.spacing=-1 --nx 20 --ny 24 --output-dir "$out/np" --work-dir "$out/npw"
+bad "--stress-particles = 25" nanoplate --nx 20 --ny 24 --particles 20,30 --stress-particles 25 --output-dir "$out/np" --work-dir "$out/npw"
+bad "'/nonexistent/lmp'" nanoplate --nx 20 --ny 24 --lmp /nonexistent/lmp --output-dir "$out/np" --work-dir "$out/npw"
+
 # point: stretches, shear, F, lambda3
 bad "--lambda1 = inf" point --lambda1 inf
 bad "--lambda1 = nan" point --lambda1 nan
