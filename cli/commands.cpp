@@ -25,8 +25,8 @@ Commands::Commands(CLI::App& app, int argc, char** argv) {
        {add_map_command, add_merge_command, add_charts_command, add_exact_command,
         add_point_command, add_figure1_command, add_chain_command, add_run_command,
         add_modes_command, add_audit_command, add_advise_command, add_paper_table_command,
-        add_lattice_map_command, add_nanoplate_mm_command, add_nanoplate_command, add_bridging_command,
-        add_compare_command, add_report_command, add_taylor_bar_command})
+        add_lattice_map_command, add_nanoplate_mm_command, add_nanoplate_command,
+        add_bridging_command, add_compare_command, add_report_command, add_taylor_bar_command})
     commands_.push_back(add(app, inv));
 }
 

@@ -2,8 +2,9 @@
 // by side in one run (paper section 4.2, Figures 9-11; nanoplate_comparison.hpp). Reads the scene
 // (solver/scenes/nanoplate.toml: material constants, discretisation, plate, loading), runs LAMMPS
 // on the atomic plate and the meshfree models for each --particles count, and writes into
-// --output-dir: energy.csv, l2_error.csv, convergence.csv, stress_yy.csv, nanoplate.json, the
-// figures fig9_energy, fig10_l2_error, fig11_stress_yy (.png, .svg, .gp), and rows into
+// --output-dir: energy.csv, l2_error.csv, convergence.csv, stress_yy_step<k>.csv, nanoplate.json,
+// the figures fig9_energy, fig10_l2_error, fig11_stress_yy (the last step) and, when MM's crack
+// has advanced before it, fig11_stress_yy_intact (the last step before) (.png, .svg, .gp), rows into
 // --paper-numbers (the rows of other runs are kept; this run's label replaces its own rows).
 //
 //   mfstab nanoplate --nx 90 --ny 108 --output-dir figures/nanoplate/quick   (a minute)
@@ -117,13 +118,8 @@ public:
             ? "paper-size plate, " + std::to_string(c.plate.x.size()) + " atoms"
             : "quick plate " + std::to_string(p.atoms_x) + " x " + std::to_string(p.atoms_y) +
                   " = " + std::to_string(c.plate.x.size()) + " atoms, not the paper's size";
-    // the first step whose MM strain energy falls: the crack has run (the comparison ends there)
-    std::size_t intact = steps - 1;
-    for (std::size_t k = 1; k < steps; ++k)
-      if (c.mm_strain_energy[k] < c.mm_strain_energy[k - 1]) {
-        intact = k - 1;
-        break;
-      }
+    // the last step before MM's crack advances (a bond of the unloaded plate passes the cutoff)
+    const std::size_t intact = c.last_intact;
 
     // energy.csv, l2_error.csv
     std::ostringstream e, l2;
@@ -133,7 +129,7 @@ public:
       e << ",pm" << m.run.particles << "_strain_energy_epsilon", l2 << ",pm" << m.run.particles;
     for (const MeshfreeComparison& m : c.meshfree)
       e << ",pm" << m.run.particles << "_relative_difference";
-    e << ",mm_minimiser_iterations\n";
+    e << ",mm_minimiser_iterations,mm_broken_bonds\n";
     l2 << "\n";
     for (std::size_t k = 0; k < steps; ++k) {
       const double d = c.mm.frames[k].top_displacement;
@@ -146,7 +142,7 @@ public:
         const double w = m.run.steps[k].energy - m.run.steps[0].energy;
         e << "," << (k == 0 ? "0" : fmt(w / c.mm_strain_energy[k] - 1.0));
       }
-      e << "," << c.mm.frames[k].iterations << "\n";
+      e << "," << c.mm.frames[k].iterations << "," << c.mm_broken_bonds[k] << "\n";
       l2 << "\n";
     }
     write_file_atomically(dir_ + "/energy.csv", e.str());
@@ -164,29 +160,43 @@ public:
     write_file_atomically(dir_ + "/convergence.csv", cv.str());
     const auto [C, rate] = power_fit(N, err);
 
-    // stress_yy.csv: the atoms of every s-th even row and s-th column (at most ~12,000 points)
+    // stress_yy_step<k>.csv: the atoms of every s-th even row and s-th column (at most ~3,000
+    // points), at each stress step
     const MeshfreeComparison* ms = nullptr;
     for (const MeshfreeComparison& m : c.meshfree)
       if (!m.stress_at_atoms.empty()) ms = &m;
     int stride = 1;
-    while (double(p.atoms_x / stride) * (p.atoms_y / stride) > 12000.0)
+    while (double(p.atoms_x / stride) * (p.atoms_y / stride) > 3000.0)
       ++stride;
     const int row_stride = stride % 2 ? stride + 1 : stride; // even rows only: a regular grid
-    std::ostringstream st;
-    st << "x_sigma,y_sigma,mm_sigma_yy,pm_sigma_yy\n";
-    std::vector<double> mm_values;
-    for (int j = 0; j < p.atoms_y; j += row_stride)
-      for (int i = 0; i < p.atoms_x; i += stride) {
-        const std::size_t a = std::size_t(j) * p.atoms_x + i;
-        st << fmt(c.plate.x[a](0)) << "," << fmt(c.plate.x[a](1)) << ","
-           << fmt(c.mm_stress[a](1, 1)) << "," << fmt(ms->stress_at_atoms[a](1, 1)) << "\n";
-        mm_values.push_back(c.mm_stress[a](1, 1));
-      }
-    write_file_atomically(dir_ + "/stress_yy.csv", st.str());
-    std::vector<double> sorted = mm_values;
-    std::sort(sorted.begin(), sorted.end());
-    const double lo = sorted[std::size_t(0.01 * (sorted.size() - 1))],
-                 hi = sorted[std::size_t(0.99 * (sorted.size() - 1))];
+    std::vector<std::string> stress_csv;
+    std::vector<double> lo_hi;
+    std::size_t points = 0;
+    for (std::size_t t = 0; t < c.stress_steps.size(); ++t) {
+      std::ostringstream st;
+      st << "x_sigma,y_sigma,mm_sigma_yy,pm_sigma_yy\n";
+      std::vector<double> mm_values, pm_values;
+      for (int j = 0; j < p.atoms_y; j += row_stride)
+        for (int i = 0; i < p.atoms_x; i += stride) {
+          const std::size_t a = std::size_t(j) * p.atoms_x + i;
+          st << fmt(c.plate.x[a](0)) << "," << fmt(c.plate.x[a](1)) << ","
+             << fmt(c.mm_stress[t][a](1, 1)) << "," << fmt(ms->stress_at_atoms[t][a](1, 1)) << "\n";
+          mm_values.push_back(c.mm_stress[t][a](1, 1));
+          pm_values.push_back(ms->stress_at_atoms[t][a](1, 1));
+        }
+      stress_csv.push_back(dir_ + "/stress_yy_step" + std::to_string(c.stress_steps[t]) + ".csv");
+      write_file_atomically(stress_csv.back(), st.str());
+      // one colour range for both: from the lower of their 1st to the higher of their 99th
+      // percentiles (the tip's peak would wash out the rest; after MM's fracture its stresses
+      // vanish and the meshfree model's set the range)
+      auto percentile = [](std::vector<double> v, double f) {
+        std::sort(v.begin(), v.end());
+        return v[std::size_t(f * double(v.size() - 1))];
+      };
+      lo_hi.push_back(std::min(percentile(mm_values, 0.01), percentile(pm_values, 0.01)));
+      lo_hi.push_back(std::max(percentile(mm_values, 0.99), percentile(pm_values, 0.99)));
+      points = mm_values.size();
+    }
 
     // figures
     std::vector<std::string> names;
@@ -206,13 +216,21 @@ public:
                                             fmt(c.mm.frames[intact].top_displacement / p.height()) +
                                             ", " + label,
                                         dir_ + "/fig10_l2_error");
-    const double ps = std::max(0.15, 70.0 / std::sqrt(double(mm_values.size())));
-    figures::plot_nanoplate_stress(
-        dir_ + "/stress_yy.csv", lo, hi, ps, "MM: virial over " + fmt(o.stress_radius) + " a discs",
-        "meshfree, " + std::to_string(stress_particles_ * stress_particles_) + " particles",
-        "Figure 11: sigma_{yy} (epsilon/sigma^2) at strain " +
-            fmt(c.mm.frames.back().top_displacement / p.height()) + ", " + label,
-        dir_ + "/fig11_stress_yy");
+    const double ps = std::max(0.15, 70.0 / std::sqrt(double(points)));
+    for (std::size_t t = 0; t < c.stress_steps.size(); ++t) {
+      const std::size_t k = c.stress_steps[t];
+      const bool last = k + 1 == c.mm.frames.size();
+      figures::plot_nanoplate_stress(
+          stress_csv[t], lo_hi[2 * t], lo_hi[2 * t + 1], ps,
+          "MM: virial over " + fmt(o.stress_radius) + " a discs",
+          "meshfree, " + std::to_string(stress_particles_ * stress_particles_) + " particles",
+          "Figure 11: sigma_{yy} (epsilon/sigma^2) at strain " +
+              fmt(c.mm.frames[k].top_displacement / p.height()) +
+              (k == intact ? (last ? "" : " (last step before MM's crack advances)")
+                           : " (MM's crack has run)") +
+              "\\n" + label,
+          dir_ + (k == intact && !last ? "/fig11_stress_yy_intact" : "/fig11_stress_yy"));
+    }
 
     // nanoplate.json
     nlohmann::json j = provenance(invocation_.argc, invocation_.argv);
@@ -225,6 +243,7 @@ public:
     j["steps"] = steps - 1;
     j["lammps_seconds"] = c.mm_seconds;
     j["last_intact_step"] = intact;
+    j["mm_broken_bonds"] = c.mm_broken_bonds;
     j["stress_radius_spacings"] = o.stress_radius;
     j["fit"] = {{"C", C}, {"rate", rate}, {"step", intact}};
     for (const MeshfreeComparison& m : c.meshfree) {
@@ -293,7 +312,13 @@ public:
           "over steps 1-" + std::to_string(intact) + (p900 ? "; issue 12 target: < 0.03" : ""));
     }
     row("l2 error rate in N (Figure 10 fit)", "1", nlohmann::json(), rate,
-        "least squares of log error on log N");
+        "least squares of log error on log N at strain " +
+            fmt(c.mm.frames[intact].top_displacement / p.height()));
+    if (intact + 1 < steps)
+      row("strain at which MM's crack advances (a bond passes the cutoff)", "1", nlohmann::json(),
+          c.mm.frames[intact + 1].top_displacement / p.height(),
+          "nearest-neighbour LJ cut at the cutoff (unshifted); the paper reports no fracture up "
+          "to 2 %; the comparison ends at the step before");
     table["rows"] = rows;
     write_file_atomically(numbers, table.dump(2) + "\n");
 
@@ -303,10 +328,12 @@ public:
                 << fmt(c.mm_seconds / m.run.seconds) << "), l2 error " << fmt(m.l2_error[intact]);
     std::cout << "\n  l2 error ~ N^" << fmt(rate) << " at step " << intact << "; MM "
               << (intact + 1 == steps ? "intact to the last step"
-                                      : "crack runs at step " + std::to_string(intact + 1))
-              << "\nwrote " << dir_ << "/energy.csv, l2_error.csv, convergence.csv, stress_yy.csv, "
-              << "nanoplate.json, fig9_energy, fig10_l2_error, fig11_stress_yy; " << numbers
-              << "\n";
+                                      : "crack advances at step " + std::to_string(intact + 1) +
+                                            " (" + std::to_string(c.mm_broken_bonds[intact + 1]) +
+                                            " bonds past the cutoff)")
+              << "\nwrote " << dir_ << "/energy.csv, l2_error.csv, convergence.csv, "
+              << "stress_yy_step*.csv, nanoplate.json, fig9_energy, fig10_l2_error, "
+              << "fig11_stress_yy*; " << numbers << "\n";
     return 0;
   }
 

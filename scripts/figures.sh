@@ -4,7 +4,8 @@
 # (scripts/bootstrap.sh figures does the installing and building first).
 #   bash scripts/figures.sh          the quick default (a few minutes on 2 cores)
 #   bash scripts/figures.sh --full   also the long studies: the Taylor bar at the paper's
-#                                    resolution and the 86,940-atom LAMMPS nanoplate (an hour)
+#                                    resolution and the 86,940-atom nanoplate, LAMMPS beside the
+#                                    meshfree models (an hour)
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 full=0
@@ -30,8 +31,14 @@ else
   "$m" taylor-bar --resolution coarse --methods --output-dir figures/taylor_bar
 fi
 if [ "$full" = 1 ]; then
-  step "The nanoplate's molecular-mechanics reference on LAMMPS (section 4.2)"
-  "$m" nanoplate-mm --output-dir figures/nanoplate
+  step "Figures 9-11: the nanoplate, meshfree against LAMMPS on the paper-size plate (section 4.2)"
+  "$m" nanoplate --output-dir figures/nanoplate --work-dir build/nanoplate
+else
+  # the quick plate: the same shape, 90 x 108 = 9,720 atoms (the paper's: 270 x 322), labelled so
+  # in its figures and paper_numbers rows
+  step "Figures 9-11: the nanoplate, meshfree against LAMMPS on a quick 9,720-atom plate"
+  "$m" nanoplate --nx 90 --ny 108 --output-dir figures/nanoplate/quick \
+    --paper-numbers figures/nanoplate/paper_numbers.json --work-dir build/nanoplate_quick
 fi
 step "The paper's numbers beside ours"
 "$m" paper-table --input-dir figures --output figures/paper_table.md

@@ -1,6 +1,7 @@
 #!/usr/bin/python3
 """Writes figures/nanoplate/paper_numbers.json from the outputs of `mfstab nanoplate-mm`
-(figures/nanoplate/mm.json and mm_energy.csv): the paper's numbers (section 4.2) beside ours.
+(figures/nanoplate/mm.json and mm_energy.csv): the paper's numbers (section 4.2) beside ours. The
+rows `mfstab nanoplate` added (tagged with their plate in brackets) are kept.
 
     /usr/bin/python3 scripts/nanoplate_paper_numbers.py [figures/nanoplate]
 """
@@ -32,8 +33,8 @@ out = {
         {"quantity": "molecular mechanics time", "unit": "s", "paper": 2400,
          "ours": mm["lammps_seconds"],
          "note": "LAMMPS serial on this machine, %d load steps, min_style cg, ftol %g"
-                 % (len(rows) - 1, mm["force_tolerance"]) + "; the meshfree model (paper: 10 s) "
-                 "is not built yet, so there is no speed-up to report"},
+                 % (len(rows) - 1, mm["force_tolerance"]) + "; `mfstab nanoplate` times the "
+                 "meshfree models beside LAMMPS in one run (its rows, tagged [plate])"},
     ],
 }
 for s, e in energy[1:]:
@@ -46,6 +47,12 @@ if broken is not None:
                         "unit": "1", "paper": None, "ours": broken,
                         "note": "nearest-neighbour LJ cut at 1.5 r0: the crack-tip bonds pass the "
                                 "cutoff; the paper reports sigma_yy contours at 2 % and no fracture"})
+# the rows `mfstab nanoplate` wrote (their quantity ends in a [plate label]) are kept
+old_path = os.path.join(folder, "paper_numbers.json")
+if os.path.exists(old_path):
+    for r in json.load(open(old_path)).get("rows", []):
+        if r.get("quantity", "").endswith("]"):
+            out["rows"].append(r)
 tmp = os.path.join(folder, "paper_numbers.json.tmp")
 with open(tmp, "w") as f:
     json.dump(out, f, indent=2)

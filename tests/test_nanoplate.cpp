@@ -182,6 +182,19 @@ TEST_CASE("Nanoplate: the l2 error against LAMMPS falls from 400 to 900 particle
   INFO("strain energy: MM " << mm << ", 400 " << w400 << ", 900 " << w900);
   CHECK(std::abs(w900 / mm - 1.0) < std::abs(w400 / mm - 1.0));
   // the stresses at the atoms were evaluated for the 900-particle model
-  CHECK(c.meshfree[1].stress_at_atoms.size() == c.plate.x.size());
-  CHECK(c.mm_stress.size() == c.plate.x.size());
+  REQUIRE(c.last_intact == 2u); // no bond breaks at 0.5 %
+  REQUIRE(c.stress_steps.size() == 1u);
+  REQUIRE(c.meshfree[1].stress_at_atoms.size() == 1u);
+  CHECK(c.meshfree[1].stress_at_atoms[0].size() == c.plate.x.size());
+  CHECK(c.mm_stress[0].size() == c.plate.x.size());
+  // the mean sigma_yy over the row at a quarter of the height (the load the row carries, which
+  // equilibrium makes the same on every row): MM and the meshfree model agree to a few per cent
+  double mm_yy = 0.0, pm_yy = 0.0;
+  for (int i = 0; i < p.atoms_x; ++i) {
+    const std::size_t a = std::size_t(p.atoms_y / 4) * p.atoms_x + i;
+    mm_yy += c.mm_stress[0][a](1, 1) / p.atoms_x;
+    pm_yy += c.meshfree[1].stress_at_atoms[0][a](1, 1) / p.atoms_x;
+  }
+  INFO("mean sigma_yy on row " << p.atoms_y / 4 << ": MM " << mm_yy << ", meshfree " << pm_yy);
+  CHECK(std::abs(pm_yy / mm_yy - 1.0) < 0.05);
 }

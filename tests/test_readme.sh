@@ -149,6 +149,8 @@ expect_outputs() { # program, cwd, arguments...
       [ -n "$output" ] || output="$(sed -n 's/^output *= *"\(.*\)".*/\1/p' "$dir/$scene" | head -1)"
       if grep -q '^kind *= *"chain"' "$dir/$scene"; then # the molecular chain: no VTK frames
         expect "$dir" "$output/summary.json" "$output/time_series.csv" "$output/snapshots.csv"
+      elif grep -q '^kind *= *"nanoplate"' "$dir/$scene"; then # quasi-static: no time series
+        expect "$dir" "$output/summary.json" "$output/energy.csv"
       else
         expect "$dir" "$output/summary.json" "$output/time_series.csv" "$output/particles.pvd"
       fi ;;

@@ -3,6 +3,8 @@
 #include "mfstab/neighbour_search.hpp"
 #include "mfstab/timing.hpp"
 
+#include <algorithm>
+
 namespace mfstab {
 
 void NanoplateComparisonOptions::validate() const {
@@ -79,9 +81,24 @@ NanoplateComparison compare_nanoplate(const NanoplateSettings& p,
   out.mm_seconds = out.mm.seconds;
   for (const LammpsFrame& f : out.mm.frames)
     out.mm_strain_energy.push_back(f.energy - out.mm.frames[0].energy);
-  const LammpsFrame& last = out.mm.frames.back();
-  out.mm_stress = averaged_virial_stress(out.plate, last.x, last.atom_virial,
-                                         options.stress_radius * p.material.spacing);
+  const double cutoff = p.material.potential.cutoff;
+  const std::vector<Bond<2>> bonds = plate_bonds(out.plate, out.mm.frames[0].x, cutoff);
+  for (const LammpsFrame& f : out.mm.frames) {
+    int broken = 0;
+    for (const Bond<2>& b : bonds)
+      broken += (f.x[b.j] - f.x[b.i]).norm() >= cutoff ? 1 : 0;
+    out.mm_broken_bonds.push_back(broken);
+  }
+  while (out.last_intact + 1 < out.mm.frames.size() &&
+         out.mm_broken_bonds[out.last_intact + 1] == 0)
+    ++out.last_intact;
+  out.stress_steps = {out.last_intact};
+  if (out.last_intact + 1 != out.mm.frames.size())
+    out.stress_steps.push_back(out.mm.frames.size() - 1);
+  for (std::size_t s : out.stress_steps)
+    out.mm_stress.push_back(averaged_virial_stress(out.plate, out.mm.frames[s].x,
+                                                   out.mm.frames[s].atom_virial,
+                                                   options.stress_radius * p.material.spacing));
   std::vector<Vec<2>> u_mm(out.plate.x.size());
   for (std::size_t k = 0; k < options.particles.size(); ++k) {
     MeshfreeComparison mc;
@@ -97,9 +114,12 @@ NanoplateComparison compare_nanoplate(const NanoplateSettings& p,
     for (std::size_t s = 0; s < mc.run.steps.size(); ++s) {
       Configuration<2> c;
       c.x = mc.run.steps[s].x;
-      const bool stresses =
-          s + 1 == mc.run.steps.size() && options.particles[k] == options.stress_particles;
-      probe.evaluate(c, u_pm, stresses ? &mc.stress_at_atoms : nullptr);
+      const bool stresses = std::find(out.stress_steps.begin(), out.stress_steps.end(), s) !=
+                                out.stress_steps.end() &&
+                            options.particles[k] == options.stress_particles;
+      std::vector<Mat<2>> sigma;
+      probe.evaluate(c, u_pm, stresses ? &sigma : nullptr);
+      if (stresses) mc.stress_at_atoms.push_back(std::move(sigma));
       for (std::size_t a = 0; a < u_mm.size(); ++a)
         u_mm[a] = out.mm.frames[s].x[a] - out.mm.frames[0].x[a];
       mc.l2_error.push_back(s == 0 ? 0.0 : relative_l2_error(u_mm, u_pm));

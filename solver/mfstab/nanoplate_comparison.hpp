@@ -7,7 +7,10 @@
 //     20-21, |u_MM - u_PM| / |u_MM| over the atoms, u_PM the particle approximation eq. 2 at the
 //     atoms' reference positions (every atom carries the same area V0, so eq. 21's integral is the
 //     sum over atoms);
-//   - at the last step the stresses at the atoms: MM's per-atom virials W_i (eq. 22-23, LAMMPS'
+//   - MM's broken bonds per step: bonds of the unloaded plate longer than the cutoff (the crack
+//     has advanced: the continuum, which cannot fracture, is no longer the same problem); the
+//     last step without one is the last intact step;
+//   - at the last intact step and at the last step the stresses at the atoms: MM's per-atom virials W_i (eq. 22-23, LAMMPS'
 //     stress/atom) averaged over the atoms within `stress_radius` of atom i that it sees past the
 //     crack, sigma_i = sum_j W_j / (n V0 det F_i), F_i the least-squares deformation of that
 //     neighbourhood (so the volume is the current one); and the meshfree Cauchy stress
@@ -39,17 +42,20 @@ struct NanoplateComparisonOptions {
 
 struct MeshfreeComparison {
   NanoplateRun run;
-  std::vector<double> l2_error;        // per step (step 0: 0)
-  std::vector<Mat<2>> stress_at_atoms; // Cauchy stress at the atoms, last step (if compared)
-  double probe_seconds = 0.0;          // evaluating eq. 2 and the stresses at the atoms
+  std::vector<double> l2_error;                     // per step (step 0: 0)
+  std::vector<std::vector<Mat<2>>> stress_at_atoms; // per stress step (if this model is compared)
+  double probe_seconds = 0.0; // evaluating eq. 2 and the stresses at the atoms
 };
 
 struct NanoplateComparison {
   AtomicPlate plate;
   LammpsRun mm;
-  std::vector<double> mm_strain_energy;     // per step
-  std::vector<Mat<2>> mm_stress;            // averaged virial stress per atom, last step
-  std::vector<MeshfreeComparison> meshfree; // one per particle count, in the options' order
+  std::vector<double> mm_strain_energy;       // per step
+  std::vector<int> mm_broken_bonds;           // per step
+  std::size_t last_intact = 0;                // the last step without a broken bond
+  std::vector<std::size_t> stress_steps;      // last_intact and the last step (once if equal)
+  std::vector<std::vector<Mat<2>>> mm_stress; // averaged virial stress per atom, per stress step
+  std::vector<MeshfreeComparison> meshfree;   // one per particle count, in the options' order
   double mm_seconds = 0.0, meshfree_seconds_total = 0.0;
 };
 

@@ -1,0 +1,11 @@
+# Redraw with: gnuplot figures/nanoplate/fig9_energy.gp
+set terminal pngcairo size 900,800 font 'Sans,12'
+set output 'figures/nanoplate/fig9_energy.png'
+set datafile separator ','
+set title "Figure 9: strain energy, paper-size plate, 86940 atoms"
+set xlabel 'applied displacement (sigma)'
+set ylabel 'strain energy (epsilon)'
+set grid
+set key top left
+plot 'figures/nanoplate/energy.csv' skip 1 using 2:4 with linespoints pt 7 ps 1.2 lw 2 lc rgb '#1b5e20' title 'molecular mechanics (LAMMPS)', '' skip 1 using 2:5 with linespoints pt 4 lw 1.5 lc rgb '#d95f02' title 'meshfree, 400 particles', '' skip 1 using 2:6 with linespoints pt 6 lw 1.5 lc rgb '#7570b3' title 'meshfree, 900 particles', '' skip 1 using 2:7 with linespoints pt 8 lw 1.5 lc rgb '#e7298a' title 'meshfree, 1600 particles', '' skip 1 using 2:8 with linespoints pt 10 lw 1.5 lc rgb '#66a61e' title 'meshfree, 3600 particles'
+

@@ -1,0 +1,12 @@
+# Redraw with: gnuplot figures/nanoplate/quick/fig10_l2_error.gp
+set terminal pngcairo size 900,800 font 'Sans,12'
+set output 'figures/nanoplate/quick/fig10_l2_error.png'
+set datafile separator ','
+set title "Figure 10: l2 error at strain 0.02, quick plate 90 x 108 = 9720 atoms, not the paper's size"
+set xlabel 'particles N'
+set ylabel 'l2 error (eq. 20)'
+set logscale xy
+set grid
+set key top right
+plot 'figures/nanoplate/quick/fig10_points.csv' skip 1 using 1:2 with linespoints pt 7 ps 1.3 lw 2 lc rgb '#d95f02' title 'meshfree against MM', 3.13743 * x**(-0.833929) with lines dt 2 lc rgb '#333333' title sprintf('fit: %.3g N^{%.3f}', 3.13743, -0.833929)
+

@@ -1,0 +1,17 @@
+# Redraw with: gnuplot figures/nanoplate/quick/fig11_stress_yy.gp
+set terminal pngcairo size 900,800 font 'Sans,12'
+set output 'figures/nanoplate/quick/fig11_stress_yy.png'
+set datafile separator ','
+set multiplot layout 1,2 title "Figure 11: sigma_{yy} (epsilon/sigma^2) at strain 0.02\nquick plate 90 x 108 = 9720 atoms, not the paper's size"
+set size ratio -1
+set xlabel 'x (sigma)'
+set ylabel 'y (sigma)'
+set cbrange [-0.0130044:1.91188]
+set palette rgbformulae 33,13,10
+unset key
+set title "MM: virial over 2 a discs"
+plot 'figures/nanoplate/quick/stress_yy_step20.csv' skip 1 using 1:2:3 with points pt 5 ps 1.42002 palette
+set title "meshfree, 900 particles"
+plot 'figures/nanoplate/quick/stress_yy_step20.csv' skip 1 using 1:2:4 with points pt 5 ps 1.42002 palette
+unset multiplot
+
