@@ -91,10 +91,10 @@ public:
     o.particles = particles_;
     o.lmp = lmp_, o.work_dir = work_, o.force_tolerance = ftol_;
     o.stress_radius = stress_radius_, o.stress_particles = stress_particles_;
-    o.validate();
     if (std::find(particles_.begin(), particles_.end(), stress_particles_) == particles_.end())
       throw InvalidInput("--stress-particles = " + std::to_string(stress_particles_) +
                          ": must be one of --particles");
+    o.validate();
     for (int n : particles_)
       (void)build_nanoplate(p, n); // a count that puts a particle on the crack fails here
     const std::string numbers =

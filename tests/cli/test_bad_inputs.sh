@@ -57,9 +57,9 @@ bad "plate.crack_fraction = -0.1" "${nano[@]}" --set plate.crack_fraction=-0.1
 bad "loading.strain / loading.steps = -1: the step's stretch" "${nano[@]}" --set loading.strain=-1 --set loading.steps=1
 bad "lies on the crack line" "${nano[@]}" --set plate.particles=21
 bad "plate.particles = 2" "${nano[@]}" --set plate.particles=2
-bad "material.spacing = -1" nanoplate --set material.spacing=-1 --nx 20 --ny 24 --output-dir "$out/np" --work-dir "$out/npw"
-bad "--stress-particles = 25" nanoplate --nx 20 --ny 24 --particles 20,30 --stress-particles 25 --output-dir "$out/np" --work-dir "$out/npw"
-bad "'/nonexistent/lmp'" nanoplate --nx 20 --ny 24 --lmp /nonexistent/lmp --output-dir "$out/np" --work-dir "$out/npw"
+bad "material.spacing = -1" nanoplate --scene "$scenes/nanoplate.toml" --set material.spacing=-1 --nx 20 --ny 24 --output-dir "$out/np" --work-dir "$out/npw"
+bad "--stress-particles = 25" nanoplate --scene "$scenes/nanoplate.toml" --nx 20 --ny 24 --particles 20,30 --stress-particles 25 --output-dir "$out/np" --work-dir "$out/npw"
+bad "'/nonexistent/lmp'" nanoplate --scene "$scenes/nanoplate.toml" --nx 20 --ny 24 --lmp /nonexistent/lmp --output-dir "$out/np" --work-dir "$out/npw"
 
 # point: stretches, shear, F, lambda3
 bad "--lambda1 = inf" point --lambda1 inf
