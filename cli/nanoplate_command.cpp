@@ -270,7 +270,8 @@ public:
     }
     write_file_atomically(dir_ + "/nanoplate.json", j.dump(2) + "\n");
 
-    // paper_numbers.json: this run's rows (by label) replaced, the others kept
+    // paper_numbers.json: this run's rows (by label) replaced, the others kept; the paper's
+    // numbers stand beside ours for the paper-size plate only
     if (!table.is_object()) table = nlohmann::json::object();
     if (!table.contains("source"))
       table["source"] = "Xiao & Yang 2006, section 4.2 (cracked nanoplate)";
@@ -287,16 +288,18 @@ public:
                       {"ours", ours},
                       {"note", note}});
     };
-    row("molecular mechanics time, side by side", "s", 2400, c.mm_seconds,
+    row("molecular mechanics time, side by side", "s",
+        paper_size ? nlohmann::json(2400) : nlohmann::json(), c.mm_seconds,
         "LAMMPS serial, " + std::to_string(steps - 1) +
             " load steps, in the same run as the meshfree models");
     for (const MeshfreeComparison& m : c.meshfree) {
       const std::string n = std::to_string(m.run.particles);
       const bool p400 = m.run.particles == 400, p900 = m.run.particles == 900;
-      row("meshfree time, " + n + " particles", "s", p400 ? nlohmann::json(10) : nlohmann::json(),
-          m.run.seconds, "model construction and every Newton solve (exact tangent, CHOLMOD)");
+      row("meshfree time, " + n + " particles", "s",
+          p400 && paper_size ? nlohmann::json(10) : nlohmann::json(), m.run.seconds,
+          "model construction and every Newton solve (exact tangent, CHOLMOD)");
       row("speed-up MM / meshfree, " + n + " particles", "1",
-          p400 ? nlohmann::json(240) : nlohmann::json(), c.mm_seconds / m.run.seconds,
+          p400 && paper_size ? nlohmann::json(240) : nlohmann::json(), c.mm_seconds / m.run.seconds,
           "issue 12 target: >= 240");
       row("l2 displacement error (eq. 20), " + n + " particles", "1", nlohmann::json(),
           m.l2_error[intact],
