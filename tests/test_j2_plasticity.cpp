@@ -173,3 +173,42 @@ TEST_CASE("J2: constants out of range are refused by name", "[j2]") {
   CHECK_THROWS_WITH(bad({117e9, 0.35, 400e6, -1.0})(), Catch::Contains("H = -1"));
   CHECK_THROWS_AS(J2HistoryMaterial(J2Plasticity{117e9, 0.6, 400e6, 0.0}), InvalidInput);
 }
+
+TEST_CASE("J2: the closed-form eigen-decomposition agrees with the iterative one, double roots too",
+          "[j2]") {
+  // j2_update splits the trial b^e with the closed-form 3x3 solver (the characteristic cubic) and
+  // Rayleigh quotients; the reference here takes Eigen's iterative QR solver for the same trial
+  // b^e, returns in principal axes with j2_return and rebuilds tau: an independent path.
+  auto reference = [](const Mat3& F, const J2State& s) {
+    Mat3 be = F * s.plastic_metric_inverse * F.transpose();
+    be = 0.5 * (be + be.transpose());
+    const Eigen::SelfAdjointEigenSolver<Mat3> eig(be);
+    const Vec3 eps = 0.5 * eig.eigenvalues().array().log().matrix();
+    const J2Return r = j2_return(copper, eps.asDiagonal().toDenseMatrix(), s.eps_p);
+    return Mat3(eig.eigenvectors() * r.tau.diagonal().asDiagonal() *
+                eig.eigenvectors().transpose());
+  };
+  std::mt19937 rng(11);
+  std::vector<std::pair<Mat3, J2State>> cases;
+  J2State s;
+  Mat3 F = Mat3::Identity();
+  for (int k = 0; k < 12; ++k) { // generic plastic states
+    F = test::random_deformation(rng, 0.08) * F;
+    cases.push_back({F, s});
+    s = j2_update(copper, F, s).state;
+  }
+  const Mat3 Q = rotation(0.7, Vec3(0.3, 1.0, -0.4));
+  for (double l :
+       {1.0 + 1e-9, 0.999, 0.9, 0.3, 0.07}) // axisymmetric: a double root (l = 1: triple)
+    cases.push_back(
+        {Q * Vec3(l, 1.0 / std::sqrt(l), 1.0 / std::sqrt(l)).asDiagonal() * Q.transpose(),
+         J2State{}});
+  cases.push_back({Q * Vec3(0.07, 3.8, 3.8).asDiagonal() * Q.transpose(), s}); // the face's centre
+  for (const auto& [Fc, sc] : cases) {
+    const Mat3 tau = j2_update(copper, Fc, sc).tau, ref = reference(Fc, sc);
+    INFO("F =\n" << Fc << "\ntau =\n" << tau << "\nreference =\n" << ref);
+    // the cubic's eigenvectors carry about 1e-9 relative round-off (the iterative solver's 1e-15);
+    // a wrong root or axis would be off by the order of |tau|
+    CHECK((tau - ref).norm() <= 1e-8 * (ref.norm() + copper.yield_stress));
+  }
+}

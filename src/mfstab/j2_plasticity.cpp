@@ -96,9 +96,15 @@ J2Update j2_update(const J2Plasticity& m, const Mat3& F, const J2State& committe
   const Mat3 Finv = F.inverse();
   Mat3 be_tr = F * committed.plastic_metric_inverse * F.transpose();
   be_tr = 0.5 * (be_tr + be_tr.transpose());
-  const Eigen::SelfAdjointEigenSolver<Mat3> eig(be_tr);
-  const Vec3 lam2 = eig.eigenvalues();
+  // closed-form 3x3 eigen-decomposition (Eigen's computeDirect: the characteristic cubic after a
+  // shift by tr/3); near a double root the cubic's roots keep only about half the digits, so the
+  // eigenvalues are then taken as the Rayleigh quotients lambda_A = v_A . be_tr v_A of its
+  // eigenvectors (error quadratic in theirs). tau and b^e are isotropic functions of be_tr: where
+  // eigenvalues nearly coincide the choice of eigenvectors within their plane does not reach them.
+  Eigen::SelfAdjointEigenSolver<Mat3> eig;
+  eig.computeDirect(be_tr);
   const Mat3& V = eig.eigenvectors();
+  const Vec3 lam2 = (V.transpose() * be_tr * V).diagonal();
   if (!(lam2.minCoeff() > 0.0))
     throw DegenerateDiscretisation("J2 stress update: trial b^e not positive definite");
   // principal trial logarithmic strains eps_A = 1/2 ln lambda_A^2; the return is coaxial
