@@ -113,6 +113,7 @@ InternalForce<dim>::InternalForce(ParticleModel<dim> model, KernelSettings setti
     throw InvalidInput("particle spacing h = " + num(model_.spacing) + " m: must be > 0");
   if (model_.X.empty()) throw InvalidInput("particle model has no particles");
   cell_inverse_ = model_.box.cell.inverse();
+  periodic_ = model_.box.any_periodic();
   if (!model_.cracks.empty() && (dim != 2 || settings_.frame != KernelFrame::lagrangian))
     throw InvalidInput(
         "cracks (visibility criterion) are supported for the 2D Lagrangian kernel only");
@@ -145,6 +146,19 @@ InternalForce<dim>::InternalForce(ParticleModel<dim> model, KernelSettings setti
                                      " (support ratio R0/h = " + num(settings_.support_ratio) +
                                      ")");
     }
+  }
+  flatten_stencils();
+}
+
+template <int dim>
+void InternalForce<dim>::flatten_stencils() {
+  flat_start_.assign(1, 0);
+  flat_particle_.clear();
+  flat_grad_.clear();
+  for (const ReferenceStencil<dim>& st : stencil_) {
+    flat_particle_.insert(flat_particle_.end(), st.particle.begin(), st.particle.end());
+    flat_grad_.insert(flat_grad_.end(), st.grad.begin(), st.grad.end());
+    flat_start_.push_back(flat_particle_.size());
   }
 }
 
@@ -219,6 +233,46 @@ void InternalForce<dim>::assemble(const Configuration<dim>& c, std::vector<Vec<d
     if (F_q) (*F_q)[q] = qc.F;
     if (P_q) (*P_q)[q] = qc.P;
   };
+  if (settings_.frame == KernelFrame::lagrangian) {
+    // F_q and P_q of a point, then f_J += G_q g_J with G_q = V_q P_q (eq. 8, the arithmetic of
+    // quadrature_forces) from the flat stencil arrays. With a workspace and threads > 1: first
+    // F_q, P_q of every point in parallel, then the forces in the serial order of the points; the
+    // same arithmetic in the same order for any thread count, so bit-identical forces, and
+    // nothing per neighbour is stored between the phases.
+    std::vector<Mat<dim>> own_F, own_P;
+    std::vector<Mat<dim>>& Fs = F_q ? *F_q : workspace ? workspace->F : own_F;
+    std::vector<Mat<dim>>& Ps = P_q ? *P_q : workspace ? workspace->P : own_P;
+    Fs.resize(nq);
+    Ps.resize(nq);
+    const Mat<dim> cell_now = c.cell_deformation * model_.box.cell;
+    auto scatter = [&](long q) { // f_J += G_q g_J, G_q = V_q P_q (eq. 8)
+      const Mat<dim> G = Ps[q] * model_.quadrature[q].volume;
+      for (std::size_t k = flat_start_[q]; k < flat_start_[q + 1]; ++k)
+        f[flat_particle_[k]] += G * flat_grad_[k];
+    };
+    if (workspace == nullptr || threads <= 1) { // one pass: the point's stencil is still cached
+      for (long q = 0; q < nq; ++q) {
+        lagrangian_stress<double>(q, pos, c.x, cell_now, Fs[q], Ps[q], h_in(q), h_out(q));
+        scatter(q);
+      }
+      return;
+    }
+    long failed_at = nq;
+    std::exception_ptr failure;
+#pragma omp parallel for schedule(static) num_threads(threads)
+    for (long q = 0; q < nq; ++q) {
+      try {
+        lagrangian_stress<double>(q, pos, c.x, cell_now, Fs[q], Ps[q], h_in(q), h_out(q));
+      } catch (...) {
+#pragma omp critical(mfstab_assemble_failure)
+        if (q < failed_at) failed_at = q, failure = std::current_exception(); // the first point
+      }
+    }
+    if (failure) std::rethrow_exception(failure);
+    for (long q = 0; q < nq; ++q)
+      scatter(q);
+    return;
+  }
   if (workspace == nullptr || threads <= 1) {
     QuadratureContribution<dim, double> qc;
     for (long q = 0; q < nq; ++q) {

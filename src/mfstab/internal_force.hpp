@@ -56,6 +56,7 @@
 #include "mfstab/neighbour_search.hpp"
 #include "mfstab/particle_model.hpp"
 
+#include <array>
 #include <memory>
 #include <optional>
 #include <string>
@@ -129,7 +130,8 @@ struct ReferenceStencil {
 /// Per-quadrature-point buffers for a parallel assembly, owned by the caller and reused.
 template <int dim>
 struct AssemblyWorkspace {
-  std::vector<QuadratureContribution<dim, double>> contributions;
+  std::vector<QuadratureContribution<dim, double>> contributions; // Eulerian kernel
+  std::vector<Mat<dim>> F, P; // Lagrangian kernel: F_q, P_q between the two phases
 };
 
 template <int dim>
@@ -206,8 +208,22 @@ private:
   std::shared_ptr<const HistoryMaterial> history_;
   std::vector<ReferenceStencil<dim>> stencil_;
   Mat<dim> cell_inverse_;
+  bool periodic_ = false; // any periodic direction (else every neighbour image is zero)
+  // The stencils' particles and gradients once more, end to end in point order (point q holds
+  // entries flat_start_[q] to flat_start_[q + 1]): the solver's passes stream them from memory.
+  std::vector<std::size_t> flat_start_;
+  std::vector<int> flat_particle_;
+  std::vector<Vec<dim>> flat_grad_;
 
   std::string describe(std::size_t q) const;
+  void flatten_stencils(); // flat_* from stencil_
+
+  /// Lagrangian kernel: F_q (eq. 15, det F > 0 checked) and P_q of point q (the stress half of
+  /// contribution; its forces are f_J = V_q P_q g_J, quadrature_forces).
+  template <class S, class Positions>
+  void lagrangian_stress(std::size_t q, const Positions& pos, const std::vector<Vec<dim>>& x,
+                         const Mat<dim>& cell_now, Mat<dim, S>& F, Mat<dim, S>& P,
+                         const double* h_in, double* h_out) const;
 
   /// P (3D) at F: the hyperelastic material, or the history material's stress update.
   template <class S>
@@ -265,12 +281,7 @@ void InternalForce<dim>::contribution(std::size_t q, const Positions& pos,
   const Mat<dim> cell_now = Fbox * model_.box.cell;
   if (settings_.frame == KernelFrame::lagrangian) {
     const ReferenceStencil<dim>& st = stencil_[q];
-    out.F = lagrangian_deformation_gradient<S>(q, pos, cfg.x, cell_now);
-    if (!(value_of(out.F.determinant()) > 0.0))
-      throw DegenerateDiscretisation("det F = " + num(value_of(out.F.determinant())) + " at " +
-                                     describe(q) + ": must be positive");
-    const Mat<3, S> P3 = point_stress<S>(embed_in_3d<dim, S>(out.F), h_in, h_out);
-    out.P = P3.template topLeftCorner<dim, dim>();
+    lagrangian_stress<S>(q, pos, cfg.x, cell_now, out.F, out.P, h_in, h_out);
     out.particle.assign(st.particle.begin(), st.particle.end());
     // eq. 8 with the first Piola-Kirchhoff stress on the reference volume: G = V_q P_q
     const Mat<dim, S> G = out.P * S(qp.volume);
@@ -317,6 +328,20 @@ void InternalForce<dim>::contribution(std::size_t q, const Positions& pos,
 }
 
 template <int dim>
+template <class S, class Positions>
+void InternalForce<dim>::lagrangian_stress(std::size_t q, const Positions& pos,
+                                           const std::vector<Vec<dim>>& x, const Mat<dim>& cell_now,
+                                           Mat<dim, S>& F, Mat<dim, S>& P, const double* h_in,
+                                           double* h_out) const {
+  F = lagrangian_deformation_gradient<S>(q, pos, x, cell_now);
+  if (!(value_of(F.determinant()) > 0.0))
+    throw DegenerateDiscretisation("det F = " + num(value_of(F.determinant())) + " at " +
+                                   describe(q) + ": must be positive");
+  const Mat<3, S> P3 = point_stress<S>(embed_in_3d<dim, S>(F), h_in, h_out);
+  P = P3.template topLeftCorner<dim, dim>();
+}
+
+template <int dim>
 template <class S>
 Mat<3, S> InternalForce<dim>::point_stress(const Mat<3, S>& F3, const double* h_in,
                                            double* h_out) const {
@@ -343,6 +368,28 @@ Mat<dim, S> InternalForce<dim>::lagrangian_deformation_gradient(std::size_t q, c
   // constant, here the first neighbour) drops out since sum_J g_J = 0, and keeps round-off
   // independent of the distance to the origin.
   const Vec<dim> c = x[st.particle[0]] + cell_now * st.image[0].template cast<double>();
+  if constexpr (std::is_same_v<S, double>) {
+    if (!periodic_) { // the solver's path without images: the same sum, accumulated in registers
+      std::array<double, dim * dim> a;
+      for (int i = 0; i < dim; ++i)
+        for (int j = 0; j < dim; ++j)
+          a[i * dim + j] = st.deformation_offset(i, j);
+      for (std::size_t k = flat_start_[q]; k < flat_start_[q + 1]; ++k) {
+        const Vec<dim>& xJ = pos(flat_particle_[k]);
+        const Vec<dim>& g = flat_grad_[k];
+        for (int i = 0; i < dim; ++i) {
+          const double d = xJ(i) - c(i);
+          for (int j = 0; j < dim; ++j)
+            a[i * dim + j] += d * g(j);
+        }
+      }
+      Mat<dim> F;
+      for (int i = 0; i < dim; ++i)
+        for (int j = 0; j < dim; ++j)
+          F(i, j) = a[i * dim + j];
+      return F;
+    }
+  }
   Mat<dim, S> F = st.deformation_offset.template cast<S>();
   for (std::size_t k = 0; k < st.particle.size(); ++k) {
     const Vec<dim> shift = cell_now * st.image[k].template cast<double>() - c;
