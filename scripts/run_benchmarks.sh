@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# All benchmarks (not part of the test run): dispersion, solver, finite-body modes, and the
-# speed-accuracy charts. Prints absolute figures and ratios measured in the same run.
+# All benchmarks (not part of the test run): dispersion, solver, finite-body modes, the Taylor
+# bar's step, and the speed-accuracy charts. Prints absolute figures and ratios measured in
+# the same run.
 #   bash scripts/run_benchmarks.sh          (after scripts/bootstrap.sh has built the project)
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
@@ -9,6 +10,8 @@ echo "== machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d
 "$b/mfstab_bench_dispersion"
 "$b/mfstab_bench_solver"
 "$b/mfstab_bench_modes" 100 200 317
+# one step of the paper-resolution quarter Taylor bar in 3D (1 and 2 threads, the J2 update alone)
+"$b/mfstab_bench_taylor" paper 300 100
 ./build/cli/mfstab charts --output-dir figures
 # the advisor over Figure 1's range, pruned against the brute-force grid (states analysed, time)
 for prune in "" --no-prune; do
