@@ -13,6 +13,7 @@
 #include "mfstab/run.hpp"
 
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <sstream>
 
@@ -83,8 +84,27 @@ public:
     write_file_atomically(dir_ + "/paper_numbers.json", table.dump(2) + "\n");
     write_file_atomically(dir_ + "/runs.json", runs.dump(2) + "\n");
     // the data of the speed-accuracy chart: errors against DYNA3D and the time each run took
-    std::string csv = "tag,status,particles,quadrature_points,steps,wall_s,particle_steps_per_s,"
-                      "length_error_vs_dyna3d,radius_error_vs_dyna3d\n";
+    // speed_accuracy.csv keeps the rows of earlier invocations (other resolutions and models);
+    // a run of the same tag replaces its row
+    const std::string header = "tag,status,particles,quadrature_points,steps,wall_s,"
+                               "particle_steps_per_s,length_error_vs_dyna3d,"
+                               "radius_error_vs_dyna3d";
+    std::vector<std::string> kept;
+    {
+      std::ifstream in(dir_ + "/speed_accuracy.csv");
+      std::string line;
+      if (std::getline(in, line) && line == header)
+        while (std::getline(in, line)) {
+          const std::string tag = line.substr(0, line.find(','));
+          bool replaced = false;
+          for (const nlohmann::json& r : runs)
+            replaced = replaced || r["tag"].get<std::string>() == tag;
+          if (!replaced && !line.empty()) kept.push_back(line);
+        }
+    }
+    std::string csv = header + "\n";
+    for (const std::string& line : kept)
+      csv += line + "\n";
     for (const nlohmann::json& r : runs) {
       const auto& t = r["taylor_bar"];
       const auto& m = r["taylor_bar_model"];
@@ -98,6 +118,7 @@ public:
              fmt(t["impact_face_radius_mm"].get<double>() / dyna_radius - 1.0) + "\n";
     }
     write_file_atomically(dir_ + "/speed_accuracy.csv", csv);
+    figures::plot_taylor_speed_accuracy(dir_ + "/speed_accuracy.csv", dir_ + "/speed_accuracy");
     std::cout << "wrote " << dir_ << "/paper_numbers.json and figures in " << dir_ << "\n";
     return 0;
   }
@@ -192,6 +213,16 @@ private:
     add("Taylor bar final radius vs DYNA3D (" + res + ")", "mm", dyna_radius, R, "DYNA3D");
     add("Taylor bar max equivalent plastic strain (" + res + ")", "", p->eps_p, e, p->what);
     add("Taylor bar max plastic strain vs DYNA3D (" + res + ")", "", dyna_eps_p, e, "DYNA3D");
+    if (main_method) {
+      add("Taylor bar mushroom radius, side surface 0-2 h above the face (" + res + ")", "mm",
+          dyna_radius, t["mushroom_radius_mm"].get<double>(), "DYNA3D; ours of x^h");
+      add("Taylor bar largest radius of the face's particles (" + res + ")", "mm", dyna_radius,
+          t["face_particle_radius_mm"].get<double>(),
+          "DYNA3D; particles are not material points (non-interpolating kernel)");
+      add("Taylor bar max plastic strain over the stress points (" + res + ")", "", dyna_eps_p,
+          t["max_equivalent_plastic_strain_stress_points"].get<double>(),
+          "DYNA3D; ours without the particles' quadrature points");
+    }
     if (main_method) {
       add("Taylor bar energy balance error (" + res + ")", "of initial KE", nullptr,
           s["energy"]["relative_balance_error"].get<double>(),

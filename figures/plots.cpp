@@ -291,4 +291,20 @@ void plot_taylor_history(const std::string& csv, double energy_factor, const std
   render(output_stem, s.str());
 }
 
+void plot_taylor_speed_accuracy(const std::string& csv, const std::string& output_stem) {
+  // speed_accuracy.csv: tag,status,particles,quadrature_points,steps,wall_s,particle_steps_per_s,
+  // length_error_vs_dyna3d,radius_error_vs_dyna3d (fractions); unfinished runs are left out
+  std::ostringstream s;
+  s << "set datafile separator ','\nset logscale xy\nset grid\nset key top right\n"
+    << "set title 'Taylor bar: error against DYNA3D (21.47 mm, 7.03 mm) and CPU time'\n"
+    << "set xlabel 'wall time of the run (s, 2 cores)'\nset ylabel '|error| (%)'\n"
+    << "ok(c) = (strcol(2) eq 'finished') ? c : NaN\n"
+    << "plot '" << csv << "' skip 1 using (ok($6)):(abs($8)*100) with points pt 7 ps 1.5 "
+    << "title 'final length', '' skip 1 using (ok($6)):(abs($9)*100) with points pt 5 ps 1.5 "
+    << "title 'impact-face radius', '' skip 1 using (ok($6)):(abs($9)*100):1 with labels offset "
+    << "char 0,1 font ',9' notitle, 1.5 with lines dt 2 title 'length band 1.5 %', 3 with lines "
+    << "dt 3 title 'radius band 3 %'";
+  render(output_stem, s.str());
+}
+
 } // namespace mfstab::figures

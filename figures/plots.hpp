@@ -100,4 +100,10 @@ void plot_taylor_sections(const std::vector<std::string>& csvs,
 void plot_taylor_history(const std::string& csv, double energy_factor, const std::string& title,
                          const std::string& output_stem);
 
+/// The Taylor bar's speed against accuracy (speed_accuracy.csv of `mfstab taylor-bar`: tag, status,
+/// particles, quadrature points, steps, wall s, particle-steps/s, length and radius errors against
+/// DYNA3D): |error| in per cent against the run's wall time, log-log, one point per finished run,
+/// labelled by its tag. Writes <stem>.png, <stem>.svg, <stem>.gp.
+void plot_taylor_speed_accuracy(const std::string& csv, const std::string& output_stem);
+
 } // namespace mfstab::figures

@@ -4,6 +4,7 @@
 #include "mfstab/arrangement.hpp"
 #include "mfstab/leapfrog.hpp"
 #include "mfstab/run.hpp"
+#include "mfstab/taylor_bar_scene.hpp"
 
 #include "test_helpers.hpp"
 
@@ -112,6 +113,46 @@ TEST_CASE("a block bouncing off the rigid wall keeps its tangential momentum and
   CHECK(worst_energy < 1e-3);
 }
 
+TEST_CASE("the surface points' first-order shape functions reproduce every linear field",
+          "[taylor]") {
+  // The face radius is measured on x^h(X) = sum_J phi_J x_J, not on particles (the kernel is not
+  // interpolating: a particle is not a material point). phi_J = w_J - g~_J . sum_K w_K (X_K - X)
+  // must give sum_J phi_J = 1 and sum_J phi_J X_J = X, so that x^h = F X + c exactly for
+  // x_J = F X_J + c, at the rim and above it, where the Shepard functions alone are biased inwards.
+  const double h = 1e-3;
+  ParticleModel<3> model = make_cubic_lattice(6, 6, 4, h, Integration::stress_points, false);
+  const InternalForce<3> force(model, KernelSettings{}, NeoHookean{1e8, 1e8});
+  const std::vector<SurfacePoint> pts = taylor_surface_points(force, 4.5 * h, 0.0, h, true);
+  REQUIRE(pts.size() > 50);
+  Mat3 F;
+  F << 2.1, 0.3, -0.2, 0.1, 1.7, 0.4, 0.05, -0.3, 0.2;
+  const Vec3 c(1e-3, -2e-3, 5e-4);
+  double worst = 0.0, shepard_bias = 0.0;
+  for (const SurfacePoint& p : pts) {
+    double sum = 0.0;
+    Vec3 X = Vec3::Zero(), x = Vec3::Zero(), xs = Vec3::Zero();
+    for (std::size_t k = 0; k < p.particle.size(); ++k) {
+      const Vec3& XJ = force.model().X[p.particle[k]];
+      sum += p.phi[k];
+      X += p.phi[k] * XJ;
+      x += p.phi[k] * (F * XJ + c);
+    }
+    CHECK(sum == Approx(1.0).epsilon(1e-12));
+    worst = std::max({worst, (X - p.X).norm() / h, (x - (F * p.X + c)).norm() / h});
+    // the Shepard functions alone (phi without the gradient term) at the boundary: biased
+    std::vector<Vec3> off;
+    for (int J : p.particle)
+      off.push_back(force.model().X[J] - p.X);
+    const KernelAtPoint<3, double> k = evaluate_kernel<3, double>(
+        off, WeightKind::quartic, force.support_radius(), GradientKind::shepard);
+    for (std::size_t j = 0; j < off.size(); ++j)
+      xs += k.w[j] * force.model().X[p.particle[j]];
+    shepard_bias = std::max(shepard_bias, (xs - p.X).norm() / h);
+  }
+  CHECK(worst < 1e-12);
+  CHECK(shepard_bias > 0.1); // what the first-order term removes
+}
+
 TEST_CASE("the coarse quarter Taylor bar: energy balance, symmetry planes, plastic flow",
           "[taylor]") {
   const std::string dir = temp_dir("short");
@@ -128,6 +169,10 @@ TEST_CASE("the coarse quarter Taylor bar: energy balance, symmetry planes, plast
   CHECK(t["max_equivalent_plastic_strain"].get<double>() > 0.5);
   CHECK(t["final_length_mm"].get<double>() < 32.4);
   CHECK(t["impact_face_radius_mm"].get<double>() > 3.2);
+  // the rim of the face on x^h lies on the side surface the mushroom radius scans
+  CHECK(t["mushroom_radius_mm"].get<double>() >= t["impact_face_radius_mm"].get<double>());
+  CHECK(t["max_equivalent_plastic_strain_stress_points"].get<double>() <=
+        t["max_equivalent_plastic_strain"].get<double>());
   CHECK(t["max_wall_penetration_mm"].get<double>() < 0.1 * 1.5);
   // the symmetry planes stand for the rest of the bar: the full bar's length and face radius (its
   // coarse mesh is another mesh, and the radius the position of one corner node)
@@ -138,20 +183,24 @@ TEST_CASE("the coarse quarter Taylor bar: energy balance, symmetry planes, plast
   CHECK(tf["final_length_mm"].get<double>() ==
         Approx(t["final_length_mm"].get<double>()).epsilon(0.01));
   CHECK(tf["impact_face_radius_mm"].get<double>() ==
-        Approx(t["impact_face_radius_mm"].get<double>()).epsilon(0.15)); // other mesh, one node
+        Approx(t["impact_face_radius_mm"].get<double>()).epsilon(0.15)); // another mesh
 }
 
 TEST_CASE("an interrupted Taylor bar resumes to bit-identical results (history in checkpoints)",
           "[taylor]") {
   const std::string whole = temp_dir("whole"), part = temp_dir("part");
-  const RunResult a = run(taylor(6e-6, {"run.checkpoint_every=25"}), whole);
+  // the half step of dt_safety 0.3 (wall of the same stiffness): enough steps for the progress
+  // callback (every 64 steps) to stop the run halfway
+  const std::vector<std::string> sets{"run.checkpoint_every=25", "run.dt_safety=0.3",
+                                      "wall.omega_dt=0.5"};
+  const RunResult a = run(taylor(6e-6, sets), whole);
   REQUIRE(a.status == RunResult::Status::finished);
   std::atomic<bool> stop{false};
-  const RunResult b1 = run(taylor(6e-6, {"run.checkpoint_every=25"}), part, &stop,
-                           [&](double f) { stop = stop || f > 0.5; });
+  const RunResult b1 =
+      run(taylor(6e-6, sets), part, &stop, [&](double f) { stop = stop || f > 0.5; });
   REQUIRE(b1.status == RunResult::Status::interrupted);
   stop = false;
-  const RunResult b2 = run(taylor(6e-6, {"run.checkpoint_every=25"}), part);
+  const RunResult b2 = run(taylor(6e-6, sets), part);
   REQUIRE(b2.status == RunResult::Status::finished);
   CHECK(slurp(whole + "/time_series.csv") == slurp(part + "/time_series.csv"));
   CHECK(a.summary["taylor_bar"] == b2.summary["taylor_bar"]);

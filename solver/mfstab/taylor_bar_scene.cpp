@@ -68,11 +68,48 @@ std::string generate_mesh(const std::string& gmsh, const std::string& geo, doubl
   return target;
 }
 
+// The cylinder's radius: the largest distance from the axis of the face's particles.
+double bar_radius(const ParticleModel<3>& m, double z_min, double h) {
+  double R = 0.0;
+  for (const Vec3& X : m.X)
+    if (X(2) < z_min + 1e-6 * h) R = std::max(R, std::hypot(X(0), X(1)));
+  return R;
+}
+
 double kinetic_energy(const LeapfrogState& s, const ParticleSystem<3>& sys) {
   return 0.5 * s.v.cwiseProduct(sys.mass()).dot(s.v);
 }
 
 } // namespace
+
+std::vector<SurfacePoint> taylor_surface_points(const InternalForce<3>& force, double R,
+                                                double z_min, double h, bool quarter) {
+  const ParticleModel<3>& m = force.model();
+  const NeighbourSearch<3> search(m.X, m.box, force.support_radius());
+  const double angle = quarter ? 0.5 * M_PI : 2.0 * M_PI;
+  const int n_t = std::max(4, int(std::ceil(angle * R / (0.25 * h))));
+  std::vector<SurfacePoint> out;
+  for (int iz = 0; iz <= 8; ++iz)
+    for (int it = 0; it <= n_t - (quarter ? 0 : 1); ++it) {
+      const double t = angle * it / n_t;
+      SurfacePoint p;
+      p.X = Vec3(R * std::cos(t), R * std::sin(t), iz == 0 ? z_min : z_min + 0.25 * h * iz);
+      std::vector<Vec3> offsets;
+      search.for_each_within(p.X, [&](int j, const Vec3& d, const Eigen::Matrix<int, 3, 1>&) {
+        p.particle.push_back(j);
+        offsets.push_back(d);
+      });
+      const KernelAtPoint<3, double> k = evaluate_kernel<3, double>(
+          offsets, force.settings().weight, force.support_radius(), GradientKind::corrected);
+      Vec3 centre = Vec3::Zero(); // sum_K w_K X_K - X
+      for (std::size_t j = 0; j < offsets.size(); ++j)
+        centre += k.w[j] * offsets[j];
+      for (std::size_t j = 0; j < offsets.size(); ++j)
+        p.phi.push_back(k.w[j] - k.grad[j].dot(centre));
+      out.push_back(std::move(p));
+    }
+  return out;
+}
 
 // ---- observer -----------------------------------------------------------------------------------
 
@@ -90,11 +127,22 @@ void TaylorBarObserver::record(const LeapfrogState& s, const ParticleSystem<3>& 
     radius = std::max(radius, std::hypot(s.x(3 * I), s.x(3 * I + 1)));
   for (Eigen::Index I = 0; I < n; ++I)
     max_radius = std::max(max_radius, std::hypot(s.x(3 * I), s.x(3 * I + 1)));
+  surface_radius = 0.0, face_radius = 0.0;
+  for (const SurfacePoint& p : rim) {
+    double x = 0.0, y = 0.0; // x^h(X) = sum_J phi_J x_J
+    for (std::size_t k = 0; k < p.particle.size(); ++k)
+      x += p.phi[k] * s.x(3 * p.particle[k]), y += p.phi[k] * s.x(3 * p.particle[k] + 1);
+    const double r = std::hypot(x, y);
+    surface_radius = std::max(surface_radius, r);
+    if (p.X(2) == wall_reference) face_radius = std::max(face_radius, r);
+  }
   const ParticleModel<3>& m = sys.force().model();
-  max_eps_p = 0.0, max_at = -1;
+  max_eps_p = 0.0, max_at = -1, max_eps_p_stress_points = 0.0;
   for (std::size_t q = 0; q < m.quadrature.size(); ++q) {
     const double e = sys.equivalent_plastic_strain(q);
     if (e > max_eps_p) max_eps_p = e, max_at = long(q);
+    if (m.quadrature[q].is_stress_point())
+      max_eps_p_stress_points = std::max(max_eps_p_stress_points, e);
   }
   auto pos = [&](int J) -> Vec3 { return s.x.segment<3>(3 * J); };
   if (max_at >= 0) {
@@ -115,7 +163,8 @@ void TaylorBarObserver::record(const LeapfrogState& s, const ParticleSystem<3>& 
 }
 
 std::string TaylorBarObserver::csv_header() const {
-  return ",length_m,face_radius_m,max_radius_m,max_eps_p,elastic_J,plastic_work_J,wall_J";
+  return ",length_m,face_radius_m,max_radius_m,max_eps_p,elastic_J,plastic_work_J,wall_J,"
+         "face_particle_radius_m,surface_radius_m,max_eps_p_stress_points";
 }
 
 std::string TaylorBarObserver::csv_row(const LeapfrogState& s, const ParticleSystem<3>& sys) const {
@@ -123,26 +172,28 @@ std::string TaylorBarObserver::csv_row(const LeapfrogState& s, const ParticleSys
   elastic = sys.elastic_energy();
   plastic = sys.plastic_work();
   wall_energy = sys.wall_energy();
-  return "," + fmt(length) + "," + fmt(radius) + "," + fmt(max_radius) + "," + fmt(max_eps_p) +
-         "," + fmt(elastic) + "," + fmt(plastic) + "," + fmt(wall_energy);
+  return "," + fmt(length) + "," + fmt(face_radius) + "," + fmt(max_radius) + "," + fmt(max_eps_p) +
+         "," + fmt(elastic) + "," + fmt(plastic) + "," + fmt(wall_energy) + "," + fmt(radius) +
+         "," + fmt(surface_radius) + "," + fmt(max_eps_p_stress_points);
 }
 
 void TaylorBarObserver::save(Checkpoint& c) const {
   c.series = {{length, radius, max_radius, max_eps_p, max_penetration, double(max_at), max_X(0),
                max_X(1), max_X(2), max_x(0), max_x(1), max_x(2), kinetic, elastic, plastic,
-               wall_energy}};
+               wall_energy, surface_radius, face_radius, max_eps_p_stress_points}};
   for (const auto& snap : snapshots)
     c.series.push_back(snap);
 }
 
 void TaylorBarObserver::load(const Checkpoint& c) {
-  if (c.series.empty() || c.series[0].size() != 16)
+  if (c.series.empty() || c.series[0].size() != 19)
     throw InvalidInput("checkpoint: not a taylor_bar checkpoint (its measurement series differ)");
   const std::vector<double>& v = c.series[0];
   length = v[0], radius = v[1], max_radius = v[2], max_eps_p = v[3], max_penetration = v[4];
   max_at = long(v[5]);
   max_X = Vec3(v[6], v[7], v[8]), max_x = Vec3(v[9], v[10], v[11]);
   kinetic = v[12], elastic = v[13], plastic = v[14], wall_energy = v[15];
+  surface_radius = v[16], face_radius = v[17], max_eps_p_stress_points = v[18];
   snapshots.assign(c.series.begin() + 1, c.series.end());
 }
 
@@ -150,9 +201,12 @@ nlohmann::json TaylorBarObserver::summary() const {
   const double total = kinetic + elastic + plastic + wall_energy;
   nlohmann::json j;
   j["taylor_bar"] = {{"final_length_mm", length * 1e3},
-                     {"impact_face_radius_mm", radius * 1e3},
+                     {"impact_face_radius_mm", face_radius * 1e3},
+                     {"mushroom_radius_mm", surface_radius * 1e3},
+                     {"face_particle_radius_mm", radius * 1e3},
                      {"max_radius_mm", max_radius * 1e3},
                      {"max_equivalent_plastic_strain", max_eps_p},
+                     {"max_equivalent_plastic_strain_stress_points", max_eps_p_stress_points},
                      {"max_at",
                       {{"quadrature_point", max_at},
                        {"reference_mm", {max_X(0) * 1e3, max_X(1) * 1e3, max_X(2) * 1e3}},
@@ -238,6 +292,14 @@ SceneSetup<3> setup_taylor_bar(const Scene& s, const RunSettings& rs, nlohmann::
   } catch (const DegenerateDiscretisation& e) {
     throw InvalidInput("mesh '" + msh + "': " + e.what());
   }
+  // taylor.particle_quadrature = false: the tetrahedra's stress points alone carry the volume
+  // (the README's experiment; the paper's arrangement, the default, integrates at both)
+  if (!s.boolean("taylor.particle_quadrature", true)) {
+    std::vector<QuadraturePoint<3>> qs;
+    for (const QuadraturePoint<3>& q : model.quadrature)
+      if (q.is_stress_point()) qs.push_back({q.X, q.volume / parent_centroid_fraction(3), -1});
+    model.quadrature = qs;
+  }
   double z_min = INFINITY, z_max = -INFINITY;
   for (const Vec3& X : model.X)
     z_min = std::min(z_min, X(2)), z_max = std::max(z_max, X(2));
@@ -267,6 +329,8 @@ SceneSetup<3> setup_taylor_bar(const Scene& s, const RunSettings& rs, nlohmann::
   for (std::size_t q = 0; q < m.quadrature.size(); ++q)
     if (m.quadrature[q].X(1) > -1e-6 * h && m.quadrature[q].X(1) <= 0.5 * h)
       obs->section.push_back(q);
+  obs->wall_reference = z_min;
+  obs->rim = taylor_surface_points(st.system->force(), bar_radius(m, z_min, h), z_min, h, quarter);
   if (quarter) {
     if (plane_x.particles.empty() || plane_y.particles.empty())
       throw InvalidInput("taylor.model = 'quarter' but the mesh '" + msh +

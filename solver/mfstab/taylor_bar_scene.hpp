@@ -14,11 +14,16 @@
 // velocity) or full. The wall is a penalty plane (RigidWall, omega = wall.omega_dt / dt).
 //
 // Measured (TaylorBarObserver): length (mean height above the wall of the particles that started
-// on the free end: one particle's elastic rattle at the coarse end is not the length), radius of the impact
-// face (largest distance from the axis of the particles that started on it), largest equivalent
-// plastic strain and where, energies (kinetic, elastic, plastic work, wall), a time history in
-// time_series.csv, and the mid-section (reference 0 <= Y <= h/2) at [taylor] snapshots (15, 30,
-// 60 us) in mid_section_<t>us.csv for Figure 6.
+// on the free end: one particle's elastic rattle at the coarse end is not the length), radius of
+// the impact face on the deformed surface x^h(X) of the approximation (SurfacePoint: the largest
+// distance from the axis of x^h on the face's rim; the mushroom radius: the largest over the side
+// surface up to 2 h above the face). The kernel is not interpolating, so a particle is not a
+// material point: the face's particles scatter about x^h by up to a few h (a soft particle-level
+// mode, README "The Taylor bar"); their largest radius is kept as face_particle_radius. Also the
+// largest equivalent plastic strain and where (all quadrature points, and over the stress points
+// alone), energies (kinetic, elastic, plastic work, wall), a time history in time_series.csv, and
+// the mid-section (reference 0 <= Y <= h/2) at [taylor] snapshots (15, 30, 60 us) in
+// mid_section_<t>us.csv for Figure 6.
 #pragma once
 
 #include "mfstab/scene_settings.hpp"
@@ -31,13 +36,27 @@
 
 namespace mfstab {
 
+/// A reference point of the bar's surface and its first-order (linearly complete) shape functions:
+/// x^h(X) = sum_J phi_J x_J, phi_J = w_J + g~_J . (X - sum_K w_K X_K), the Shepard functions w_J and
+/// corrected gradients g~_J of the Lagrangian kernel at X (kernel.hpp): x^h reproduces every
+/// linear field, x^h(X) = F X + c for x_J = F X_J + c, and its gradient is the method's F (eq. 15).
+struct SurfacePoint {
+  Vec3 X;
+  std::vector<int> particle;
+  std::vector<double> phi;
+};
+
 struct TaylorBarObserver : Observer<3> {
   std::vector<int> face, free_end;  // particles on the impact face; all particles
+  std::vector<SurfacePoint> rim;    // side surface points 0 <= Z <= 2 h above the face
   std::vector<std::size_t> section; // quadrature points of the mid-section
   std::vector<double> snapshot_times;
   double wall = 0.0, fraction = 0.25; // wall position (m); modelled fraction of the bar
+  double wall_reference = 0.0;        // reference height of the impact face (m)
   // latest values (record) and energies of the last output row (csv_row)
   double length = 0.0, radius = 0.0, max_radius = 0.0, max_eps_p = 0.0, max_penetration = 0.0;
+  double surface_radius = 0.0, face_radius = 0.0; // of x^h: the side surface, the face's rim (m)
+  double max_eps_p_stress_points = 0.0;
   long max_at = -1;
   Vec3 max_X = Vec3::Zero(), max_x = Vec3::Zero();
   mutable double kinetic = 0.0, elastic = 0.0, plastic = 0.0, wall_energy = 0.0;
@@ -57,6 +76,13 @@ struct TaylorBarObserver : Observer<3> {
 /// Throws InvalidInput for bad values: an inverted or zero-volume tetrahedron, a wall the bar
 /// already penetrates, nu >= 0.5, a negative yield stress, an unknown resolution or model.
 SceneSetup<3> setup_taylor_bar(const Scene& s, const RunSettings& rs, nlohmann::json& info);
+
+/// Points of the side surface X = (R cos t, R sin t, z_min + Z), 0 <= Z <= 2 h in steps of h / 4,
+/// t over the modelled angle (quarter: [0, pi/2], else [0, 2 pi)) in steps of about h / (4 R), with
+/// their first-order shape functions phi_J = w_J - g~_J . sum_K w_K (X_K - X) from the force's own
+/// kernel (Shepard functions w_J, corrected gradients g~_J, the same support).
+std::vector<SurfacePoint> taylor_surface_points(const InternalForce<3>& force, double R,
+                                                double z_min, double h, bool quarter);
 
 /// Element size h (m) of a resolution name: coarse, paper, fine.
 double taylor_bar_element_size(const std::string& resolution);
