@@ -295,7 +295,8 @@ void plot_taylor_speed_accuracy(const std::string& csv, const std::string& outpu
   // speed_accuracy.csv: tag,status,particles,quadrature_points,steps,wall_s,particle_steps_per_s,
   // length_error_vs_dyna3d,radius_error_vs_dyna3d (fractions); unfinished runs are left out
   std::ostringstream s;
-  s << "set datafile separator ','\nset logscale xy\nset grid\nset key top right\n"
+  s << "set datafile separator ','\nset termoption noenhanced\nset logscale xy\nset grid\n"
+    << "set key top right\n"
     << "set title 'Taylor bar: error against DYNA3D (21.47 mm, 7.03 mm) and CPU time'\n"
     << "set xlabel 'wall time of the run (s, 2 cores)'\nset ylabel '|error| (%)'\n"
     << "ok(c) = (strcol(2) eq 'finished') ? c : NaN\n"
