@@ -12,6 +12,7 @@
 #include "mfstab/atomic_file.hpp"
 #include "mfstab/run.hpp"
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -78,9 +79,32 @@ public:
         add_rows(rows, s, res, kernel + " kernel, " + integration + " integration");
       }
     }
+    // rows of resolutions not run now (the --full job's paper and fine bars) are kept, in the
+    // order coarse, paper, fine
+    nlohmann::json all = nlohmann::json::array();
+    {
+      std::ifstream in(dir_ + "/paper_numbers.json");
+      nlohmann::json old;
+      if (in) try {
+          in >> old;
+        } catch (const nlohmann::json::exception&) {
+          old = nlohmann::json(); // unreadable: written afresh
+        }
+      for (const char* res : {"coarse", "paper", "fine"}) {
+        const bool now =
+            std::find(resolutions_.begin(), resolutions_.end(), res) != resolutions_.end();
+        const nlohmann::json kept =
+            old.is_object() && old.contains("rows") && old["rows"].is_array()
+                ? old["rows"]
+                : nlohmann::json::array();
+        const nlohmann::json& source = now ? rows : kept;
+        for (const nlohmann::json& r : source)
+          if (r.is_object() && row_resolution(r) == res) all.push_back(r);
+      }
+    }
     nlohmann::json table = {{"source", "Xiao & Yang 2006, section 4.1, Table 1 (Taylor bar); "
                                        "initial kinetic energy 239.8 J from rho pi R^2 L v^2 / 2"},
-                            {"rows", rows}};
+                            {"rows", all}};
     write_file_atomically(dir_ + "/paper_numbers.json", table.dump(2) + "\n");
     write_file_atomically(dir_ + "/runs.json", runs.dump(2) + "\n");
     // the data of the speed-accuracy chart: errors against DYNA3D and the time each run took
@@ -178,6 +202,14 @@ private:
           "Taylor bar, " + res + " " + model_ + " model", dir_ + "/history_" + res + "_" + model_);
     }
     return s;
+  }
+
+  // the resolution a row of paper_numbers.json belongs to: its "(coarse" ... in the quantity
+  static std::string row_resolution(const nlohmann::json& row) {
+    const std::string q = row.value("quantity", std::string());
+    for (const char* res : {"coarse", "paper", "fine"})
+      if (q.find(std::string("(") + res) != std::string::npos) return res;
+    return "";
   }
 
   static void add_rows(nlohmann::json& rows, const nlohmann::json& s, const std::string& res,

@@ -144,4 +144,22 @@ check "a 2D arrangement in 3D is refused" grep -q "arrangement 'triangles' is 2D
 "$mfstab" point --dimension 4 2> "$work/err.txt"
 check "dimension 4 is refused" grep -q "dimension = 4: allowed 2, 3" "$work/err.txt"
 
+# taylor-bar into a fresh folder, then again: Table 1's rows of this resolution are replaced, those
+# of another (a --full run's paper rows) kept
+"$mfstab" taylor-bar --resolution coarse --output-dir "$work/tb" > "$work/tb.txt" 2>&1
+check "taylor-bar writes Table 1's rows into a fresh folder" test -s "$work/tb/paper_numbers.json"
+/usr/bin/python3 - "$work/tb/paper_numbers.json" <<'PY'
+import json, sys
+t = json.load(open(sys.argv[1]))
+t["rows"].append({"quantity": "Taylor bar final length (paper)", "unit": "mm", "paper": 21.47, "ours": 21.5, "note": "kept"})
+json.dump(t, open(sys.argv[1], "w"))
+PY
+"$mfstab" taylor-bar --resolution coarse --output-dir "$work/tb" > "$work/tb.txt" 2>&1
+check "... a second run keeps the other resolution's rows and replaces its own" /usr/bin/python3 -c "
+import json, sys
+rows = json.load(open(sys.argv[1]))['rows']
+paper = [r for r in rows if '(paper)' in r['quantity']]
+coarse = [r for r in rows if r['quantity'] == 'Taylor bar final length (coarse)']
+sys.exit(0 if len(paper) == 1 and paper[0]['note'] == 'kept' and len(coarse) == 1 else 1)" "$work/tb/paper_numbers.json"
+
 exit $fail
