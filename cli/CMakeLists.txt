@@ -14,8 +14,10 @@ add_library(mfstab_cli STATIC options.cpp output.cpp map_job.cpp charts.cpp comm
   figure1_command.cpp chain_command.cpp run_command.cpp modes_command.cpp audit_command.cpp
   advise_command.cpp paper_table_command.cpp lattice_map_command.cpp nanoplate_mm_command.cpp nanoplate_command.cpp
   bridging_command.cpp compare_command.cpp report_command.cpp report_page.cpp progress.cpp
-  taylor_bar_command.cpp)
+  taylor_bar_command.cpp shipped_files.cpp)
 add_dependencies(mfstab_cli mfstab_version)
+# the shipped scenes are found from any folder (shipped_files.hpp)
+target_compile_definitions(mfstab_cli PRIVATE MFSTAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_include_directories(mfstab_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
 target_link_libraries(mfstab_cli PUBLIC mfstab::analysis mfstab::solver mfstab::twin mfstab::figures CLI11::CLI11
                       nlohmann_json::nlohmann_json PRIVATE mfstab_warnings)

@@ -8,6 +8,7 @@
 #include "bridging_plots.hpp"
 #include "command.hpp"
 #include "output.hpp"
+#include "shipped_files.hpp"
 
 #include "mfstab/chain_scene.hpp"
 
@@ -38,6 +39,7 @@ public:
   }
 
   int run() override {
+    if (scenes_ == "solver/scenes") scenes_ = shipped_path(scenes_, "--scenes FOLDER");
     const std::vector<std::string> allowed{"figure7", "figure8", "energy", "spectrum", "speed"};
     if (std::find(allowed.begin(), allowed.end(), what_) == allowed.end())
       throw InvalidInput("bridging '" + what_ +

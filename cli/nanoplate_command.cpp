@@ -11,6 +11,7 @@
 //   mfstab nanoplate --output-dir figures/nanoplate                          (the paper's plate)
 #include "command.hpp"
 #include "output.hpp"
+#include "shipped_files.hpp"
 
 #include "mfstab/atomic_file.hpp"
 #include "mfstab/nanoplate_comparison.hpp"
@@ -73,6 +74,7 @@ public:
   }
 
   int run() override {
+    if (scene_ == "solver/scenes/nanoplate.toml") scene_ = shipped_path(scene_, "--scene FILE");
     Scene scene = Scene::from_file(scene_);
     for (const std::string& a : sets_)
       scene.set(a);

@@ -8,6 +8,7 @@
 //   mfstab taylor-bar --resolution coarse,paper --methods --output-dir figures/taylor_bar
 #include "command.hpp"
 #include "plots.hpp"
+#include "shipped_files.hpp"
 
 #include "mfstab/atomic_file.hpp"
 #include "mfstab/run.hpp"
@@ -55,6 +56,7 @@ public:
   }
 
   int run() override {
+    if (scene_ == "solver/scenes/taylor_bar.toml") scene_ = shipped_path(scene_, "--scene FILE");
     if (model_ != "quarter" && model_ != "full")
       throw InvalidInput("--model = '" + model_ + "': allowed are quarter, full");
     for (const std::string& r : resolutions_)
