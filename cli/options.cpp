@@ -1,5 +1,7 @@
 #include "options.hpp"
 
+#include "mfstab/scene_settings.hpp"
+
 #include "mfstab/input_checks.hpp"
 
 #include <cmath>
@@ -227,16 +229,7 @@ void add_analysis_options(CLI::App& app, AnalysisOptions& o) {
 }
 
 nlohmann::json to_json(const DiscretisationSpec& s) {
-  return {{"dim", s.dim},
-          {"kernel", to_string(s.kernel.frame)},
-          {"integration", to_string(s.integration)},
-          {"arrangement", to_string(s.arrangement)},
-          {"weight", to_string(s.kernel.weight)},
-          {"support_ratio", s.kernel.support_ratio},
-          {"gradient", to_string(s.kernel.gradient)},
-          {"eulerian_support", to_string(s.kernel.eulerian_support)},
-          {"spacing_m", s.spacing},
-          {"density_kg_m3", s.density}};
+  return discretisation_json(s);
 }
 
 nlohmann::json to_json(const Material& m) {

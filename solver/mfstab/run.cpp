@@ -46,6 +46,28 @@ void prepare_output_dir(const std::string& dir, const RunOptions& opt) {
     fs::remove(p);
 }
 
+RunResult dry_run_result(nlohmann::json info) {
+  RunResult r;
+  r.status = RunResult::Status::dry_run;
+  r.summary = std::move(info);
+  return r;
+}
+
+// A scene kind that does not go through the run loop (chain, nanoplate): a dry run's answer, or
+// its output folder prepared and body(dir, info) run; the summary is info with what body adds.
+template <class Body>
+RunResult run_outside_loop(const RunOptions& opt, const std::string& default_output,
+                           nlohmann::json info, Body body) {
+  if (opt.dry_run) return dry_run_result(std::move(info));
+  const std::string dir = opt.output_dir.empty() ? default_output : opt.output_dir;
+  prepare_output_dir(dir, opt);
+  body(dir, info);
+  info["output_dir"] = dir;
+  RunResult r;
+  r.summary = std::move(info);
+  return r;
+}
+
 // The scene's values as the checkpoint fingerprint, a dry run's answer, or the run.
 template <int dim>
 RunResult finish(SceneSetup<dim> setup, const Scene& scene, const RunSettings& rs,
@@ -56,12 +78,7 @@ RunResult finish(SceneSetup<dim> setup, const Scene& scene, const RunSettings& r
     fingerprint += k + "=" + v + ";";
   info["scene_values"] = scene.used();
   info["time_step"]["end_time_s"] = setup.end_time;
-  if (opt.dry_run) {
-    RunResult r;
-    r.status = RunResult::Status::dry_run;
-    r.summary = info;
-    return r;
-  }
+  if (opt.dry_run) return dry_run_result(info);
   setup.system->set_threads(int(rs.threads)); // the force assembly of every step
   info["threads"] = setup.system->threads();
   const std::string dir = opt.output_dir.empty() ? rs.output : opt.output_dir;
@@ -193,20 +210,11 @@ RunResult run_scene(Scene scene, const RunOptions& opt, const PatchSeed& seed) {
                      {"overlap_start_sigma", model.overlap_start()},
                      {"molecular_end_sigma", model.molecular_end()},
                      {"wave_speed_sigma_per_tau", model.wave_speed()}};
-    RunResult r;
-    if (opt.dry_run) {
-      r.status = RunResult::Status::dry_run;
-      r.summary = info;
-      return r;
-    }
-    const std::string dir = opt.output_dir.empty() ? rs.output : opt.output_dir;
-    prepare_output_dir(dir, opt);
-    const ChainRunRecord rec = run_chain(model, cr);
-    write_chain_outputs(rec, dir, info);
-    info["result"] = rec.summary();
-    info["output_dir"] = dir;
-    r.summary = info;
-    return r;
+    return run_outside_loop(opt, rs.output, info, [&](const std::string& dir, nlohmann::json& i) {
+      const ChainRunRecord rec = run_chain(model, cr);
+      write_chain_outputs(rec, dir, i);
+      i["result"] = rec.summary();
+    });
   }
   if (kind == "nanoplate") { // quasi-static, Newton on the exact tangent (nanoplate_scene.hpp)
     if (dim != 2)
@@ -214,18 +222,9 @@ RunResult run_scene(Scene scene, const RunOptions& opt, const PatchSeed& seed) {
     const NanoplateSettings ns = read_nanoplate_settings(scene);
     scene.reject_unused();
     info["scene_values"] = scene.used();
-    RunResult r;
-    if (opt.dry_run) {
-      r.status = RunResult::Status::dry_run;
-      r.summary = info;
-      return r;
-    }
-    const std::string dir = opt.output_dir.empty() ? ns.output : opt.output_dir;
-    prepare_output_dir(dir, opt);
-    info["result"] = run_nanoplate_scene(ns, dir);
-    info["output_dir"] = dir;
-    r.summary = info;
-    return r;
+    return run_outside_loop(opt, ns.output, info, [&](const std::string& dir, nlohmann::json& i) {
+      i["result"] = run_nanoplate_scene(ns, dir);
+    });
   }
   if (kind == "taylor_bar") {
     if (dim != 3)

@@ -34,6 +34,19 @@ double bytes_per_particle(int dim) {
   return dim == 1 ? 800.0 : dim == 2 ? 2000.0 : 4000.0; // measured 1D 860, 2D 2250 (peak RSS)
 }
 
+nlohmann::json discretisation_json(const DiscretisationSpec& s) {
+  return {{"dim", s.dim},
+          {"kernel", to_string(s.kernel.frame)},
+          {"integration", to_string(s.integration)},
+          {"arrangement", to_string(s.arrangement)},
+          {"weight", to_string(s.kernel.weight)},
+          {"support_ratio", s.kernel.support_ratio},
+          {"gradient", to_string(s.kernel.gradient)},
+          {"eulerian_support", to_string(s.kernel.eulerian_support)},
+          {"spacing_m", s.spacing},
+          {"density_kg_m3", s.density}};
+}
+
 RunSettings read_run(const Scene& s, const std::string& default_output) {
   constexpr long max_steps = 1000000000000L; // 1e12: a step count that still fits every counter
   RunSettings r;

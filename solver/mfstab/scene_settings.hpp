@@ -6,12 +6,19 @@
 #include "mfstab/discretisation.hpp"
 #include "mfstab/scene.hpp"
 
+#include <nlohmann/json.hpp>
+
 #include <string>
 
 namespace mfstab {
 
 /// [discretisation] and material.density: dim from scene.dimension.
 DiscretisationSpec read_discretisation(const Scene& s, int dim);
+
+/// The discretisation as recorded in JSON outputs (summary, audit, point and map sidecars): kernel,
+/// integration, arrangement, weight, support ratio, gradient, Eulerian support, spacing (m) and
+/// density (kg/m^3).
+nlohmann::json discretisation_json(const DiscretisationSpec& s);
 
 /// [material]: name, mu and lame_lambda (MPa).
 Material read_material(const Scene& s);

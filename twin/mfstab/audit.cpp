@@ -597,17 +597,9 @@ std::string states_csv(const std::vector<AuditSample>& samples, int dim, double 
 }
 
 nlohmann::json discretisation_json(const DiscretisationSpec& s, const Material& m) {
-  return {{"dim", s.dim},
-          {"kernel", to_string(s.kernel.frame)},
-          {"integration", to_string(s.integration)},
-          {"arrangement", to_string(s.arrangement)},
-          {"weight", to_string(s.kernel.weight)},
-          {"support_ratio", s.kernel.support_ratio},
-          {"gradient", to_string(s.kernel.gradient)},
-          {"eulerian_support", to_string(s.kernel.eulerian_support)},
-          {"spacing_m", s.spacing},
-          {"density_kg_m3", s.density},
-          {"material", material_name(m)}};
+  nlohmann::json j = discretisation_json(s);
+  j["material"] = material_name(m);
+  return j;
 }
 
 } // namespace
