@@ -56,6 +56,11 @@ public:
     app_->add_option("--particles", particles_, "meshfree particles per side, comma separated")
         ->delimiter(',')
         ->capture_default_str();
+    app_->add_option("--crack-rules", rules_,
+                     "the meshfree models' crack rules, comma separated: visibility, diffraction "
+                     "(default: the scene's plate.crack_rule, then the other one); the first "
+                     "gives Figure 10's fit and Figure 11")
+        ->delimiter(',');
     app_->add_option("--stress-particles", stress_particles_,
                      "the meshfree model (particles per side) of Figure 11")
         ->capture_default_str();
@@ -91,14 +96,36 @@ public:
     scene.reject_unused();
     NanoplateComparisonOptions o;
     o.particles = particles_;
+    if (rules_.empty()) {
+      o.rules = {p.crack_rule, p.crack_rule == CrackRule::visibility ? CrackRule::diffraction
+                                                                     : CrackRule::visibility};
+    } else {
+      for (const std::string& r : rules_) {
+        try {
+          o.rules.push_back(crack_rule_from_string(r));
+        } catch (const InvalidInput&) {
+          throw InvalidInput("--crack-rules '" + r + "': allowed are visibility, diffraction");
+        }
+        if (std::count(o.rules.begin(), o.rules.end(), o.rules.back()) > 1)
+          throw InvalidInput("--crack-rules lists '" + r + "' twice");
+      }
+    }
     o.lmp = lmp_, o.work_dir = work_, o.force_tolerance = ftol_;
     o.stress_radius = stress_radius_, o.stress_particles = stress_particles_;
     if (std::find(particles_.begin(), particles_.end(), stress_particles_) == particles_.end())
       throw InvalidInput("--stress-particles = " + std::to_string(stress_particles_) +
                          ": must be one of --particles");
     o.validate();
-    for (int n : particles_)
-      (void)build_nanoplate(p, n); // a count that puts a particle on the crack fails here
+    for (CrackRule r : o.rules) {
+      NanoplateSettings q = p;
+      q.crack_rule = r;
+      for (int n : particles_)
+        (void)build_nanoplate(q, n); // a count that puts a particle on the crack fails here
+    }
+    // a model's name in the CSV columns and figures: pm<N>_<rule>
+    auto column = [](const MeshfreeComparison& m) {
+      return "pm" + std::to_string(m.run.particles) + "_" + to_string(m.rule);
+    };
     const std::string numbers =
         paper_numbers_.empty() ? dir_ + "/paper_numbers.json" : paper_numbers_;
     nlohmann::json table;
@@ -128,9 +155,9 @@ public:
     e << "step,top_displacement_sigma,strain,mm_strain_energy_epsilon";
     l2 << "step,top_displacement_sigma,strain";
     for (const MeshfreeComparison& m : c.meshfree)
-      e << ",pm" << m.run.particles << "_strain_energy_epsilon", l2 << ",pm" << m.run.particles;
+      e << "," << column(m) << "_strain_energy_epsilon", l2 << "," << column(m);
     for (const MeshfreeComparison& m : c.meshfree)
-      e << ",pm" << m.run.particles << "_relative_difference";
+      e << "," << column(m) << "_relative_difference";
     e << ",mm_minimiser_iterations,mm_broken_bonds\n";
     l2 << "\n";
     for (std::size_t k = 0; k < steps; ++k) {
@@ -150,14 +177,17 @@ public:
     write_file_atomically(dir_ + "/energy.csv", e.str());
     write_file_atomically(dir_ + "/l2_error.csv", l2.str());
 
-    // convergence.csv at the last intact step
+    // convergence.csv at the last intact step; the fit is the first rule's
     std::vector<double> N, err;
     std::ostringstream cv;
-    cv << "particles,l2_error_step_" << intact << ",l2_error_last_step,stress_points,seconds\n";
+    cv << "crack_rule,particles,l2_error_step_" << intact
+       << ",l2_error_last_step,stress_points,seconds\n";
     for (const MeshfreeComparison& m : c.meshfree) {
-      N.push_back(m.run.particles), err.push_back(m.l2_error[intact]);
-      cv << m.run.particles << "," << fmt(m.l2_error[intact]) << "," << fmt(m.l2_error.back())
-         << "," << m.run.stress_points << "," << fmt(m.run.seconds) << "\n";
+      if (m.rule == o.rules.front())
+        N.push_back(m.run.particles), err.push_back(m.l2_error[intact]);
+      cv << to_string(m.rule) << "," << m.run.particles << "," << fmt(m.l2_error[intact]) << ","
+         << fmt(m.l2_error.back()) << "," << m.run.stress_points << "," << fmt(m.run.seconds)
+         << "\n";
     }
     write_file_atomically(dir_ + "/convergence.csv", cv.str());
     const auto [C, rate] = power_fit(N, err);
@@ -203,17 +233,30 @@ public:
     // figures
     std::vector<std::string> names;
     for (const MeshfreeComparison& m : c.meshfree)
-      names.push_back("meshfree, " + std::to_string(m.run.particles) + " particles");
+      names.push_back("meshfree, " + std::to_string(m.run.particles) + " particles, " +
+                      to_string(m.rule));
     figures::plot_nanoplate_energy(dir_ + "/energy.csv", names, "Figure 9: strain energy, " + label,
                                    dir_ + "/fig9_energy");
+    // fig10_points.csv: particles, then one l2 column per rule (the particle counts are shared)
+    std::vector<std::string> rule_names;
+    for (CrackRule r : o.rules)
+      rule_names.push_back(to_string(r));
     write_file_atomically(dir_ + "/fig10_points.csv", [&] {
       std::ostringstream f;
-      f << "particles,l2_error\n";
-      for (std::size_t k = 0; k < N.size(); ++k)
-        f << fmt(N[k]) << "," << fmt(err[k]) << "\n";
+      f << "particles";
+      for (const std::string& r : rule_names)
+        f << ",l2_error_" << r;
+      f << "\n";
+      const std::size_t n = particles_.size();
+      for (std::size_t k = 0; k < n; ++k) {
+        f << c.meshfree[k].run.particles;
+        for (std::size_t r = 0; r < rule_names.size(); ++r)
+          f << "," << fmt(c.meshfree[r * n + k].l2_error[intact]);
+        f << "\n";
+      }
       return f.str();
     }());
-    figures::plot_nanoplate_convergence(dir_ + "/fig10_points.csv", C, rate,
+    figures::plot_nanoplate_convergence(dir_ + "/fig10_points.csv", rule_names, C, rate,
                                         "Figure 10: l2 error at strain " +
                                             fmt(c.mm.frames[intact].top_displacement / p.height()) +
                                             ", " + label,
@@ -225,7 +268,8 @@ public:
       figures::plot_nanoplate_stress(
           stress_csv[t], lo_hi[2 * t], lo_hi[2 * t + 1], ps,
           "MM: virial over " + fmt(o.stress_radius) + " a discs",
-          "meshfree, " + std::to_string(stress_particles_ * stress_particles_) + " particles",
+          "meshfree, " + std::to_string(stress_particles_ * stress_particles_) + " particles, " +
+              to_string(o.rules.front()),
           "Figure 11: sigma_{yy} (epsilon/sigma^2) at strain " +
               fmt(c.mm.frames[k].top_displacement / p.height()) +
               (k == intact ? (last ? "" : " (last step before MM's crack advances)")
@@ -247,6 +291,8 @@ public:
     j["last_intact_step"] = intact;
     j["mm_broken_bonds"] = c.mm_broken_bonds;
     j["stress_radius_spacings"] = o.stress_radius;
+    j["crack_rules"] = rule_names;
+    j["diffraction_exponent"] = p.diffraction_exponent;
     j["fit"] = {{"C", C}, {"rate", rate}, {"step", intact}};
     for (const MeshfreeComparison& m : c.meshfree) {
       double worst = 0.0, worst_intact = 0.0;
@@ -259,7 +305,8 @@ public:
       int newton = 0;
       for (const NanoplateStep& s : m.run.steps)
         newton += s.newton.iterations;
-      j["meshfree"].push_back({{"particles", m.run.particles},
+      j["meshfree"].push_back({{"crack_rule", to_string(m.rule)},
+                               {"particles", m.run.particles},
                                {"stress_points", m.run.stress_points},
                                {"seconds", m.run.seconds},
                                {"probe_seconds", m.probe_seconds},
@@ -295,16 +342,19 @@ public:
         "LAMMPS serial, " + std::to_string(steps - 1) +
             " load steps, in the same run as the meshfree models");
     for (const MeshfreeComparison& m : c.meshfree) {
-      const std::string n = std::to_string(m.run.particles);
+      const bool primary = m.rule == o.rules.front();
+      const std::string n = std::to_string(m.run.particles) + " particles, " + to_string(m.rule);
       const bool p400 = m.run.particles == 400, p900 = m.run.particles == 900;
-      row("meshfree time, " + n + " particles", "s",
-          p400 && paper_size ? nlohmann::json(10) : nlohmann::json(), m.run.seconds,
-          "model construction and every Newton solve (exact tangent, CHOLMOD)");
-      row("speed-up MM / meshfree, " + n + " particles", "1",
-          p400 && paper_size ? nlohmann::json(240) : nlohmann::json(), c.mm_seconds / m.run.seconds,
-          "issue 12 target: >= 240");
-      row("l2 displacement error (eq. 20), " + n + " particles", "1", nlohmann::json(),
-          m.l2_error[intact],
+      // the other rules: their 900-particle accuracy only (the table stays readable)
+      if (!primary && !p900) continue;
+      if (primary) {
+        row("meshfree time, " + n, "s", p400 && paper_size ? nlohmann::json(10) : nlohmann::json(),
+            m.run.seconds, "model construction and every Newton solve (exact tangent, CHOLMOD)");
+        row("speed-up MM / meshfree, " + n, "1",
+            p400 && paper_size ? nlohmann::json(240) : nlohmann::json(),
+            c.mm_seconds / m.run.seconds, "issue 12 target: >= 240");
+      }
+      row("l2 displacement error (eq. 20), " + n, "1", nlohmann::json(), m.l2_error[intact],
           "at strain " + fmt(c.mm.frames[intact].top_displacement / p.height()) +
               (p900 ? "; issue 12 target: < 0.05" : ""));
       double worst = 0.0;
@@ -312,11 +362,10 @@ public:
         worst = std::max(worst, std::abs((m.run.steps[k].energy - m.run.steps[0].energy) /
                                              c.mm_strain_energy[k] -
                                          1.0));
-      row("max relative strain-energy difference to MM, " + n + " particles", "1", nlohmann::json(),
-          worst,
+      row("max relative strain-energy difference to MM, " + n, "1", nlohmann::json(), worst,
           "over steps 1-" + std::to_string(intact) + (p900 ? "; issue 12 target: < 0.03" : ""));
     }
-    row("l2 error rate in N (Figure 10 fit)", "1", nlohmann::json(), rate,
+    row("l2 error rate in N (Figure 10 fit), " + rule_names.front(), "1", nlohmann::json(), rate,
         "least squares of log error on log N at strain " +
             fmt(c.mm.frames[intact].top_displacement / p.height()));
     if (intact + 1 < steps)
@@ -329,9 +378,11 @@ public:
 
     std::cout << "nanoplate (" << label << "): LAMMPS " << fmt(c.mm_seconds) << " s";
     for (const MeshfreeComparison& m : c.meshfree)
-      std::cout << "; " << m.run.particles << " particles " << fmt(m.run.seconds) << " s (x"
-                << fmt(c.mm_seconds / m.run.seconds) << "), l2 error " << fmt(m.l2_error[intact]);
-    std::cout << "\n  l2 error ~ N^" << fmt(rate) << " at step " << intact << "; MM "
+      std::cout << "; " << m.run.particles << " particles, " << to_string(m.rule) << " "
+                << fmt(m.run.seconds) << " s (x" << fmt(c.mm_seconds / m.run.seconds)
+                << "), l2 error " << fmt(m.l2_error[intact]);
+    std::cout << "\n  l2 error (" << rule_names.front() << ") ~ N^" << fmt(rate) << " at step "
+              << intact << "; MM "
               << (intact + 1 == steps ? "intact to the last step"
                                       : "crack advances at step " + std::to_string(intact + 1) +
                                             " (" + std::to_string(c.mm_broken_bonds[intact + 1]) +
@@ -344,7 +395,7 @@ public:
 
 private:
   std::string scene_ = "solver/scenes/nanoplate.toml";
-  std::vector<std::string> sets_;
+  std::vector<std::string> sets_, rules_;
   int nx_ = 0, ny_ = 0, steps_ = 0, stress_particles_ = 30;
   std::vector<int> particles_ = {20, 30, 40, 60};
   double stress_radius_ = 2.0, ftol_ = 1e-6;

@@ -26,18 +26,19 @@ void plot_nanoplate_energy(const std::string& csv, const std::vector<std::string
   render_figure(stem, s.str());
 }
 
-void plot_nanoplate_convergence(const std::string& csv, double C, double rate,
-                                const std::string& title, const std::string& stem) {
+void plot_nanoplate_convergence(const std::string& csv, const std::vector<std::string>& rules,
+                                double C, double rate, const std::string& title,
+                                const std::string& stem) {
   std::ostringstream s;
   s << "set datafile separator ','\nset title \"" << title
     << "\"\nset xlabel 'particles N'\nset ylabel 'l2 error (eq. 20)'\nset logscale xy\n"
-       "set grid\nset key top right\nplot '"
-    << csv
-    << "' skip 1 using 1:2 with linespoints pt 7 ps 1.3 lw 2 lc rgb '#d95f02' title 'meshfree "
-       "against MM', "
-    << C << " * x**(" << rate
-    << ") with lines dt 2 lc rgb '#333333' title sprintf('fit: %.3g N^{%.3f}', " << C << ", "
-    << rate << ")\n";
+       "set grid\nset key top right\nplot ";
+  for (std::size_t k = 0; k < rules.size(); ++k)
+    s << (k == 0 ? "'" + csv + "'" : std::string("''")) << " skip 1 using 1:" << 2 + k
+      << " with linespoints pt " << 7 + 2 * k << " ps 1.3 lw 2 lc rgb '" << colours[k % 6]
+      << "' title 'meshfree against MM, " << rules[k] << "', ";
+  s << C << " * x**(" << rate << ") with lines dt 2 lc rgb '#333333' title sprintf('fit ("
+    << (rules.empty() ? "" : rules[0]) << "): %.3g N^{%.3f}', " << C << ", " << rate << ")\n";
   render_figure(stem, s.str());
 }
 

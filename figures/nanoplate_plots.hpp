@@ -14,9 +14,11 @@ namespace mfstab::figures {
 void plot_nanoplate_energy(const std::string& csv, const std::vector<std::string>& models,
                            const std::string& title, const std::string& output_stem);
 
-/// Figure 10: csv columns particles (1), l2 error (2), log-log, with the fit error = C N^rate.
-void plot_nanoplate_convergence(const std::string& csv, double C, double rate,
-                                const std::string& title, const std::string& output_stem);
+/// Figure 10: csv columns particles (1), then the l2 error of each crack rule in `rules` (2, 3,
+/// ...), log-log, with the first rule's fit error = C N^rate.
+void plot_nanoplate_convergence(const std::string& csv, const std::vector<std::string>& rules,
+                                double C, double rate, const std::string& title,
+                                const std::string& output_stem);
 
 /// Figure 11: csv columns x, y (sigma), MM sigma_yy, meshfree sigma_yy (epsilon/sigma^2); two
 /// panels on the colour range [lo, hi]; `point_size` for gnuplot's ps.

@@ -70,10 +70,15 @@ NanoplateComparison compare_nanoplate(const NanoplateSettings& p,
   options.validate();
   NanoplateComparison out;
   out.plate = p.atomic_plate();
+  std::vector<NanoplateSettings> rule_settings;
+  for (CrackRule r : options.rules.empty() ? std::vector<CrackRule>{p.crack_rule} : options.rules) {
+    rule_settings.push_back(p);
+    rule_settings.back().crack_rule = r;
+  }
   // every meshfree model is built first, so that a bad particle count fails before LAMMPS runs
-  std::vector<NanoplateModel> models;
-  for (int n : options.particles)
-    models.push_back(build_nanoplate(p, n));
+  for (const NanoplateSettings& q : rule_settings)
+    for (int n : options.particles)
+      (void)build_nanoplate(q, n);
   LammpsLoading load;
   load.top_displacement = load_path(p);
   load.force_tolerance = options.force_tolerance;
@@ -100,33 +105,36 @@ NanoplateComparison compare_nanoplate(const NanoplateSettings& p,
                                                    out.mm.frames[s].atom_virial,
                                                    options.stress_radius * p.material.spacing));
   std::vector<Vec<2>> u_mm(out.plate.x.size());
-  for (std::size_t k = 0; k < options.particles.size(); ++k) {
-    MeshfreeComparison mc;
-    const auto t0 = Clock::now();
-    // the model is built again inside the timing: the meshfree cost is construction + solves
-    const NanoplateModel m = build_nanoplate(p, options.particles[k]);
-    mc.run = run_nanoplate(m, p, load.top_displacement);
-    mc.run.seconds = seconds_since(t0);
-    out.meshfree_seconds_total += mc.run.seconds;
-    const auto t1 = Clock::now();
-    const ParticleProbe probe(*m.force, out.plate.x);
-    std::vector<Vec<2>> u_pm;
-    for (std::size_t s = 0; s < mc.run.steps.size(); ++s) {
-      Configuration<2> c;
-      c.x = mc.run.steps[s].x;
-      const bool stresses = std::find(out.stress_steps.begin(), out.stress_steps.end(), s) !=
-                                out.stress_steps.end() &&
-                            options.particles[k] == options.stress_particles;
-      std::vector<Mat<2>> sigma;
-      probe.evaluate(c, u_pm, stresses ? &sigma : nullptr);
-      if (stresses) mc.stress_at_atoms.push_back(std::move(sigma));
-      for (std::size_t a = 0; a < u_mm.size(); ++a)
-        u_mm[a] = out.mm.frames[s].x[a] - out.mm.frames[0].x[a];
-      mc.l2_error.push_back(s == 0 ? 0.0 : relative_l2_error(u_mm, u_pm));
+  for (std::size_t r = 0; r < rule_settings.size(); ++r)
+    for (std::size_t k = 0; k < options.particles.size(); ++k) {
+      const NanoplateSettings& q = rule_settings[r];
+      MeshfreeComparison mc;
+      mc.rule = q.crack_rule;
+      const auto t0 = Clock::now();
+      // the model is built again inside the timing: the meshfree cost is construction + solves
+      const NanoplateModel m = build_nanoplate(q, options.particles[k]);
+      mc.run = run_nanoplate(m, q, load.top_displacement);
+      mc.run.seconds = seconds_since(t0);
+      out.meshfree_seconds_total += mc.run.seconds;
+      const auto t1 = Clock::now();
+      const ParticleProbe probe(*m.force, out.plate.x);
+      std::vector<Vec<2>> u_pm;
+      for (std::size_t s = 0; s < mc.run.steps.size(); ++s) {
+        Configuration<2> c;
+        c.x = mc.run.steps[s].x;
+        const bool stresses = std::find(out.stress_steps.begin(), out.stress_steps.end(), s) !=
+                                  out.stress_steps.end() &&
+                              options.particles[k] == options.stress_particles && r == 0;
+        std::vector<Mat<2>> sigma;
+        probe.evaluate(c, u_pm, stresses ? &sigma : nullptr);
+        if (stresses) mc.stress_at_atoms.push_back(std::move(sigma));
+        for (std::size_t a = 0; a < u_mm.size(); ++a)
+          u_mm[a] = out.mm.frames[s].x[a] - out.mm.frames[0].x[a];
+        mc.l2_error.push_back(s == 0 ? 0.0 : relative_l2_error(u_mm, u_pm));
+      }
+      mc.probe_seconds = seconds_since(t1);
+      out.meshfree.push_back(std::move(mc));
     }
-    mc.probe_seconds = seconds_since(t1);
-    out.meshfree.push_back(std::move(mc));
-  }
   return out;
 }
 

@@ -1,7 +1,8 @@
 // The nanoplate's meshfree models against molecular mechanics on the same plate (paper section
 // 4.2, Figures 9-11), run side by side in one process so that their times compare:
 //   - LAMMPS on the atomic plate (lammps_driver.hpp), the reference;
-//   - the meshfree Cauchy-Born plate (nanoplate_scene.hpp) for each particle count, timed;
+//   - the meshfree Cauchy-Born plate (nanoplate_scene.hpp) for each crack rule (visibility,
+//     diffraction) and particle count, timed;
 //   - per load step and model: the strain energy (potential energy minus the unloaded plate's:
 //     the surface energy the Cauchy-Born rule does not see cancels), and the l2 error of eq.
 //     20-21, |u_MM - u_PM| / |u_MM| over the atoms, u_PM the particle approximation eq. 2 at the
@@ -32,6 +33,9 @@ namespace mfstab {
 
 struct NanoplateComparisonOptions {
   std::vector<int> particles = {20, 30, 40, 60}; // per side
+  /// The crack rules of the meshfree models; the first one's model of `stress_particles` gives the
+  /// stresses. Empty: the settings' rule.
+  std::vector<CrackRule> rules;
   std::string lmp = "/usr/bin/lmp";
   std::string work_dir = "build/nanoplate";
   double force_tolerance = 1e-6; // LAMMPS minimize ftol (epsilon/sigma)
@@ -41,6 +45,7 @@ struct NanoplateComparisonOptions {
 };
 
 struct MeshfreeComparison {
+  CrackRule rule = CrackRule::visibility;
   NanoplateRun run;
   std::vector<double> l2_error;                     // per step (step 0: 0)
   std::vector<std::vector<Mat<2>>> stress_at_atoms; // per stress step (if this model is compared)
@@ -55,7 +60,7 @@ struct NanoplateComparison {
   std::size_t last_intact = 0;                // the last step without a broken bond
   std::vector<std::size_t> stress_steps;      // last_intact and the last step (once if equal)
   std::vector<std::vector<Mat<2>>> mm_stress; // averaged virial stress per atom, per stress step
-  std::vector<MeshfreeComparison> meshfree;   // one per particle count, in the options' order
+  std::vector<MeshfreeComparison> meshfree;   // per rule, per particle count, in the options' order
   double mm_seconds = 0.0, meshfree_seconds_total = 0.0;
 };
 

@@ -21,7 +21,10 @@ void NanoplateSettings::validate() const {
   if (kernel.frame != KernelFrame::lagrangian)
     throw InvalidInput(
         "discretisation.kernel = '" + to_string(kernel.frame) +
-        "': the nanoplate's crack (visibility criterion) needs the lagrangian kernel");
+        "': the nanoplate's crack (visibility or diffraction rule) needs the lagrangian kernel");
+  if (!(diffraction_exponent >= 1.0 && diffraction_exponent <= 10.0))
+    throw InvalidInput("plate.diffraction_exponent = " + num(diffraction_exponent) +
+                       ": allowed [1, 10]");
   if (atoms_x < 4 || atoms_y < 4 || atoms_x > 100000 || atoms_y > 100000)
     throw InvalidInput("plate.atoms_x x atoms_y = " + std::to_string(atoms_x) + " x " +
                        std::to_string(atoms_y) + ": allowed 4 to 100000 each");
@@ -77,6 +80,13 @@ NanoplateSettings read_nanoplate_settings(const Scene& s) {
   p.atoms_x = int(s.integer("plate.atoms_x", 270, -100000000, 100000000));
   p.atoms_y = int(s.integer("plate.atoms_y", 322, -100000000, 100000000));
   p.crack_fraction = s.number("plate.crack_fraction", 0.5, -big, big);
+  const std::string rule = s.text("plate.crack_rule", "visibility");
+  try {
+    p.crack_rule = crack_rule_from_string(rule);
+  } catch (const InvalidInput&) {
+    throw InvalidInput("plate.crack_rule = '" + rule + "': allowed are visibility, diffraction");
+  }
+  p.diffraction_exponent = s.number("plate.diffraction_exponent", 1.0, -big, big);
   p.particles = int(s.integer("plate.particles", 20, -100000000, 100000000));
   p.strain = s.number("loading.strain", 0.02, -big, big);
   p.steps = int(s.integer("loading.steps", 20, -100000000, 100000000));
@@ -110,6 +120,8 @@ NanoplateModel build_nanoplate(const NanoplateSettings& p, int particles) {
   const double L = p.crack_length(), yc = p.atomic_plate().crack_y();
   if (L > 0.0) {
     model.cracks.push_back({Vec<2>(0.5 * (W - L), yc), Vec<2>(0.5 * (W + L), yc)});
+    model.crack_rule = p.crack_rule;
+    model.diffraction_exponent = p.diffraction_exponent;
     for (const QuadraturePoint<2>& qp : model.quadrature)
       if (std::abs(qp.X(1) - yc) < 1e-9 * h && std::abs(qp.X(0) - 0.5 * W) <= 0.5 * L)
         throw InvalidInput("plate.particles = " + std::to_string(particles) + ": a " +
@@ -241,6 +253,8 @@ nlohmann::json run_nanoplate_scene(const NanoplateSettings& p, const std::string
   j["stress_points"] = r.stress_points;
   j["width_sigma"] = p.width(), j["height_sigma"] = p.height();
   j["crack_length_sigma"] = p.crack_length();
+  j["crack_rule"] = to_string(p.crack_rule);
+  if (p.crack_rule == CrackRule::diffraction) j["diffraction_exponent"] = p.diffraction_exponent;
   j["seconds"] = r.seconds;
   j["unloaded_energy_epsilon"] = r.steps.front().energy;
   j["final_strain_energy_epsilon"] = r.steps.back().energy - r.steps.front().energy;

@@ -33,11 +33,13 @@ namespace mfstab {
 
 struct NanoplateSettings {
   CauchyBornTriangular material; // spacing a, epsilon, sigma, cutoff (reduced LJ units)
-  KernelSettings kernel;         // Lagrangian only (the visibility criterion)
+  KernelSettings kernel;         // Lagrangian only (the crack's rule)
   int atoms_x = 270, atoms_y = 322;
-  double crack_fraction = 0.5; // crack length / W, [0, 1)
-  int particles = 20;          // per side
-  double strain = 0.02;        // final nominal strain d / H
+  double crack_fraction = 0.5;                  // crack length / W, [0, 1)
+  CrackRule crack_rule = CrackRule::visibility; // particle_model.hpp
+  double diffraction_exponent = 1.0;            // lambda of the diffraction rule, [1, 10]
+  int particles = 20;                           // per side
+  double strain = 0.02;                         // final nominal strain d / H
   int steps = 20;
   double newton_tolerance = 1e-10; // |f_int,f| / (mu a)
   int newton_iterations = 30;

@@ -81,6 +81,32 @@ bool crosses(const Vec<dim>& p, const Vec<dim>& d, const CrackSegment<dim>& c) {
   }
 }
 
+// The diffraction rule's distance from X to X_J = X + d around the nearer tip c of crack c (see
+// CrackRule): r = (u / s0)^lambda s0 with u = s1 + s2, and its gradient with respect to X,
+//   grad r = lambda (u/s0)^(lambda-1) grad s2 + (1 - lambda) (u/s0)^lambda grad s0,
+//   grad s2 = (X - c) / s2,  grad s0 = -d / s0.
+// r < 0 when the crack has no tip (both ends on the boundary).
+template <int dim>
+BentDistance<dim> diffracted_distance(const Vec<dim>& X, const Vec<dim>& d,
+                                      const CrackSegment<dim>& c, double lambda) {
+  BentDistance<dim> best;
+  const double s0 = d.norm();
+  for (int end = 0; end < 2; ++end) {
+    if (!(end == 0 ? c.a_is_tip : c.b_is_tip)) continue;
+    const Vec<dim>& tip = end == 0 ? c.a : c.b;
+    const Vec<dim> to_tip = X - tip;
+    const double s1 = (X + d - tip).norm(), s2 = to_tip.norm();
+    if (!(s2 > 0.0)) continue; // the point sits on the tip: no direction around it
+    const double u = s1 + s2, ratio = u / s0;
+    const double r = std::pow(ratio, lambda) * s0;
+    if (best.r >= 0.0 && r >= best.r) continue;
+    best.r = r;
+    best.grad = lambda * std::pow(ratio, lambda - 1.0) * to_tip / s2 -
+                (1.0 - lambda) * std::pow(ratio, lambda) * d / s0;
+  }
+  return best;
+}
+
 // Uncorrected gradients: g^_J = g_J - phi_J G_q with G_q = sum_J g_J and phi_J the point's own
 // interpolation (delta_JI at particle I, w_J(X_s) at a stress point), so that sum_J g^_J = 0
 // (zero for Shepard gradients up to round-off, non-zero for SPH gradients off symmetric points);
@@ -116,28 +142,45 @@ InternalForce<dim>::InternalForce(ParticleModel<dim> model, KernelSettings setti
   periodic_ = model_.box.any_periodic();
   if (!model_.cracks.empty() && (dim != 2 || settings_.frame != KernelFrame::lagrangian))
     throw InvalidInput(
-        "cracks (visibility criterion) are supported for the 2D Lagrangian kernel only");
+        "cracks (visibility or diffraction rule) are supported for the 2D Lagrangian kernel only");
+  if (model_.crack_rule == CrackRule::diffraction &&
+      !(model_.diffraction_exponent >= 1.0 && model_.diffraction_exponent <= 10.0))
+    throw InvalidInput("diffraction exponent lambda = " + num(model_.diffraction_exponent) +
+                       ": allowed [1, 10]");
   const double R0 = support_radius();
+  // A bent path is never shorter than the straight one: the search within R0 finds them all.
   const NeighbourSearch<dim> search(model_.X, model_.box, R0);
   stencil_.resize(model_.quadrature.size());
+  std::vector<BentDistance<dim>> bent;
   for (std::size_t q = 0; q < model_.quadrature.size(); ++q) {
     ReferenceStencil<dim>& st = stencil_[q];
-    search.for_each_within(model_.quadrature[q].X,
-                           [&](int j, const Vec<dim>& d, const Eigen::Matrix<int, dim, 1>& n) {
-                             for (const CrackSegment<dim>& c : model_.cracks)
-                               if (crosses<dim>(model_.quadrature[q].X, d, c))
-                                 return; // not visible
-                             st.particle.push_back(j);
-                             st.image.push_back(n);
-                             st.offset.push_back(d);
-                           });
+    const Vec<dim>& Xq = model_.quadrature[q].X;
+    bent.clear();
+    bool any_bent = false;
+    search.for_each_within(Xq, [&](int j, const Vec<dim>& d, const Eigen::Matrix<int, dim, 1>& n) {
+      BentDistance<dim> path;
+      for (const CrackSegment<dim>& c : model_.cracks) {
+        if (!crosses<dim>(Xq, d, c)) continue;
+        if (model_.crack_rule == CrackRule::visibility) return; // not visible
+        const BentDistance<dim> around =
+            diffracted_distance<dim>(Xq, d, c, model_.diffraction_exponent);
+        if (!(around.r >= 0.0 && around.r < R0)) return;      // no tip near, or bent out of reach
+        if (path.r < 0.0 || around.r > path.r) path = around; // crossing two cracks: the longer
+      }
+      any_bent = any_bent || path.r >= 0.0;
+      bent.push_back(path);
+      st.particle.push_back(j);
+      st.image.push_back(n);
+      st.offset.push_back(d);
+    });
     std::vector<double> volumes; // the neighbours' V^0, needed by the SPH gradient only
     if (settings_.gradient == GradientKind::sph)
       for (int j : st.particle)
         volumes.push_back(model_.mass_volume[j]);
     try {
-      KernelAtPoint<dim, double> k = evaluate_kernel<dim, double>(st.offset, settings_.weight, R0,
-                                                                  settings_.gradient, &volumes);
+      KernelAtPoint<dim, double> k =
+          evaluate_kernel<dim, double>(st.offset, settings_.weight, R0, settings_.gradient,
+                                       &volumes, any_bent ? &bent : nullptr);
       st.w = std::move(k.w);
       st.grad = std::move(k.grad);
       if (settings_.gradient != GradientKind::corrected) make_zero_sum(model_.quadrature[q], st);

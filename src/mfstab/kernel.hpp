@@ -20,6 +20,10 @@
 // symmetric, and sum_J d_J (x) grad w_J ~ I only for a full, uniform neighbourhood. The functions
 // w_J stay Shepard functions (they slave the stress points, eq. 2).
 //
+// Around a crack tip the distance may be a path bent around the tip instead of |x - x_J| (the
+// diffraction method, see internal_force.cpp): W_J = W(r_J / R0), grad_x W_J = W'(q)/R0 grad_x r_J.
+// The correction above keeps the derivatives linearly complete for any such weights.
+//
 // Templated on the scalar so that the Eulerian kernel can be differentiated with respect to
 // positions.
 #pragma once
@@ -46,17 +50,27 @@ struct KernelAtPoint {
   std::vector<Vec<dim, S>> grad; // (corrected) gradients, in 1/m
 };
 
+/// A neighbour's distance bent around a crack tip: r (m) and its gradient with respect to the
+/// evaluation point. r < 0 marks a straight line of sight (r = |d_J|).
+template <int dim>
+struct BentDistance {
+  double r = -1.0;
+  Vec<dim> grad = Vec<dim>::Zero();
+};
+
 /// Reciprocal-condition threshold below which the moment matrix counts as singular.
 inline constexpr double moment_matrix_rcond_limit = 1e-8;
 
 /// Evaluates Shepard functions and gradients from the offsets d_J = x_J - x. The SPH gradient
 /// needs the neighbours' volumes `volumes[J]` (m^dim; InvalidInput without them).
+/// `bent[J]`, where given, replaces the J-th distance (diffraction around a crack tip).
 /// Throws DegenerateDiscretisation if no neighbour carries weight, or (corrected gradients) if the
 /// moment matrix is singular; the caller adds where the point is.
 template <int dim, class S>
 KernelAtPoint<dim, S> evaluate_kernel(const std::vector<Vec<dim, S>>& offsets, WeightKind weight,
                                       double support_radius, GradientKind gradient,
-                                      const std::vector<double>* volumes = nullptr) {
+                                      const std::vector<double>* volumes = nullptr,
+                                      const std::vector<BentDistance<dim>>* bent = nullptr) {
   using std::sqrt;
   const std::size_t n = offsets.size();
   const double inv_R0_sq = 1.0 / (support_radius * support_radius);
@@ -65,6 +79,17 @@ KernelAtPoint<dim, S> evaluate_kernel(const std::vector<Vec<dim, S>>& offsets, W
   S sumW(0.0);
   Vec<dim, S> grad_sumW = Vec<dim, S>::Constant(S(0.0));
   for (std::size_t J = 0; J < n; ++J) {
+    if (bent != nullptr && (*bent)[J].r >= 0.0) {
+      const double q = (*bent)[J].r / support_radius;
+      W[J] = S(weight_value(weight, q));
+      // grad_x W_J = W'(q) / R0 grad_x r_J, W'(q) = q (W'(q)/q)
+      const double slope = weight_slope_over_q(weight, q) * q / support_radius;
+      for (int a = 0; a < dim; ++a)
+        gradW[J](a) = S(slope * (*bent)[J].grad(a));
+      sumW += W[J];
+      grad_sumW += gradW[J];
+      continue;
+    }
     const S r2 = offsets[J].squaredNorm();
     // At R = 0 use q = 0 exactly: W'(q)/q is finite there and sqrt would have no derivative.
     const S q = (value_of(r2) > 0.0) ? S(sqrt(r2 * inv_R0_sq)) : S(0.0);

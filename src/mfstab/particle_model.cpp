@@ -12,6 +12,16 @@ Integration integration_from_string(const std::string& name) {
   throw InvalidInput("unknown integration '" + name + "': allowed are nodal, stress-points");
 }
 
+std::string to_string(CrackRule rule) {
+  return rule == CrackRule::visibility ? "visibility" : "diffraction";
+}
+
+CrackRule crack_rule_from_string(const std::string& name) {
+  if (name == "visibility") return CrackRule::visibility;
+  if (name == "diffraction") return CrackRule::diffraction;
+  throw InvalidInput("unknown crack rule '" + name + "': allowed are visibility, diffraction");
+}
+
 template <int dim>
 double ParticleModel<dim>::quadrature_volume() const {
   double v = 0.0;

@@ -60,12 +60,26 @@ struct QuadraturePoint {
   bool is_stress_point() const { return particle < 0; }
 };
 
-/// A crack as a segment in the reference configuration (2D): the visibility criterion drops every
-/// kernel neighbour whose line of sight to the evaluation point crosses it.
+/// A crack as a segment a-b in the reference configuration (2D). An end inside the body is a tip;
+/// an end on or outside the boundary (an edge crack) is not, and no kernel bends around it.
 template <int dim>
 struct CrackSegment {
   Vec<dim> a, b;
+  bool a_is_tip = true, b_is_tip = true;
 };
+
+/// How a kernel neighbour whose line of sight to the evaluation point crosses a crack is treated
+/// (Belytschko, Lu & Gu 1994; Organ, Fleming, Terry & Belytschko 1996, Comput. Mech. 18):
+///   visibility:  dropped;
+///   diffraction: kept with its distance bent around the nearer tip c,
+///                r = ((s1 + s2) / s0)^lambda s0,  s0 = |X - X_J|, s1 = |X_J - c|, s2 = |X - c|,
+///                so that the weight is continuous across the ray ahead of the tip and fades
+///                behind it (lambda >= 1; lambda = 1 is the path length s1 + s2).
+enum class CrackRule { visibility, diffraction };
+
+/// "visibility", "diffraction".
+std::string to_string(CrackRule rule);
+CrackRule crack_rule_from_string(const std::string& name);
 
 template <int dim>
 struct ParticleModel {
@@ -76,6 +90,8 @@ struct ParticleModel {
   double spacing = 0.0; // characteristic particle spacing h (m); support R0 = ratio * h
   Integration integration = Integration::nodal;
   std::vector<CrackSegment<dim>> cracks; // 2D, Lagrangian kernel
+  CrackRule crack_rule = CrackRule::visibility;
+  double diffraction_exponent = 1.0; // lambda of the diffraction rule, in [1, 10]
 
   std::size_t num_particles() const { return X.size(); }
   /// Sum of the quadrature volumes (m^dim); equals the body's volume for a consistent model.

@@ -57,6 +57,10 @@ bad "plate.crack_fraction = -0.1" "${nano[@]}" --set plate.crack_fraction=-0.1
 bad "loading.strain / loading.steps = -1: the step's stretch" "${nano[@]}" --set loading.strain=-1 --set loading.steps=1
 bad "lies on the crack line" "${nano[@]}" --set plate.particles=21
 bad "plate.particles = 2" "${nano[@]}" --set plate.particles=2
+bad "plate.crack_rule = 'opaque'" "${nano[@]}" --set plate.crack_rule=opaque
+bad "plate.diffraction_exponent = 0.5" "${nano[@]}" --set plate.diffraction_exponent=0.5
+bad "--crack-rules 'shadow'" nanoplate --scene "$scenes/nanoplate.toml" --nx 20 --ny 24 --crack-rules diffraction,shadow --output-dir "$out/np" --work-dir "$out/npw"
+bad "--crack-rules lists 'visibility' twice" nanoplate --scene "$scenes/nanoplate.toml" --nx 20 --ny 24 --crack-rules visibility,visibility --output-dir "$out/np" --work-dir "$out/npw"
 bad "material.spacing = -1" nanoplate --scene "$scenes/nanoplate.toml" --set material.spacing=-1 --nx 20 --ny 24 --output-dir "$out/np" --work-dir "$out/npw"
 bad "--stress-particles = 25" nanoplate --scene "$scenes/nanoplate.toml" --nx 20 --ny 24 --particles 20,30 --stress-particles 25 --output-dir "$out/np" --work-dir "$out/npw"
 bad "'/nonexistent/lmp'" nanoplate --scene "$scenes/nanoplate.toml" --nx 20 --ny 24 --lmp /nonexistent/lmp --output-dir "$out/np" --work-dir "$out/npw"
