@@ -231,12 +231,23 @@ public:
     }
 
     // figures
-    std::vector<std::string> names;
-    for (const MeshfreeComparison& m : c.meshfree)
-      names.push_back("meshfree, " + std::to_string(m.run.particles) + " particles, " +
-                      to_string(m.rule));
-    figures::plot_nanoplate_energy(dir_ + "/energy.csv", names, "Figure 9: strain energy, " + label,
-                                   dir_ + "/fig9_energy");
+    // Figure 9 as the paper's: the 400- and 900-particle models (all, if neither was run); one
+    // colour per particle count, the second rule dashed
+    const bool paper_counts =
+        std::any_of(c.meshfree.begin(), c.meshfree.end(), [](const MeshfreeComparison& m) {
+          return m.run.particles == 400 || m.run.particles == 900;
+        });
+    std::vector<figures::EnergyCurve> curves;
+    for (std::size_t k = 0; k < c.meshfree.size(); ++k) {
+      const MeshfreeComparison& m = c.meshfree[k];
+      if (paper_counts && m.run.particles != 400 && m.run.particles != 900) continue;
+      curves.push_back(
+          {int(5 + k),
+           "meshfree, " + std::to_string(m.run.particles) + " particles, " + to_string(m.rule),
+           int(k % particles_.size()), m.rule != o.rules.front()});
+    }
+    figures::plot_nanoplate_energy(dir_ + "/energy.csv", curves,
+                                   "Figure 9: strain energy, " + label, dir_ + "/fig9_energy");
     // fig10_points.csv: particles, then one l2 column per rule (the particle counts are shared)
     std::vector<std::string> rule_names;
     for (CrackRule r : o.rules)

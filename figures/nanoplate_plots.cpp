@@ -10,7 +10,7 @@ namespace {
 const char* colours[] = {"#d95f02", "#7570b3", "#e7298a", "#66a61e", "#a6761d", "#555555"};
 }
 
-void plot_nanoplate_energy(const std::string& csv, const std::vector<std::string>& models,
+void plot_nanoplate_energy(const std::string& csv, const std::vector<EnergyCurve>& curves,
                            const std::string& title, const std::string& stem) {
   std::ostringstream s;
   s << "set datafile separator ','\nset title \"" << title
@@ -19,9 +19,10 @@ void plot_nanoplate_energy(const std::string& csv, const std::vector<std::string
     << csv
     << "' skip 1 using 2:4 with linespoints pt 7 ps 1.2 lw 2 lc rgb '#1b5e20' "
        "title 'molecular mechanics (LAMMPS)'";
-  for (std::size_t k = 0; k < models.size(); ++k)
-    s << ", '' skip 1 using 2:" << 5 + k << " with linespoints pt " << 4 + 2 * k
-      << " lw 1.5 lc rgb '" << colours[k % 6] << "' title '" << models[k] << "'";
+  for (const EnergyCurve& c : curves)
+    s << ", '' skip 1 using 2:" << c.column << " with linespoints pt " << 4 + 2 * c.colour
+      << " lw 1.5 dt " << (c.dashed ? 2 : 1) << " lc rgb '" << colours[c.colour % 6] << "' title '"
+      << c.title << "'";
   s << "\n";
   render_figure(stem, s.str());
 }

@@ -9,9 +9,18 @@
 
 namespace mfstab::figures {
 
-/// Figure 9: csv columns top_displacement_sigma (2), MM strain energy (4), then one column per
-/// meshfree model from column 5 on, named in `models`.
-void plot_nanoplate_energy(const std::string& csv, const std::vector<std::string>& models,
+/// One meshfree curve of Figure 9: its csv column (1-based), title, colour (index) and whether
+/// it is dashed (the second crack rule).
+struct EnergyCurve {
+  int column;
+  std::string title;
+  int colour;
+  bool dashed;
+};
+
+/// Figure 9: csv columns top_displacement_sigma (2), MM strain energy (4), and the meshfree
+/// `curves`.
+void plot_nanoplate_energy(const std::string& csv, const std::vector<EnergyCurve>& curves,
                            const std::string& title, const std::string& output_stem);
 
 /// Figure 10: csv columns particles (1), then the l2 error of each crack rule in `rules` (2, 3,
