@@ -8,5 +8,5 @@ set ylabel 'l2 error (eq. 20)'
 set logscale xy
 set grid
 set key top right
-plot 'figures/nanoplate/fig10_points.csv' skip 1 using 1:2 with linespoints pt 7 ps 1.3 lw 2 lc rgb '#d95f02' title 'meshfree against MM', 0.187533 * x**(-0.288944) with lines dt 2 lc rgb '#333333' title sprintf('fit: %.3g N^{%.3f}', 0.187533, -0.288944)
+plot 'figures/nanoplate/fig10_points.csv' skip 1 using 1:2 with linespoints pt 7 ps 1.3 lw 2 lc rgb '#d95f02' title 'meshfree against MM, diffraction', '' skip 1 using 1:3 with linespoints pt 9 ps 1.3 lw 2 lc rgb '#7570b3' title 'meshfree against MM, visibility', 0.0349506 * x**(-0.132443) with lines dt 2 lc rgb '#333333' title sprintf('fit (diffraction): %.3g N^{%.3f}', 0.0349506, -0.132443)
 

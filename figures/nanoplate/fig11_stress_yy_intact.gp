@@ -6,12 +6,12 @@ set multiplot layout 1,2 title "Figure 11: sigma_{yy} (epsilon/sigma^2) at strai
 set size ratio -1
 set xlabel 'x (sigma)'
 set ylabel 'y (sigma)'
-set cbrange [-0.0160992:1.31737]
+set cbrange [-0.00987265:1.32702]
 set palette rgbformulae 33,13,10
 unset key
 set title "MM: virial over 2 a discs"
 plot 'figures/nanoplate/stress_yy_step13.csv' skip 1 using 1:2:3 with points pt 5 ps 1.42002 palette
-set title "meshfree, 900 particles"
+set title "meshfree, 900 particles, diffraction"
 plot 'figures/nanoplate/stress_yy_step13.csv' skip 1 using 1:2:4 with points pt 5 ps 1.42002 palette
 unset multiplot
 

@@ -7,5 +7,5 @@ set xlabel 'applied displacement (sigma)'
 set ylabel 'strain energy (epsilon)'
 set grid
 set key top left
-plot 'figures/nanoplate/energy.csv' skip 1 using 2:4 with linespoints pt 7 ps 1.2 lw 2 lc rgb '#1b5e20' title 'molecular mechanics (LAMMPS)', '' skip 1 using 2:5 with linespoints pt 4 lw 1.5 lc rgb '#d95f02' title 'meshfree, 400 particles', '' skip 1 using 2:6 with linespoints pt 6 lw 1.5 lc rgb '#7570b3' title 'meshfree, 900 particles', '' skip 1 using 2:7 with linespoints pt 8 lw 1.5 lc rgb '#e7298a' title 'meshfree, 1600 particles', '' skip 1 using 2:8 with linespoints pt 10 lw 1.5 lc rgb '#66a61e' title 'meshfree, 3600 particles'
+plot 'figures/nanoplate/energy.csv' skip 1 using 2:4 with linespoints pt 7 ps 1.2 lw 2 lc rgb '#1b5e20' title 'molecular mechanics (LAMMPS)', '' skip 1 using 2:5 with linespoints pt 4 lw 1.5 dt 1 lc rgb '#d95f02' title 'meshfree, 400 particles, diffraction', '' skip 1 using 2:6 with linespoints pt 6 lw 1.5 dt 1 lc rgb '#7570b3' title 'meshfree, 900 particles, diffraction', '' skip 1 using 2:9 with linespoints pt 4 lw 1.5 dt 2 lc rgb '#d95f02' title 'meshfree, 400 particles, visibility', '' skip 1 using 2:10 with linespoints pt 6 lw 1.5 dt 2 lc rgb '#7570b3' title 'meshfree, 900 particles, visibility'
 

@@ -8,5 +8,5 @@ set ylabel 'l2 error (eq. 20)'
 set logscale xy
 set grid
 set key top right
-plot 'figures/nanoplate/quick/fig10_points.csv' skip 1 using 1:2 with linespoints pt 7 ps 1.3 lw 2 lc rgb '#d95f02' title 'meshfree against MM', 3.13743 * x**(-0.833929) with lines dt 2 lc rgb '#333333' title sprintf('fit: %.3g N^{%.3f}', 3.13743, -0.833929)
+plot 'figures/nanoplate/quick/fig10_points.csv' skip 1 using 1:2 with linespoints pt 7 ps 1.3 lw 2 lc rgb '#d95f02' title 'meshfree against MM, diffraction', '' skip 1 using 1:3 with linespoints pt 9 ps 1.3 lw 2 lc rgb '#7570b3' title 'meshfree against MM, visibility', 0.161249 * x**(-0.356704) with lines dt 2 lc rgb '#333333' title sprintf('fit (diffraction): %.3g N^{%.3f}', 0.161249, -0.356704)
 
