@@ -60,10 +60,14 @@ add_subdirectory(twin)
 add_subdirectory(figures)
 add_subdirectory(cli)
 # `cmake --install build [--prefix P]` puts both programs into P/bin (default /usr/local/bin, on
-# PATH), the libraries into P/lib, their headers into P/include/mfstab/, and two ways to link them:
+# PATH), the shipped scenes into P/share/mfstab, the libraries into P/lib, their headers into
+# P/include/mfstab/, and two ways to link them:
 # the CMake package (find_package(mfstab) -> mfstab::core, ::analysis, ::solver, ::twin) and
 # pkg-config's mfstab.pc. tests/consumer/ builds a program outside this tree against both.
 install(TARGETS mfstab mfstab-mpi RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+# the shipped scenes and the meshes they name, as in the source tree (a scene names its mesh
+# relative to itself), found by the installed program (cli/shipped_files.cpp)
+install(DIRECTORY solver/scenes solver/meshes DESTINATION ${CMAKE_INSTALL_DATADIR}/mfstab/solver)
 # mfstab_cholmod rides along: the static analysis library needs it at the consumer's link.
 set_target_properties(mfstab_cholmod PROPERTIES EXPORT_NAME cholmod)
 install(TARGETS mfstab_core mfstab_analysis mfstab_solver mfstab_twin mfstab_cholmod

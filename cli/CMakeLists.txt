@@ -17,7 +17,10 @@ add_library(mfstab_cli STATIC options.cpp output.cpp map_job.cpp charts.cpp comm
   taylor_bar_command.cpp shipped_files.cpp)
 add_dependencies(mfstab_cli mfstab_version)
 # the shipped scenes are found from any folder (shipped_files.hpp)
-target_compile_definitions(mfstab_cli PRIVATE MFSTAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# the shipped scenes' installed folder relative to the installed program (shipped_files.cpp)
+file(RELATIVE_PATH mfstab_bin_to_data /${CMAKE_INSTALL_BINDIR} /${CMAKE_INSTALL_DATADIR}/mfstab)
+target_compile_definitions(mfstab_cli PRIVATE MFSTAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                              MFSTAB_BIN_TO_DATA="${mfstab_bin_to_data}")
 target_include_directories(mfstab_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
 target_link_libraries(mfstab_cli PUBLIC mfstab::analysis mfstab::solver mfstab::twin mfstab::figures CLI11::CLI11
                       nlohmann_json::nlohmann_json PRIVATE mfstab_warnings)
