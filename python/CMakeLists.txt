@@ -1,7 +1,7 @@
 # The Python module `mfstab` (pybind11, Debian's pybind11-dev, for Debian's /usr/bin/python3): the
 # analysis, the solver and the twin check called from Python, NumPy arrays in and out. It links the
 # libraries, never the CLI. Importable from the build tree (PYTHONPATH=build/python) and installed
-# by `cmake --install` into P/lib/python3.X/site-packages.
+# by `cmake --install` into P/lib/python3.X/dist-packages (Debian's Python; site-packages elsewhere).
 find_package(Python 3 REQUIRED COMPONENTS Interpreter Development.Module)
 find_package(pybind11 CONFIG REQUIRED)
 
@@ -14,11 +14,13 @@ target_include_directories(mfstab_python PRIVATE ${PROJECT_BINARY_DIR}/cli)
 target_link_libraries(mfstab_python PRIVATE mfstab::analysis mfstab::solver mfstab::twin
                       nlohmann_json::nlohmann_json mfstab_warnings)
 
-# The prefix-relative site folder of this Python (posix_prefix scheme: lib/python3.X/site-packages),
-# so that `--prefix P` at install time gives P/lib/python3.X/site-packages.
+# The prefix-relative folder this Python searches under an install prefix. Debian's Python (default
+# scheme posix_local) searches P/lib/python3.X/dist-packages for P = /usr/local, the default prefix,
+# and not site-packages; other Pythons use their posix_prefix scheme (lib/python3.X/site-packages).
+# For --prefix ~/.local (Python's user site, site-packages) set MFSTAB_PYTHON_INSTALL_DIR.
 execute_process(
   COMMAND ${Python_EXECUTABLE} -c
-          "import sysconfig; print(sysconfig.get_path('platlib', 'posix_prefix', vars={'base': '', 'platbase': ''}).lstrip('/'))"
+          "import sysconfig; v = {'base': '', 'platbase': ''}; s = sysconfig.get_default_scheme(); p = sysconfig.get_path('platlib', s, vars=v) if s == 'posix_local' else sysconfig.get_path('platlib', 'posix_prefix', vars=v); print(p.lstrip('/').removeprefix('local/'))"
   OUTPUT_VARIABLE mfstab_python_site OUTPUT_STRIP_TRAILING_WHITESPACE)
 set(MFSTAB_PYTHON_INSTALL_DIR ${mfstab_python_site} CACHE STRING
     "Where cmake --install puts the Python module, relative to the prefix")

@@ -18,6 +18,11 @@ check() { # description, condition...
 cmake --install "$build" --prefix "$prefix" > "$work/install.log" 2>&1
 check "cmake --install into a temporary prefix exits 0" test $? -eq 0 || sed 's/^/    /' "$work/install.log"
 check "the module is in the prefix's site folder" test -n "$(ls "$prefix/$site"/mfstab*.so 2>/dev/null)"
+# for the default prefix /usr/local, the install folder is one this Python searches
+if [ "$("$python" -c 'import sysconfig; print(sysconfig.get_default_scheme())')" = posix_local ]; then
+  check "/usr/local/$site is on $python's sys.path (no PYTHONPATH needed after sudo cmake --install)" \
+    "$python" -c "import sys; sys.exit(0 if '/usr/local/$site' in sys.path else 1)"
+fi
 cd "$work" # no mfstab folder or module beside the script
 PYTHONPATH="$prefix/$site" "$python" -c \
   "import mfstab; print(mfstab.point(kernel='eulerian', lambda1=1.1, lambda2=1.0))" \
