@@ -32,7 +32,8 @@ public:
                      "Gmsh mesh (.msh, ASCII 2.2 or 4.1) of triangles: particles at the "
                      "nodes, stress points by the finite-element mapping");
     app_->add_option("--scene", scene_,
-                     "instead of a mesh: a 2D scene file (periodic_patch or plate); "
+                     "instead of a mesh: a 2D scene file (periodic_patch, plate, or nanoplate: "
+                     "its equilibrium at the end of its load path); "
                      "its prescribed unknowns are held; --set overrides its keys");
     app_->add_option("--set", sets_, "override a scene key: section.key=value (repeatable)");
     app_->add_option("--lattice", lattice_,
@@ -70,6 +71,7 @@ public:
       j["lattice"] = {{"cells", lattice_}, {"arrangement", to_string(spec.arrangement)}};
     else
       j["scene"] = scene_;
+    if (body.loaded_strain != 0.0) j["loaded_strain"] = body.loaded_strain;
     const auto t0 = Clock::now();
     const ModesResult<2> r = lowest_modes<2>(body.force(), c, body.density, body.fixed, o);
     const double seconds = seconds_since(t0);

@@ -2,6 +2,8 @@
 // the AD tangent, the patch test of the quasi-static solve (a homogeneous stretch reproduces the
 // Cauchy-Born stress to round-off), Newton's quadratic convergence, and the l2 error against
 // LAMMPS falling from 400 to 900 particles (skipped with a message where lmp is missing).
+#include "mfstab/finite_body.hpp"
+#include "mfstab/finite_body_problem.hpp"
 #include "mfstab/nanoplate_comparison.hpp"
 #include "mfstab/sparse_tangent.hpp"
 
@@ -197,4 +199,38 @@ TEST_CASE("Nanoplate: the l2 error against LAMMPS falls from 400 to 900 particle
   }
   INFO("mean sigma_yy on row " << p.atoms_y / 4 << ": MM " << mm_yy << ", meshfree " << pm_yy);
   CHECK(std::abs(pm_yy / mm_yy - 1.0) < 0.05);
+}
+
+TEST_CASE("Nanoplate: the loaded plate's lowest modes are the dense eigenvalues of its tangent",
+          "[nanoplate][modes]") {
+  // `mfstab modes --scene nanoplate.toml`: the cracked plate in equilibrium at 1 % strain; its
+  // lowest omega^2 from the finite-body solver (AD tangent, shift-invert) against the dense
+  // eigenvalues of M^-1/2 K_ff M^-1/2 with the closed-form tangent
+  FiniteBodyRequest request;
+  request.scene = std::string(MFSTAB_SOURCE_DIR) + "/solver/scenes/nanoplate.toml";
+  request.sets = {"plate.atoms_x=40", "plate.atoms_y=46", "plate.particles=10",
+                  "loading.strain=0.01", "loading.steps=2"};
+  const FiniteBody b = make_finite_body(request);
+  CHECK(b.loaded_strain == 0.01);
+  ModesOptions o;
+  o.modes = 6;
+  const ModesResult<2> r = lowest_modes<2>(b.force(), b.configuration, b.density, b.fixed, o);
+  CHECK(r.verdict == Verdict::stable);
+  CHECK(r.zero == 0); // both rows held: no rigid mode
+  const Eigen::SparseMatrix<double> K = assemble_lagrangian_tangent<2>(b.force(), b.configuration);
+  std::vector<int> free;
+  for (int i = 0; i < int(K.rows()); ++i)
+    if (!b.fixed[i]) free.push_back(i);
+  const Eigen::MatrixXd Kd(K);
+  Eigen::MatrixXd A(free.size(), free.size());
+  for (std::size_t i = 0; i < free.size(); ++i)
+    for (std::size_t j = 0; j < free.size(); ++j)
+      A(i, j) =
+          Kd(free[i], free[j]) / std::sqrt(b.density * b.force().model().mass_volume[free[i] / 2] *
+                                           b.density * b.force().model().mass_volume[free[j] / 2]);
+  const Eigen::VectorXd dense = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(A).eigenvalues();
+  for (int k = 0; k < o.modes; ++k) {
+    INFO("mode " << k << ": finite body " << r.modes[k].omega2.real() << ", dense " << dense(k));
+    CHECK(std::abs(r.modes[k].omega2.real() - dense(k)) <= 1e-8 * std::abs(dense(k)));
+  }
 }

@@ -122,6 +122,7 @@ ModesResult<dim> lowest_modes(const InternalForce<dim>& force, const Configurati
     Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double>, Eigen::Lower> llt;
     Eigen::SparseLU<Eigen::SparseMatrix<double>, Eigen::COLAMDOrdering<int>> lu;
     bool cholesky = false;
+    llt.cholmod().print = 0; // an indefinite matrix falls back to LU, without CHOLMOD's warning
     if (symmetric) {
       llt.compute(shifted);
       cholesky = llt.info() == Eigen::Success;

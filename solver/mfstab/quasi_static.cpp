@@ -58,6 +58,9 @@ double free_residual(const InternalForce<dim>& force, const Configuration<dim>& 
 
 template <int dim>
 struct NewtonSolver<dim>::Factorisation {
+  // a tangent that is not positive definite falls back to LU; CHOLMOD would print a warning on
+  // stderr for it (print level 0: the library stays silent)
+  Factorisation() { llt.cholmod().print = 0; }
   Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double>, Eigen::Lower> llt;
   bool analysed = false;
 };

@@ -1,7 +1,7 @@
 // The finite body whose lowest modes `mfstab modes` and the Python module's modes() compute: a Gmsh
-// mesh of triangles (particles at the nodes), a periodic lattice under a plane stretch, or a 2D
-// scene's own system; with its held unknowns, its density and the mesh's triangles for the mode
-// files. One set-up for both front ends, which only name their options differently.
+// mesh of triangles (particles at the nodes), a periodic lattice under a plane stretch, a 2D
+// scene's own system, or the cracked nanoplate in equilibrium at the end of its load path; with its
+// held unknowns, its density and the mesh's triangles for the mode files. One set-up for both front ends, which only name their options differently.
 #pragma once
 
 #include "mfstab/discretisation.hpp"
@@ -34,6 +34,7 @@ struct FiniteBody {
   double density = 0.0;    // kg/m^3
   VtkCells cells;          // a mesh's triangles (empty otherwise)
   std::size_t mesh_nodes = 0, mesh_triangles = 0;
+  double loaded_strain = 0.0; // a nanoplate scene: the strain d / H of the loaded state
   const InternalForce<2>& force() const { return system ? system->force() : *owned; }
 
   std::unique_ptr<InternalForce<2>> owned;   // a mesh or a lattice
