@@ -98,7 +98,10 @@ public:
                     {"factorisation", r.factor_seconds},
                     {"eigensolver", r.eigen_seconds}};
     write_file_atomically(output_ + "/modes.json", j.dump(2) + "\n");
-    print_modes(r, seconds);
+    // the nanoplate lives in reduced LJ units (mass of an atom, sigma, tau)
+    const std::string unit = body.loaded_strain != 0.0 ? "1/tau^2" : "rad^2/s^2";
+    j["omega2_unit"] = unit;
+    print_modes(r, seconds, unit);
     return 0;
   }
 
@@ -126,7 +129,7 @@ private:
     return o;
   }
 
-  void print_modes(const ModesResult<2>& r, double seconds) const {
+  void print_modes(const ModesResult<2>& r, double seconds, const std::string& unit) const {
     std::cout << "modes: " << r.unknowns << " free unknowns, " << r.modes.size() << " modes in "
               << fmt(seconds) << " s (assembly " << fmt(r.assembly_seconds) << " s, factorisation "
               << fmt(r.factor_seconds) << " s, eigensolver " << fmt(r.eigen_seconds)
@@ -137,8 +140,8 @@ private:
       std::cout << "  " << m << ": omega^2 = " << fmt(r.modes[m].omega2.real())
                 << (r.modes[m].omega2.imag() != 0.0 ? " + " + fmt(r.modes[m].omega2.imag()) + "i"
                                                     : std::string())
-                << " rad^2/s^2 (" << fmt(r.modes[m].omega2.real() / r.omega0_sq) << " omega0^2) "
-                << r.modes[m].kind << "\n";
+                << " " << unit << " (" << fmt(r.modes[m].omega2.real() / r.omega0_sq)
+                << " omega0^2) " << r.modes[m].kind << "\n";
     std::cout << "wrote " << output_ << "/modes.csv, modes.json, mode_*.vtu\n";
   }
 };
