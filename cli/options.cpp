@@ -20,6 +20,7 @@ DiscretisationSpec DiscretisationOptions::to_spec(int dim) const {
   s.kernel.support_ratio = support;
   s.kernel.gradient = gradient_kind_from_string(gradient);
   s.kernel.eulerian_support = eulerian_support_from_string(eulerian_support);
+  s.kernel.stabilisation = stabilisation;
   s.spacing = spacing;
   s.density = density;
   s.validate();
@@ -64,6 +65,10 @@ void add_discretisation_options(CLI::App& app, DiscretisationOptions& o) {
       ->capture_default_str();
   app.add_option("--eulerian-support", o.eulerian_support,
                  "Eulerian support R0 in the current frame: fixed | scaled (by det F^(1/2))")
+      ->capture_default_str();
+  app.add_option("--stabilisation", o.stabilisation,
+                 "alpha of the non-affine stabilisation alpha G / R0^2 (Lagrangian kernel, "
+                 "corrected gradients; 0 = off), in [0, 10]")
       ->capture_default_str();
   app.add_option("--spacing", o.spacing, "particle spacing h in m")->capture_default_str();
   app.add_option("--density", o.density, "reference density rho0 in kg/m^3")->capture_default_str();
@@ -271,6 +276,7 @@ DiscretisationSpec spec_from_json(const nlohmann::json& j) {
     s.kernel.gradient = gradient_kind_from_string(j.at("gradient").get<std::string>());
     s.kernel.eulerian_support =
         eulerian_support_from_string(j.at("eulerian_support").get<std::string>());
+    s.kernel.stabilisation = j.value("stabilisation", 0.0); // absent in older sidecars: off
     s.spacing = j.at("spacing_m").get<double>();
     s.density = j.at("density_kg_m3").get<double>();
     s.validate();

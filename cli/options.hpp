@@ -21,6 +21,7 @@ struct DiscretisationOptions {
   double support = 2.0;
   std::string gradient = "corrected";
   std::string eulerian_support = "fixed";
+  double stabilisation = 0.0;
   double spacing = 1.0e-3;
   double density = 1000.0;
   DiscretisationSpec to_spec(int dim) const;

@@ -123,6 +123,7 @@ DiscretisationSpec discretisation(Options& o, int dim) {
   s.kernel.gradient = gradient_kind_from_string(o.text("gradient", to_string(d.kernel.gradient)));
   s.kernel.eulerian_support = eulerian_support_from_string(
       o.text("eulerian_support", to_string(d.kernel.eulerian_support)));
+  s.kernel.stabilisation = o.number("stabilisation", d.kernel.stabilisation);
   s.spacing = o.number("spacing", d.spacing);
   s.density = o.number("density", d.density);
   s.validate();
@@ -742,7 +743,8 @@ PYBIND11_MODULE(mfstab, m) {
         "points carry and the material's own verdict (mfstab point). Options: F (2 x 2 or, with "
         "dimension=3, 3 x 3 array) or lambda1, lambda2, shear, rotation (degrees), lambda3; the "
         "discretisation (kernel, integration, arrangement, weight, support, gradient, "
-        "eulerian_support, spacing, density), the material (material, mu, lame_lambda in MPa) "
+        "eulerian_support, stabilisation, spacing, density), the material (material, mu, "
+        "lame_lambda in MPa) "
         "and the analysis (k_samples, zero_tolerance, imag_tolerance, no_refine, general_path).");
   m.def("dispersion", &dispersion, py::arg("F"), py::arg("ks") = py::none(),
         "omega^2 (rad^2/s^2, ascending real part) of D(k) (eq. 9) at state F: at the wave "

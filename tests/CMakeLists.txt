@@ -25,7 +25,8 @@ add_executable(mfstab_tests
   test_j2_plasticity.cpp
   test_taylor_bar.cpp
   test_vtk_io.cpp
-  test_nanoplate.cpp)
+  test_nanoplate.cpp
+  test_stabilisation.cpp)
 target_link_libraries(mfstab_tests PRIVATE mfstab::analysis mfstab::solver mfstab::twin mfstab_cli Catch2::Catch2
                       mfstab_warnings)
 target_compile_definitions(mfstab_tests PRIVATE MFSTAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -168,19 +168,37 @@ ComplexMat<dim> dispersion_matrix(const std::vector<StiffnessBlock<dim>>& blocks
 
 template <int dim>
 LagrangianSymbol<dim>::LagrangianSymbol(const DiscretisationSpec& spec) {
+  if (spec.kernel.stabilisation > 0.0)
+    throw InvalidInput(
+        "the Lagrangian symbol with stabilisation alpha = " + num(spec.kernel.stabilisation) +
+        " needs the material (its shear modulus scales the term)");
+  build(spec, PaperHyperelastic{});
+}
+
+template <int dim>
+LagrangianSymbol<dim>::LagrangianSymbol(const DiscretisationSpec& spec, const Material& material) {
+  build(spec, material);
+}
+
+template <int dim>
+void LagrangianSymbol<dim>::build(const DiscretisationSpec& spec, const Material& material) {
   spec.validate();
   DiscretisationSpec lag = spec;
   lag.kernel.frame = KernelFrame::lagrangian;
   const int cells = patch_cells_needed<dim>(lag, Mat<dim>::Identity());
   // The stencils of the patch's first cell [0, h)^dim are those of every cell.
-  const InternalForce<dim> force(periodic_patch<dim>(lag, cells), lag.kernel, PaperHyperelastic{});
+  const InternalForce<dim> force(periodic_patch<dim>(lag, cells), lag.kernel, material);
   const ParticleModel<dim>& m = force.model();
+  const NonAffineStabilisation<dim>& stab = force.stabilisation();
+  stabilised_ = stab.active();
   const bool one_group = lag.kernel.gradient == GradientKind::corrected; // C_s = 0 for all s
   for (std::size_t q = 0; q < m.quadrature.size(); ++q) {
     if (!in_first_cell<dim>(m.quadrature[q].X, spec.spacing)) continue;
     const ReferenceStencil<dim>& st = force.stencil(q);
     if (!one_group || groups_.empty()) groups_.push_back(st.deformation_offset);
-    Point p{m.quadrature[q].volume, st.offset, st.grad, groups_.size() - 1, m.quadrature[q].X, {}};
+    Point p;
+    p.volume = m.quadrature[q].volume, p.offset = st.offset, p.grad = st.grad;
+    p.group = groups_.size() - 1, p.X = m.quadrature[q].X;
     // the particles the point's stencil reaches, by their (unwrapped) reference positions: the
     // cell's points share most of them, so each phase factor is computed once per k
     for (const Vec<dim>& d : st.offset) {
@@ -190,6 +208,12 @@ LagrangianSymbol<dim>::LagrangianSymbol(const DiscretisationSpec& spec) {
         ++site;
       if (site == sites_.size()) sites_.push_back(Y);
       p.site.push_back(site);
+    }
+    if (stabilised_) {
+      p.w = st.w;
+      for (const Vec<dim>& d : st.offset)
+        p.d.push_back(d - stab.centroid(q));
+      p.stabilisation = stab.coefficient(q);
     }
     points_.push_back(std::move(p));
   }
@@ -218,7 +242,34 @@ std::vector<ComplexMat<dim>> LagrangianSymbol<dim>::moments(const Vec<dim>& k) c
   std::vector<ComplexMat<dim>> B(groups_.size(), ComplexMat<dim>::Zero());
   for (std::size_t s = 0; s < points_.size(); ++s)
     B[points_[s].group] += points_[s].volume * (b[s].conjugate() * b[s].transpose());
+  if (stabilised_)
+    B.push_back(ComplexMat<dim>::Identity() * std::complex<double>(stabilisation(k)));
   return B;
+}
+
+template <int dim>
+double LagrangianSymbol<dim>::stabilisation(const Vec<dim>& k) const {
+  if (!stabilised_) return 0.0;
+  // per point: phi_J = e^{i k.X_J}, a = sum_K N_K phi_K, b = sum_K g_K phi_K; the residual of the
+  // plane wave at J is phi_J - a - d_J . b (stabilisation.hpp), its squares weighted by N_J
+  using C = std::complex<double>;
+  std::vector<C> phase(sites_.size());
+  for (std::size_t j = 0; j < sites_.size(); ++j)
+    phase[j] = std::polar(1.0, k.dot(sites_[j]));
+  double sigma = 0.0;
+  for (const Point& p : points_) {
+    C a = 0.0;
+    ComplexVec<dim> b = ComplexVec<dim>::Zero();
+    for (std::size_t J = 0; J < p.site.size(); ++J) {
+      a += p.w[J] * phase[p.site[J]];
+      b += p.grad[J].template cast<C>() * phase[p.site[J]];
+    }
+    double squares = 0.0;
+    for (std::size_t J = 0; J < p.site.size(); ++J)
+      squares += p.w[J] * std::norm(phase[p.site[J]] - a - p.d[J].template cast<C>().dot(b));
+    sigma += p.stabilisation * squares;
+  }
+  return sigma;
 }
 
 template <int dim>
@@ -257,6 +308,7 @@ ComplexMat<dim> LagrangianSymbol<dim>::matrix(const std::vector<Tensor4<3>>& A,
             v += A[g](i * 3 + J, k * 3 + L) * B[g](J, L);
       D(i, k) = v;
     }
+  if (B.size() == A.size() + 1) D += B.back(); // the stabilisation's sigma(k) I
   return D;
 }
 

@@ -90,20 +90,32 @@ ComplexMat<dim> dispersion_matrix(const std::vector<StiffnessBlock<dim>>& blocks
 /// corrected gradients: then F_s = F). The points are grouped by C_s: one group for corrected
 /// gradients, one group per point otherwise. With B_g(k) = sum_{s in g} V_s conj(beta_s) beta_s^T
 /// (Hermitian, state-independent), D_ik(k) = sum_g sum_JL A_iJkL(F_g) B_gJL(k).
+///
+/// With the non-affine stabilisation (spec.kernel.stabilisation = alpha > 0, stabilisation.hpp)
+/// D gains the state-independent sigma(k) I,
+///   sigma(k) = (alpha G / R0^2) sum_s V_s sum_J N_J |e^{i k.X_J} - sum_K N_K e^{i k.X_K}
+///              - d_J . sum_K g_K e^{i k.X_K}|^2,
+/// G the shear modulus of the material given to the constructor; moments() then returns one more
+/// entry after the groups' B_g, sigma(k) I, which matrix() adds.
 template <int dim>
 class LagrangianSymbol {
 public:
   explicit LagrangianSymbol(const DiscretisationSpec& spec);
+  /// The same with the material whose shear modulus scales the stabilisation (needed when
+  /// spec.kernel.stabilisation > 0: the constructor above refuses it then).
+  LagrangianSymbol(const DiscretisationSpec& spec, const Material& material);
   /// beta_s(k) for every quadrature point s of the cell (1/m).
   std::vector<ComplexVec<dim>> beta(const Vec<dim>& k) const;
-  /// B_g(k) for every group (m^(dim-2)).
+  /// B_g(k) for every group (m^(dim-2)), then sigma(k) I with the stabilisation (Pa m^(dim-2)).
   std::vector<ComplexMat<dim>> moments(const Vec<dim>& k) const;
+  /// sigma(k) of the stabilisation (Pa m^(dim-2); 0 without it).
+  double stabilisation(const Vec<dim>& k) const;
   std::size_t groups() const { return groups_.size(); }
   /// F_g = F (I - C_g) + C_g: the deformation that group g carries in the lattice at F.
   Mat<dim> group_deformation(std::size_t g, const Mat<dim>& F) const;
   /// A(F_g) for every group (3D storage, row i*3+J).
   std::vector<Tensor4<3>> tangents(const Material& material, const Mat<dim>& F) const;
-  /// D(k) = sum_g A_g : B_g.
+  /// D(k) = sum_g A_g : B_g (+ sigma(k) I: B's entry after the groups' when there is one).
   static ComplexMat<dim> matrix(const std::vector<Tensor4<3>>& A,
                                 const std::vector<ComplexMat<dim>>& B);
   ComplexMat<dim> matrix(const std::vector<Tensor4<3>>& A, const Vec<dim>& k) const {
@@ -118,7 +130,12 @@ private:
     std::size_t group;
     Vec<dim> X;                    // X_s
     std::vector<std::size_t> site; // J -> index of X_J in sites_
+    std::vector<double> w;         // N_J(X_s) (stabilisation only)
+    std::vector<Vec<dim>> d;       // X_J - X^h_s (stabilisation only)
+    double stabilisation = 0.0;    // alpha G V_s / R0^2
   };
+  void build(const DiscretisationSpec& spec, const Material& material);
+  bool stabilised_ = false;
   std::vector<Point> points_;
   std::vector<Vec<dim>> sites_;  // the reference positions X_J the cell's stencils reach
   std::vector<Mat<dim>> groups_; // C_g

@@ -114,7 +114,7 @@ StateAnalyser<dim>::StateAnalyser(DiscretisationSpec spec, Material material,
     if (reduced) quarter_.push_back(m);
   }
   if (closed_form()) {
-    symbol_.emplace(spec_);
+    symbol_.emplace(spec_, material_);
     moment_.reserve(k_.size());
     for (const Vec<dim>& k : k_)
       moment_.push_back(symbol_->moments(k));

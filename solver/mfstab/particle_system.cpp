@@ -207,8 +207,13 @@ double ParticleSystem<dim>::plastic_work() const {
 }
 
 template <int dim>
+double ParticleSystem<dim>::stabilisation_energy() const {
+  return force_.stabilisation_energy(cfg_);
+}
+
+template <int dim>
 double ParticleSystem<dim>::stored_energy() const {
-  return elastic_energy() + plastic_work() + wall_energy_;
+  return elastic_energy() + plastic_work() + wall_energy_ + stabilisation_energy();
 }
 
 template <int dim>

@@ -86,12 +86,14 @@ public:
 
   /// Stored energy (J m^(dim-3)) at the state of the last acceleration() call: sum_q V_q psi(F_q)
   /// for a hyperelastic material, sum_q V_q (psi^e + w^p) with history (elastic energy and
-  /// plastic work), plus the walls' penalty energy.
+  /// plastic work), plus the walls' penalty energy and the stabilisation's energy.
   double stored_energy() const;
   /// Its parts: elastic (the hyperelastic psi, or psi^e), plastic work, walls (J m^(dim-3)).
   double elastic_energy() const;
   double plastic_work() const;
   double wall_energy() const { return wall_energy_; }
+  /// The non-affine stabilisation's energy W_s (stabilisation.hpp; 0 when off).
+  double stabilisation_energy() const;
   /// Total wall force on the body along each wall's normal (N), of the last acceleration() call.
   const std::vector<double>& wall_forces() const { return wall_force_; }
   /// Power of the external loads and of the reactions at prescribed velocities, (f_ext + R) . v,

@@ -13,8 +13,9 @@ DiscretisationSpec read_discretisation(const Scene& s, int dim) {
   d.kernel.gradient = gradient_kind_from_string(s.text("discretisation.gradient", "corrected"));
   d.kernel.eulerian_support =
       eulerian_support_from_string(s.text("discretisation.eulerian_support", "fixed"));
-  d.spacing = s.number("discretisation.spacing", 1e-3, 1e-12, 1e3); // m
-  d.density = s.number("material.density", 1000.0, 1e-6, 1e8);      // kg/m^3
+  d.kernel.stabilisation = s.number("discretisation.stabilisation", 0.0, 0.0, 10.0); // alpha, 0 off
+  d.spacing = s.number("discretisation.spacing", 1e-3, 1e-12, 1e3);                  // m
+  d.density = s.number("material.density", 1000.0, 1e-6, 1e8);                       // kg/m^3
   d.kernel.validate();
   if (!(d.spacing > 0.0 && d.spacing <= 1e3))
     throw InvalidInput("discretisation.spacing = " + num(d.spacing) + " m: allowed (0, 1000]");
@@ -43,6 +44,7 @@ nlohmann::json discretisation_json(const DiscretisationSpec& s) {
           {"support_ratio", s.kernel.support_ratio},
           {"gradient", to_string(s.kernel.gradient)},
           {"eulerian_support", to_string(s.kernel.eulerian_support)},
+          {"stabilisation", s.kernel.stabilisation},
           {"spacing_m", s.spacing},
           {"density_kg_m3", s.density}};
 }

@@ -82,33 +82,43 @@ double kinetic_energy(const LeapfrogState& s, const ParticleSystem<3>& sys) {
 
 } // namespace
 
-std::vector<SurfacePoint> taylor_surface_points(const InternalForce<3>& force, double R,
-                                                double z_min, double h, bool quarter) {
+std::vector<SurfacePoint> first_order_points(const InternalForce<3>& force,
+                                             const std::vector<Vec3>& points) {
   const ParticleModel<3>& m = force.model();
   const NeighbourSearch<3> search(m.X, m.box, force.support_radius());
+  std::vector<SurfacePoint> out;
+  for (const Vec3& X : points) {
+    SurfacePoint p;
+    p.X = X;
+    std::vector<Vec3> offsets;
+    search.for_each_within(p.X, [&](int j, const Vec3& d, const Eigen::Matrix<int, 3, 1>&) {
+      p.particle.push_back(j);
+      offsets.push_back(d);
+    });
+    const KernelAtPoint<3, double> k = evaluate_kernel<3, double>(
+        offsets, force.settings().weight, force.support_radius(), GradientKind::corrected);
+    Vec3 centre = Vec3::Zero(); // sum_K w_K X_K - X
+    for (std::size_t j = 0; j < offsets.size(); ++j)
+      centre += k.w[j] * offsets[j];
+    for (std::size_t j = 0; j < offsets.size(); ++j)
+      p.phi.push_back(k.w[j] - k.grad[j].dot(centre));
+    out.push_back(std::move(p));
+  }
+  return out;
+}
+
+std::vector<SurfacePoint> taylor_surface_points(const InternalForce<3>& force, double R,
+                                                double z_min, double h, bool quarter) {
   const double angle = quarter ? 0.5 * M_PI : 2.0 * M_PI;
   const int n_t = std::max(4, int(std::ceil(angle * R / (0.25 * h))));
-  std::vector<SurfacePoint> out;
+  std::vector<Vec3> points;
   for (int iz = 0; iz <= 8; ++iz)
     for (int it = 0; it <= n_t - (quarter ? 0 : 1); ++it) {
       const double t = angle * it / n_t;
-      SurfacePoint p;
-      p.X = Vec3(R * std::cos(t), R * std::sin(t), iz == 0 ? z_min : z_min + 0.25 * h * iz);
-      std::vector<Vec3> offsets;
-      search.for_each_within(p.X, [&](int j, const Vec3& d, const Eigen::Matrix<int, 3, 1>&) {
-        p.particle.push_back(j);
-        offsets.push_back(d);
-      });
-      const KernelAtPoint<3, double> k = evaluate_kernel<3, double>(
-          offsets, force.settings().weight, force.support_radius(), GradientKind::corrected);
-      Vec3 centre = Vec3::Zero(); // sum_K w_K X_K - X
-      for (std::size_t j = 0; j < offsets.size(); ++j)
-        centre += k.w[j] * offsets[j];
-      for (std::size_t j = 0; j < offsets.size(); ++j)
-        p.phi.push_back(k.w[j] - k.grad[j].dot(centre));
-      out.push_back(std::move(p));
+      points.emplace_back(R * std::cos(t), R * std::sin(t),
+                          iz == 0 ? z_min : z_min + 0.25 * h * iz);
     }
-  return out;
+  return first_order_points(force, points);
 }
 
 // ---- observer -----------------------------------------------------------------------------------
@@ -136,6 +146,24 @@ void TaylorBarObserver::record(const LeapfrogState& s, const ParticleSystem<3>& 
     surface_radius = std::max(surface_radius, r);
     if (p.X(2) == wall_reference) face_radius = std::max(face_radius, r);
   }
+  // the particles' scatter about the approximation: |x_I - x^h(X_I)| / h
+  auto scatter = [&](std::size_t I) {
+    const SurfacePoint& p = at_particles[I];
+    Vec3 xh = Vec3::Zero();
+    for (std::size_t k = 0; k < p.particle.size(); ++k)
+      xh += p.phi[k] * s.x.segment<3>(3 * p.particle[k]);
+    return (s.x.segment<3>(3 * I) - xh).norm() / h;
+  };
+  double sum_face = 0.0, sum_all = 0.0;
+  scatter_max_face = 0.0;
+  for (std::size_t I = 0; I < at_particles.size(); ++I)
+    sum_all += std::pow(scatter(I), 2);
+  for (int I : face) {
+    const double d = at_particles.empty() ? 0.0 : scatter(std::size_t(I));
+    sum_face += d * d, scatter_max_face = std::max(scatter_max_face, d);
+  }
+  scatter_rms = at_particles.empty() ? 0.0 : std::sqrt(sum_all / double(at_particles.size()));
+  scatter_rms_face = face.empty() ? 0.0 : std::sqrt(sum_face / double(face.size()));
   const ParticleModel<3>& m = sys.force().model();
   max_eps_p = 0.0, max_at = -1, max_eps_p_stress_points = 0.0;
   for (std::size_t q = 0; q < m.quadrature.size(); ++q) {
@@ -164,7 +192,8 @@ void TaylorBarObserver::record(const LeapfrogState& s, const ParticleSystem<3>& 
 
 std::string TaylorBarObserver::csv_header() const {
   return ",length_m,face_radius_m,max_radius_m,max_eps_p,elastic_J,plastic_work_J,wall_J,"
-         "face_particle_radius_m,surface_radius_m,max_eps_p_stress_points";
+         "face_particle_radius_m,surface_radius_m,max_eps_p_stress_points,stabilisation_J,"
+         "scatter_rms_h,scatter_rms_face_h";
 }
 
 std::string TaylorBarObserver::csv_row(const LeapfrogState& s, const ParticleSystem<3>& sys) const {
@@ -172,21 +201,43 @@ std::string TaylorBarObserver::csv_row(const LeapfrogState& s, const ParticleSys
   elastic = sys.elastic_energy();
   plastic = sys.plastic_work();
   wall_energy = sys.wall_energy();
+  stabilisation = sys.stabilisation_energy();
   return "," + fmt(length) + "," + fmt(face_radius) + "," + fmt(max_radius) + "," + fmt(max_eps_p) +
          "," + fmt(elastic) + "," + fmt(plastic) + "," + fmt(wall_energy) + "," + fmt(radius) +
-         "," + fmt(surface_radius) + "," + fmt(max_eps_p_stress_points);
+         "," + fmt(surface_radius) + "," + fmt(max_eps_p_stress_points) + "," + fmt(stabilisation) +
+         "," + fmt(scatter_rms) + "," + fmt(scatter_rms_face);
 }
 
 void TaylorBarObserver::save(Checkpoint& c) const {
-  c.series = {{length, radius, max_radius, max_eps_p, max_penetration, double(max_at), max_X(0),
-               max_X(1), max_X(2), max_x(0), max_x(1), max_x(2), kinetic, elastic, plastic,
-               wall_energy, surface_radius, face_radius, max_eps_p_stress_points}};
+  c.series = {{length,
+               radius,
+               max_radius,
+               max_eps_p,
+               max_penetration,
+               double(max_at),
+               max_X(0),
+               max_X(1),
+               max_X(2),
+               max_x(0),
+               max_x(1),
+               max_x(2),
+               kinetic,
+               elastic,
+               plastic,
+               wall_energy,
+               surface_radius,
+               face_radius,
+               max_eps_p_stress_points,
+               stabilisation,
+               scatter_rms,
+               scatter_rms_face,
+               scatter_max_face}};
   for (const auto& snap : snapshots)
     c.series.push_back(snap);
 }
 
 void TaylorBarObserver::load(const Checkpoint& c) {
-  if (c.series.empty() || c.series[0].size() != 19)
+  if (c.series.empty() || c.series[0].size() != 23)
     throw InvalidInput("checkpoint: not a taylor_bar checkpoint (its measurement series differ)");
   const std::vector<double>& v = c.series[0];
   length = v[0], radius = v[1], max_radius = v[2], max_eps_p = v[3], max_penetration = v[4];
@@ -194,38 +245,43 @@ void TaylorBarObserver::load(const Checkpoint& c) {
   max_X = Vec3(v[6], v[7], v[8]), max_x = Vec3(v[9], v[10], v[11]);
   kinetic = v[12], elastic = v[13], plastic = v[14], wall_energy = v[15];
   surface_radius = v[16], face_radius = v[17], max_eps_p_stress_points = v[18];
+  stabilisation = v[19], scatter_rms = v[20], scatter_rms_face = v[21], scatter_max_face = v[22];
   snapshots.assign(c.series.begin() + 1, c.series.end());
 }
 
 nlohmann::json TaylorBarObserver::summary() const {
-  const double total = kinetic + elastic + plastic + wall_energy;
+  const double total = kinetic + elastic + plastic + wall_energy + stabilisation;
   nlohmann::json j;
-  j["taylor_bar"] = {{"final_length_mm", length * 1e3},
-                     {"impact_face_radius_mm", face_radius * 1e3},
-                     {"mushroom_radius_mm", surface_radius * 1e3},
-                     {"face_particle_radius_mm", radius * 1e3},
-                     {"max_radius_mm", max_radius * 1e3},
-                     {"max_equivalent_plastic_strain", max_eps_p},
-                     {"max_equivalent_plastic_strain_stress_points", max_eps_p_stress_points},
-                     {"max_at",
-                      {{"quadrature_point", max_at},
-                       {"reference_mm", {max_X(0) * 1e3, max_X(1) * 1e3, max_X(2) * 1e3}},
-                       {"current_mm", {max_x(0) * 1e3, max_x(1) * 1e3, max_x(2) * 1e3}}}},
-                     {"max_wall_penetration_mm", max_penetration * 1e3},
-                     {"modelled_fraction", fraction},
-                     {"energy_at_end_J",
-                      {{"kinetic", kinetic},
-                       {"elastic", elastic},
-                       {"plastic_work", plastic},
-                       {"wall", wall_energy},
-                       {"total", total},
-                       {"full_bar_total", total / fraction}}},
-                     {"mid_section_snapshots_us", [&] {
-                        std::vector<double> t;
-                        for (const auto& s : snapshots)
-                          t.push_back(s[0] * 1e6);
-                        return t;
-                      }()}};
+  j["taylor_bar"] = {
+      {"final_length_mm", length * 1e3},
+      {"impact_face_radius_mm", face_radius * 1e3},
+      {"mushroom_radius_mm", surface_radius * 1e3},
+      {"face_particle_radius_mm", radius * 1e3},
+      {"max_radius_mm", max_radius * 1e3},
+      {"max_equivalent_plastic_strain", max_eps_p},
+      {"max_equivalent_plastic_strain_stress_points", max_eps_p_stress_points},
+      {"max_at",
+       {{"quadrature_point", max_at},
+        {"reference_mm", {max_X(0) * 1e3, max_X(1) * 1e3, max_X(2) * 1e3}},
+        {"current_mm", {max_x(0) * 1e3, max_x(1) * 1e3, max_x(2) * 1e3}}}},
+      {"max_wall_penetration_mm", max_penetration * 1e3},
+      {"particle_scatter_h",
+       {{"rms", scatter_rms}, {"rms_face", scatter_rms_face}, {"max_face", scatter_max_face}}},
+      {"modelled_fraction", fraction},
+      {"energy_at_end_J",
+       {{"kinetic", kinetic},
+        {"elastic", elastic},
+        {"plastic_work", plastic},
+        {"wall", wall_energy},
+        {"stabilisation", stabilisation},
+        {"total", total},
+        {"full_bar_total", total / fraction}}},
+      {"mid_section_snapshots_us", [&] {
+         std::vector<double> t;
+         for (const auto& s : snapshots)
+           t.push_back(s[0] * 1e6);
+         return t;
+       }()}};
   return j;
 }
 
@@ -331,6 +387,8 @@ SceneSetup<3> setup_taylor_bar(const Scene& s, const RunSettings& rs, nlohmann::
       obs->section.push_back(q);
   obs->wall_reference = z_min;
   obs->rim = taylor_surface_points(st.system->force(), bar_radius(m, z_min, h), z_min, h, quarter);
+  obs->at_particles = first_order_points(st.system->force(), m.X);
+  obs->h = h;
   if (quarter) {
     if (plane_x.particles.empty() || plane_y.particles.empty())
       throw InvalidInput("taylor.model = 'quarter' but the mesh '" + msh +

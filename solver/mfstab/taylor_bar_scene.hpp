@@ -18,10 +18,13 @@
 // the impact face on the deformed surface x^h(X) of the approximation (SurfacePoint: the largest
 // distance from the axis of x^h on the face's rim; the mushroom radius: the largest over the side
 // surface up to 2 h above the face). The kernel is not interpolating, so a particle is not a
-// material point: the face's particles scatter about x^h by up to a few h (a soft particle-level
-// mode, README "The Taylor bar"); their largest radius is kept as face_particle_radius. Also the
-// largest equivalent plastic strain and where (all quadrature points, and over the stress points
-// alone), energies (kinetic, elastic, plastic work, wall), a time history in time_series.csv, and
+// material point: without stabilisation the face's particles scatter about x^h by up to a few h
+// (a soft particle-level mode, README "The Taylor bar"; discretisation.stabilisation holds it,
+// stabilisation.hpp); their largest radius is kept as face_particle_radius, and the scatter
+// |x_I - x^h(X_I)| / h as particle_scatter_h (rms over all particles and over the face's, the
+// face's largest). Also the largest equivalent plastic strain and where (all quadrature points,
+// and over the stress points alone), energies (kinetic, elastic, plastic work, wall,
+// stabilisation), a time history in time_series.csv, and
 // the mid-section (reference 0 <= Y <= h/2) at [taylor] snapshots (15, 30, 60 us) in
 // mid_section_<t>us.csv for Figure 6.
 #pragma once
@@ -47,9 +50,11 @@ struct SurfacePoint {
 };
 
 struct TaylorBarObserver : Observer<3> {
-  std::vector<int> face, free_end;  // particles on the impact face; all particles
-  std::vector<SurfacePoint> rim;    // side surface points 0 <= Z <= 2 h above the face
-  std::vector<std::size_t> section; // quadrature points of the mid-section
+  std::vector<int> face, free_end;        // particles on the impact face; all particles
+  std::vector<SurfacePoint> rim;          // side surface points 0 <= Z <= 2 h above the face
+  std::vector<SurfacePoint> at_particles; // x^h at each particle's reference position
+  double h = 0.0;                         // mean edge length (m)
+  std::vector<std::size_t> section;       // quadrature points of the mid-section
   std::vector<double> snapshot_times;
   double wall = 0.0, fraction = 0.25; // wall position (m); modelled fraction of the bar
   double wall_reference = 0.0;        // reference height of the impact face (m)
@@ -57,9 +62,12 @@ struct TaylorBarObserver : Observer<3> {
   double length = 0.0, radius = 0.0, max_radius = 0.0, max_eps_p = 0.0, max_penetration = 0.0;
   double surface_radius = 0.0, face_radius = 0.0; // of x^h: the side surface, the face's rim (m)
   double max_eps_p_stress_points = 0.0;
+  // rms of |x_I - x^h(X_I)| / h over all particles and over the face's, the face's largest
+  double scatter_rms = 0.0, scatter_rms_face = 0.0, scatter_max_face = 0.0;
   long max_at = -1;
   Vec3 max_X = Vec3::Zero(), max_x = Vec3::Zero();
   mutable double kinetic = 0.0, elastic = 0.0, plastic = 0.0, wall_energy = 0.0;
+  mutable double stabilisation = 0.0;
   std::vector<std::vector<double>> snapshots; // per time: t, then (X, Z, x, z, eps_p) rows
 
   void record(const LeapfrogState& s, const ParticleSystem<3>& sys) override;
@@ -83,6 +91,11 @@ SceneSetup<3> setup_taylor_bar(const Scene& s, const RunSettings& rs, nlohmann::
 /// kernel (Shepard functions w_J, corrected gradients g~_J, the same support).
 std::vector<SurfacePoint> taylor_surface_points(const InternalForce<3>& force, double R,
                                                 double z_min, double h, bool quarter);
+
+/// The first-order shape functions of the force's kernel at the given reference points (as in
+/// taylor_surface_points).
+std::vector<SurfacePoint> first_order_points(const InternalForce<3>& force,
+                                             const std::vector<Vec3>& points);
 
 /// Element size h (m) of a resolution name: coarse, paper, fine.
 double taylor_bar_element_size(const std::string& resolution);

@@ -48,6 +48,15 @@ void KernelSettings::validate() const {
                        "particle volumes from a summation density or a continuity equation); use "
                        "the Lagrangian kernel (total-Lagrangian SPH) or the gradients corrected, "
                        "shepard");
+  if (!(stabilisation >= 0.0) || !(stabilisation <= 10.0))
+    throw InvalidInput("stabilisation alpha = " + num(stabilisation) +
+                       ": must lie in [0, 10] (0 = off; the non-affine stiffness alpha G / R0^2)");
+  if (stabilisation > 0.0 &&
+      (frame != KernelFrame::lagrangian || gradient != GradientKind::corrected))
+    throw InvalidInput("stabilisation alpha = " + num(stabilisation) + " with the " +
+                       to_string(frame) + " kernel and " + to_string(gradient) +
+                       " gradients: offered for the Lagrangian kernel with corrected gradients "
+                       "only (its residual vanishes on affine fields only there); use 0");
 }
 
 template <int dim>
@@ -148,6 +157,13 @@ InternalForce<dim>::InternalForce(ParticleModel<dim> model, KernelSettings setti
     }
   }
   flatten_stencils();
+  std::vector<double> volumes;
+  for (const QuadraturePoint<dim>& qp : model_.quadrature)
+    volumes.push_back(qp.volume);
+  stabilisation_ = NonAffineStabilisation<dim>(settings_.stabilisation, shear_modulus(material_),
+                                               R0, volumes, stencil_);
+  if (stabilisation_.active() && !periodic_)
+    stabilisation_.assemble_matrix(stencil_, model_.X.size()); // the solver's path
 }
 
 template <int dim>
@@ -249,12 +265,26 @@ void InternalForce<dim>::assemble(const Configuration<dim>& c, std::vector<Vec<d
       const Mat<dim> G = Ps[q] * model_.quadrature[q].volume;
       for (std::size_t k = flat_start_[q]; k < flat_start_[q + 1]; ++k)
         f[flat_particle_[k]] += G * flat_grad_[k];
+      if (stabilisation_.active() && !stabilisation_.has_matrix()) {
+        const std::vector<int>& J = stencil_[q].particle;
+        stabilise<double>(q, pos, c.x, cell_now, Fs[q],
+                          [&](std::size_t k, const Vec<dim>& fk) { f[J[k]] += fk; });
+      }
+    };
+    // without periodic images: the stabilisation as one sparse product f += K_s u, by rows
+    auto stabilise_rows = [&](int parts) {
+      if (!stabilisation_.has_matrix()) return;
+      const long n = long(f.size());
+#pragma omp parallel for schedule(static) num_threads(parts)
+      for (long p = 0; p < parts; ++p)
+        stabilisation_.add_matrix_forces(c.x, model_.X, f, n * p / parts, n * (p + 1) / parts);
     };
     if (workspace == nullptr || threads <= 1) { // one pass: the point's stencil is still cached
       for (long q = 0; q < nq; ++q) {
         lagrangian_stress<double>(q, pos, c.x, cell_now, Fs[q], Ps[q], h_in(q), h_out(q));
         scatter(q);
       }
+      stabilise_rows(1);
       return;
     }
     long failed_at = nq;
@@ -271,6 +301,7 @@ void InternalForce<dim>::assemble(const Configuration<dim>& c, std::vector<Vec<d
     if (failure) std::rethrow_exception(failure);
     for (long q = 0; q < nq; ++q)
       scatter(q);
+    stabilise_rows(threads);
     return;
   }
   if (workspace == nullptr || threads <= 1) {
@@ -298,6 +329,42 @@ void InternalForce<dim>::assemble(const Configuration<dim>& c, std::vector<Vec<d
   if (failure) std::rethrow_exception(failure);
   for (long q = 0; q < nq; ++q)
     add(q, buffers[q]);
+}
+
+template <int dim>
+double InternalForce<dim>::stabilisation_energy(const Configuration<dim>& c) const {
+  if (!stabilisation_.active()) return 0.0;
+  if (c.x.size() != model_.X.size())
+    throw InvalidInput("configuration has " + std::to_string(c.x.size()) +
+                       " positions but the model has " + std::to_string(model_.X.size()) +
+                       " particles");
+  auto pos = [&](int J) -> const Vec<dim>& { return c.x[J]; };
+  const Mat<dim> cell_now = c.cell_deformation * model_.box.cell;
+  double W = 0.0;
+  for (std::size_t q = 0; q < model_.quadrature.size(); ++q) {
+    const Mat<dim> F = lagrangian_deformation_gradient<double>(q, pos, c.x, cell_now);
+    W += stabilise<double>(q, pos, c.x, cell_now, F, [](std::size_t, const Vec<dim>&) {});
+  }
+  return W;
+}
+
+template <int dim>
+std::vector<Vec<dim>> InternalForce<dim>::stabilisation_force(const Configuration<dim>& c) const {
+  std::vector<Vec<dim>> f(model_.X.size(), Vec<dim>::Zero());
+  if (!stabilisation_.active()) return f;
+  if (c.x.size() != model_.X.size())
+    throw InvalidInput("configuration has " + std::to_string(c.x.size()) +
+                       " positions but the model has " + std::to_string(model_.X.size()) +
+                       " particles");
+  auto pos = [&](int J) -> const Vec<dim>& { return c.x[J]; };
+  const Mat<dim> cell_now = c.cell_deformation * model_.box.cell;
+  for (std::size_t q = 0; q < model_.quadrature.size(); ++q) {
+    const Mat<dim> F = lagrangian_deformation_gradient<double>(q, pos, c.x, cell_now);
+    const std::vector<int>& J = stencil_[q].particle;
+    stabilise<double>(q, pos, c.x, cell_now, F,
+                      [&](std::size_t k, const Vec<dim>& fk) { f[J[k]] += fk; });
+  }
+  return f;
 }
 
 template <int dim>

@@ -55,6 +55,7 @@
 #include "mfstab/material.hpp"
 #include "mfstab/neighbour_search.hpp"
 #include "mfstab/particle_model.hpp"
+#include "mfstab/stabilisation.hpp"
 
 #include <array>
 #include <memory>
@@ -78,6 +79,9 @@ struct KernelSettings {
   double support_ratio = 2.0; // R0 / h
   GradientKind gradient = GradientKind::corrected;
   EulerianSupport eulerian_support = EulerianSupport::fixed;
+  /// alpha of the non-affine stabilisation (stabilisation.hpp; Lagrangian kernel with corrected
+  /// gradients only), 0 = off.
+  double stabilisation = 0.0;
   /// Throws InvalidInput naming the offending value and the allowed range.
   void validate() const;
 };
@@ -159,6 +163,14 @@ public:
   double support_radius() const { return settings_.support_ratio * model_.spacing; }
   /// Eulerian support radius in the current frame for this cell deformation (m).
   double current_support_radius(const Mat<dim>& cell_deformation) const;
+  /// The non-affine stabilisation (inactive for settings().stabilisation = 0).
+  const NonAffineStabilisation<dim>& stabilisation() const { return stabilisation_; }
+  /// Its energy W_s at configuration c (J m^(dim-3); 0 when off), point by point (positions
+  /// relative to each stencil, so no cancellation between large displacements).
+  double stabilisation_energy(const Configuration<dim>& c) const;
+  /// Its forces alone, f_K = dW_s/dx_K (part of assemble()'s f_int; zero when off), point by
+  /// point (stabilisation.hpp's point(), whatever the model: the check of the assembled K_s).
+  std::vector<Vec<dim>> stabilisation_force(const Configuration<dim>& c) const;
 
   /// Neighbour search over the current positions (needed by the Eulerian kernel only).
   NeighbourSearch<dim> current_search(const Configuration<dim>& c) const;
@@ -207,6 +219,7 @@ private:
   Material material_;
   std::shared_ptr<const HistoryMaterial> history_;
   std::vector<ReferenceStencil<dim>> stencil_;
+  NonAffineStabilisation<dim> stabilisation_;
   Mat<dim> cell_inverse_;
   bool periodic_ = false; // any periodic direction (else every neighbour image is zero)
   // The stencils' particles and gradients once more, end to end in point order (point q holds
@@ -217,6 +230,12 @@ private:
 
   std::string describe(std::size_t q) const;
   void flatten_stencils(); // flat_* from stencil_
+
+  /// The stabilisation of Lagrangian point q at F_q (stabilisation.hpp): its forces through
+  /// sink(k, f_k) for stencil entry k, its energy returned.
+  template <class S, class Positions, class Sink>
+  S stabilise(std::size_t q, const Positions& pos, const std::vector<Vec<dim>>& x,
+              const Mat<dim>& cell_now, const Mat<dim, S>& F, const Sink& sink) const;
 
   /// Lagrangian kernel: F_q (eq. 15, det F > 0 checked) and P_q of point q (the stress half of
   /// contribution; its forces are f_J = V_q P_q g_J, quadrature_forces).
@@ -286,6 +305,9 @@ void InternalForce<dim>::contribution(std::size_t q, const Positions& pos,
     // eq. 8 with the first Piola-Kirchhoff stress on the reference volume: G = V_q P_q
     const Mat<dim, S> G = out.P * S(qp.volume);
     quadrature_forces<S>(G, st.grad, out.force);
+    if (stabilisation_.active())
+      stabilise<S>(q, pos, cfg.x, cell_now, out.F,
+                   [&](std::size_t k, const Vec<dim, S>& f) { out.force[k] += f; });
     return;
   }
 
@@ -356,6 +378,23 @@ Mat<3, S> InternalForce<dim>::point_stress(const Mat<3, S>& F3, const double* h_
                        "' has history and is not differentiated: the stability analysis takes "
                        "the hyperelastic materials");
   }
+}
+
+template <int dim>
+template <class S, class Positions, class Sink>
+S InternalForce<dim>::stabilise(std::size_t q, const Positions& pos, const std::vector<Vec<dim>>& x,
+                                const Mat<dim>& cell_now, const Mat<dim, S>& F,
+                                const Sink& sink) const {
+  const ReferenceStencil<dim>& st = stencil_[q];
+  // positions relative to the first neighbour, as in lagrangian_deformation_gradient, so that
+  // F = sum_k y_k (x) g_k with the same round-off
+  const Vec<dim> c = x[st.particle[0]] + cell_now * st.image[0].template cast<double>();
+  auto y = [&](std::size_t k) -> Vec<dim, S> {
+    if (!periodic_) return Vec<dim, S>(pos(st.particle[k]) - c.template cast<S>());
+    const Vec<dim> shift = cell_now * st.image[k].template cast<double>() - c;
+    return Vec<dim, S>(pos(st.particle[k]) + shift.template cast<S>());
+  };
+  return stabilisation_.template point<S>(q, st, F, y, sink);
 }
 
 template <int dim>

@@ -146,12 +146,16 @@ const Eigen::SparseMatrix<double>& LagrangianTangent<dim>::assemble(const Config
     point_blocks<dim>(tangent_moduli(force.material(), embed_in_3d<dim, double>(qc.F), dim), st, H);
     const double V = m.quadrature[q].volume;
     const std::size_t nb = st.particle.size();
+    std::vector<double> S; // the stabilisation's S_jk (empty when off)
+    if (force.stabilisation().active()) S = force.stabilisation().point_block(q, st);
     std::size_t i = first_[q];
     for (std::size_t j = 0; j < nb; ++j)
       for (std::size_t k = 0; k < nb; ++k)
         for (int a = 0; a < dim; ++a)
           for (int b = 0; b < dim; ++b, ++i)
-            if (place_[i] >= 0) value[place_[i]] += V * block_entry<dim>(st, H, j, k, a, b);
+            if (place_[i] >= 0)
+              value[place_[i]] += V * block_entry<dim>(st, H, j, k, a, b) +
+                                  (a == b && !S.empty() ? S[j * nb + k] : 0.0);
   }
   return K_;
 }

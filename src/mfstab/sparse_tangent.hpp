@@ -8,7 +8,8 @@
 // sum_J x_J (x) g_J + C_q is linear in the positions and f_J = V_q P(F_q) g_J (eq. 8, 15), so
 //   K_JaKb = sum_q V_q g_J,B A_aBbD(F_q) g_K,D     (A = dP/dF, the material's analytic tangent),
 // which assemble_lagrangian_tangent evaluates with one material tangent per quadrature point
-// instead of the AD of the whole contribution (about ten times faster; equal to round-off, tested).
+// instead of the AD of the whole contribution (about ten times faster; equal to round-off, tested),
+// plus the non-affine stabilisation's constant block (stabilisation.hpp) when it is on.
 //
 // Example:
 //   Eigen::SparseMatrix<double> K = assemble_tangent<2>(force, configuration);

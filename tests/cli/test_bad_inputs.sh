@@ -100,6 +100,7 @@ bad "--boundary-tolerance = inf" map --boundary-tolerance inf --output "$csv"
 bad "--boundary-tolerance = -1" map --boundary-tolerance -1 --output "$csv"
 bad "--rotation = nan" map --rotation nan --output "$csv"
 bad "support ratio R0/h = inf" map --support inf --output "$csv"
+bad "stabilisation alpha = 11" map --stabilisation 11 --output "$csv"
 bad "--tile = '0/4294967297'" map --tile 0/4294967297 --output "$csv"
 # run: every scene number finite, integers whole and in range, sizes budgeted
 bad "run.end_time = inf" "${patch[@]}" --set run.end_time=inf
@@ -255,6 +256,9 @@ taylor=(run "$scenes/taylor_bar.toml" --output "$out/run" --set "mesh.cache=\"$w
 bad "nu = 0.5" "${taylor[@]}" --set material.poisson_ratio=0.5
 bad "sigma_y = -4e+08" "${taylor[@]}" --set material.yield_stress=-400
 bad "already penetrates" "${taylor[@]}" --set wall.position=0.001
+bad "discretisation.stabilisation = -0.1: allowed 0 to 10" "${taylor[@]}" --set discretisation.stabilisation=-0.1
+bad "discretisation.stabilisation = nan" "${taylor[@]}" --set discretisation.stabilisation=nan
+bad "stabilisation alpha = 0.1 with the eulerian kernel" "${taylor[@]}" --set discretisation.kernel=eulerian --set discretisation.stabilisation=0.1
 tets='$MeshFormat\n2.2 0 8\n$EndMeshFormat\n$Nodes\n5\n1 0 0 0\n2 1 0 0\n3 0 1 0\n4 0 0 1\n'
 printf "${tets}5 0.3 0.3 0.1\n\$EndNodes\n\$Elements\n2\n1 4 2 0 1 1 2 3 4\n2 4 2 0 1 1 3 2 5\n\$EndElements\n" > "$work/inverted.msh"
 bad "inverted element 1" "${taylor[@]}" --set "mesh.file=\"$work/inverted.msh\"" --set 'taylor.model="full"'

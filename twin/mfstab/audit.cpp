@@ -103,9 +103,10 @@ StateAuditor<dim>::StateAuditor(const DiscretisationSpec& spec, const Material& 
       ";support=" + exact(spec.kernel.support_ratio) +
       ";gradient=" + to_string(spec.kernel.gradient) +
       ";eulerian_support=" + to_string(spec.kernel.eulerian_support) +
-      ";spacing=" + exact(spec.spacing) + ";density=" + exact(spec.density) +
-      ";material=" + material_name(material) + ";mu=" + exact(shear_modulus(material)) +
-      ";lambda=" + exact(lame_lambda(material)) + ";psi_a=" + exact(strain_energy(material, Fa)) +
+      ";stabilisation=" + exact(spec.kernel.stabilisation) + ";spacing=" + exact(spec.spacing) +
+      ";density=" + exact(spec.density) + ";material=" + material_name(material) +
+      ";mu=" + exact(shear_modulus(material)) + ";lambda=" + exact(lame_lambda(material)) +
+      ";psi_a=" + exact(strain_energy(material, Fa)) +
       ";psi_b=" + exact(strain_energy(material, Fb)) + ";k_samples=" + std::to_string(o.k_samples) +
       ";zero_tolerance=" + exact(o.zero_tolerance) + ";imag_tolerance=" + exact(o.imag_tolerance) +
       ";refine=" + std::to_string(o.refine) + ";refine_margin=" + exact(o.refine_margin) +
