@@ -165,6 +165,10 @@ private:
     scene.set("discretisation.integration=\"" + integration + "\"");
     scene.set("run.threads=" + std::to_string(threads_));
     scene.set("run.vtk=false");
+    // the paper's methods as they are: the stabilisation belongs to the main (Lagrangian,
+    // stress-point) discretisation; the Eulerian kernel does not take it
+    if (kernel != "lagrangian" || integration == "nodal")
+      scene.set("discretisation.stabilisation=0");
     for (const std::string& a : sets_)
       scene.set(a);
     const std::string tag = res + "_" + model_ + (kernel == "lagrangian" ? "" : "_" + kernel) +
@@ -226,6 +230,8 @@ private:
         res + " " + m["model"].get<std::string>() + " model (" +
         std::to_string(m["particles"].get<long>()) + " particles, " +
         std::to_string(m["tetrahedra"].get<long>()) + " tetrahedra), " + method +
+        ", stabilisation alpha = " +
+        s["scene_values"].value("discretisation.stabilisation", std::string("0")) +
         (status == "finished" ? "" : "; " + status + ": " + s.value("fault", std::string()));
     const bool main_method = method.rfind("Lagrangian kernel, stress", 0) == 0;
     const std::string when =
