@@ -234,3 +234,28 @@ TEST_CASE("Nanoplate: the loaded plate's lowest modes are the dense eigenvalues 
     CHECK(std::abs(r.modes[k].omega2.real() - dense(k)) <= 1e-8 * std::abs(dense(k)));
   }
 }
+
+TEST_CASE("Nanoplate: the stored energy is the potential of the internal force, also with the "
+          "non-affine stabilisation",
+          "[nanoplate][stabilisation]") {
+  NanoplateSettings p = small_plate(0.5);
+  p.kernel.stabilisation = 0.3;
+  p.crack_rule = CrackRule::diffraction;
+  const NanoplateModel m = build_nanoplate(p, 8);
+  const InternalForce<2>& force = *m.force;
+  Configuration<2> c = wavy(force.model(), 0.05);
+  const std::vector<Vec<2>> f = force.assemble(c);
+  double worst = 0.0, scale = 0.0;
+  const double d = 1e-6;
+  for (int I : {3, 17, 30, 41})
+    for (int a = 0; a < 2; ++a) {
+      Configuration<2> plus = c, minus = c;
+      plus.x[I](a) += d, minus.x[I](a) -= d;
+      const double fd = (stored_energy<2>(force, plus) - stored_energy<2>(force, minus)) / (2 * d);
+      worst = std::max(worst, std::abs(fd - f[I](a)));
+      scale = std::max(scale, std::abs(f[I](a)));
+    }
+  INFO("worst |dE/dx - f_int| " << worst << " against |f_int| up to " << scale);
+  CHECK(worst <= 1e-6 * scale);
+  CHECK(force.stabilisation_energy(c) > 0.0);
+}

@@ -203,7 +203,9 @@ ParticleProbe::ParticleProbe(const InternalForce<2>& model, const std::vector<Ve
   m.quadrature.clear();
   for (const Vec<2>& X : points)
     m.quadrature.push_back({X, 0.0, -1}); // zero volume: no force, only the fields
-  probe_.emplace(std::move(m), model.settings(), model.material());
+  KernelSettings fields = model.settings();
+  fields.stabilisation = 0.0; // it adds forces only, and the zero volumes would carry none
+  probe_.emplace(std::move(m), fields, model.material());
 }
 
 void ParticleProbe::evaluate(const Configuration<2>& c, std::vector<Vec<2>>& u,

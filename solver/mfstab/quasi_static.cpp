@@ -28,7 +28,7 @@ double stored_energy(const InternalForce<dim>& force, const Configuration<dim>& 
   const auto& qps = force.model().quadrature;
   for (std::size_t q = 0; q < qps.size(); ++q)
     E += qps[q].volume * strain_energy(force.material(), embed_in_3d<dim, double>(F[q]));
-  return E;
+  return E + force.stabilisation_energy(c); // W_s (zero for alpha = 0): part of the potential
 }
 
 namespace {

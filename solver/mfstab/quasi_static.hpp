@@ -40,7 +40,8 @@ struct NewtonResult {
   bool used_lu = false; // the tangent was not positive definite (Cholesky failed): LU was used
 };
 
-/// E = sum_q V_q psi(F_q) (J per m^(3-dim)); hyperelastic materials only.
+/// E = sum_q V_q psi(F_q) + W_s (the non-affine stabilisation, stabilisation.hpp) (J per
+/// m^(3-dim)); hyperelastic materials only. Its gradient is the internal force.
 template <int dim>
 double stored_energy(const InternalForce<dim>& force, const Configuration<dim>& c);
 

@@ -203,8 +203,9 @@ InternalForce<dim>::InternalForce(ParticleModel<dim> model, KernelSettings setti
   std::vector<double> volumes;
   for (const QuadraturePoint<dim>& qp : model_.quadrature)
     volumes.push_back(qp.volume);
-  stabilisation_ = NonAffineStabilisation<dim>(settings_.stabilisation, shear_modulus(material_),
-                                               R0, volumes, stencil_);
+  // G scales the term; not computed without it (a Cauchy-Born material's G is a lattice sum)
+  const double G = settings_.stabilisation > 0.0 ? shear_modulus(material_) : 0.0;
+  stabilisation_ = NonAffineStabilisation<dim>(settings_.stabilisation, G, R0, volumes, stencil_);
   if (stabilisation_.active() && !periodic_)
     stabilisation_.assemble_matrix(stencil_, model_.X.size()); // the solver's path
 }
