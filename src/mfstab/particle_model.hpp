@@ -74,7 +74,9 @@ struct CrackSegment {
 ///   diffraction: kept with its distance bent around the nearer tip c,
 ///                r = ((s1 + s2) / s0)^lambda s0,  s0 = |X - X_J|, s1 = |X_J - c|, s2 = |X - c|,
 ///                so that the weight is continuous across the ray ahead of the tip and fades
-///                behind it (lambda >= 1; lambda = 1 is the path length s1 + s2).
+///                behind it (lambda >= 1; lambda = 1 is the path length s1 + s2). A line of
+///                sight that crosses several cracks keeps the longest of their bent distances;
+///                whether a detour around one tip crosses another crack is not checked.
 enum class CrackRule { visibility, diffraction };
 
 /// "visibility", "diffraction".
