@@ -71,7 +71,7 @@ public:
       j["lattice"] = {{"cells", lattice_}, {"arrangement", to_string(spec.arrangement)}};
     else
       j["scene"] = scene_;
-    if (body.loaded_strain != 0.0) j["loaded_strain"] = body.loaded_strain;
+    if (body.loaded_strain) j["loaded_strain"] = *body.loaded_strain;
     const auto t0 = Clock::now();
     const ModesResult<2> r = lowest_modes<2>(body.force(), c, body.density, body.fixed, o);
     const double seconds = seconds_since(t0);
@@ -97,11 +97,9 @@ public:
                     {"assembly", r.assembly_seconds},
                     {"factorisation", r.factor_seconds},
                     {"eigensolver", r.eigen_seconds}};
+    j["omega2_unit"] = body.omega2_unit;
     write_file_atomically(output_ + "/modes.json", j.dump(2) + "\n");
-    // the nanoplate lives in reduced LJ units (mass of an atom, sigma, tau)
-    const std::string unit = body.loaded_strain != 0.0 ? "1/tau^2" : "rad^2/s^2";
-    j["omega2_unit"] = unit;
-    print_modes(r, seconds, unit);
+    print_modes(r, seconds, body.omega2_unit);
     return 0;
   }
 

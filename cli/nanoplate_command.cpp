@@ -116,12 +116,6 @@ public:
       throw InvalidInput("--stress-particles = " + std::to_string(stress_particles_) +
                          ": must be one of --particles");
     o.validate();
-    for (CrackRule r : o.rules) {
-      NanoplateSettings q = p;
-      q.crack_rule = r;
-      for (int n : particles_)
-        (void)build_nanoplate(q, n); // a count that puts a particle on the crack fails here
-    }
     // a model's name in the CSV columns and figures: pm<N>_<rule>
     auto column = [](const MeshfreeComparison& m) {
       return "pm" + std::to_string(m.run.particles) + "_" + to_string(m.rule);

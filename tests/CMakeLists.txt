@@ -48,10 +48,6 @@ add_test(NAME cli_usage_errors
 add_test(NAME install_consumer
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/consumer/test_consumer.sh ${PROJECT_BINARY_DIR})
 set_tests_properties(install_consumer PROPERTIES TIMEOUT 180)
-# the installed program finds its installed scenes (and a scene its mesh) from any folder
-add_test(NAME cli_installed_scenes
-         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_installed_scenes.sh ${PROJECT_BINARY_DIR})
-set_tests_properties(cli_installed_scenes PROPERTIES TIMEOUT 120)
 # A corpus of bad inputs (issue 15): exit 2, the value named, no file written.
 add_test(NAME cli_bad_inputs COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_bad_inputs.sh $<TARGET_FILE:mfstab>)
 set_tests_properties(cli_bad_inputs PROPERTIES TIMEOUT 120)

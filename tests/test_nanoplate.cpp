@@ -212,6 +212,7 @@ TEST_CASE("Nanoplate: the loaded plate's lowest modes are the dense eigenvalues 
                   "loading.strain=0.01", "loading.steps=2"};
   const FiniteBody b = make_finite_body(request);
   CHECK(b.loaded_strain == 0.01);
+  CHECK(b.omega2_unit == "1/tau^2");
   ModesOptions o;
   o.modes = 6;
   const ModesResult<2> r = lowest_modes<2>(b.force(), b.configuration, b.density, b.fixed, o);

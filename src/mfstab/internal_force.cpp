@@ -264,10 +264,7 @@ void InternalForce<dim>::assemble(const Configuration<dim>& c, std::vector<Vec<d
                                   AssemblyWorkspace<dim>* workspace, int threads,
                                   const std::vector<double>* history_in,
                                   std::vector<double>* history_out) const {
-  if (c.x.size() != model_.X.size())
-    throw InvalidInput("configuration has " + std::to_string(c.x.size()) +
-                       " positions but the model has " + std::to_string(model_.X.size()) +
-                       " particles");
+  require_positions(c);
   std::optional<NeighbourSearch<dim>> search;
   if (settings_.frame == KernelFrame::eulerian) search.emplace(current_search(c));
   const NeighbourSearch<dim>* s = search ? &*search : nullptr;
@@ -376,38 +373,41 @@ void InternalForce<dim>::assemble(const Configuration<dim>& c, std::vector<Vec<d
 }
 
 template <int dim>
-double InternalForce<dim>::stabilisation_energy(const Configuration<dim>& c) const {
-  if (!stabilisation_.active()) return 0.0;
+void InternalForce<dim>::require_positions(const Configuration<dim>& c) const {
   if (c.x.size() != model_.X.size())
     throw InvalidInput("configuration has " + std::to_string(c.x.size()) +
                        " positions but the model has " + std::to_string(model_.X.size()) +
                        " particles");
+}
+
+template <int dim>
+template <class Sink>
+double InternalForce<dim>::stabilisation_pass(const Configuration<dim>& c, const Sink& sink) const {
+  require_positions(c);
   auto pos = [&](int J) -> const Vec<dim>& { return c.x[J]; };
   const Mat<dim> cell_now = c.cell_deformation * model_.box.cell;
   double W = 0.0;
   for (std::size_t q = 0; q < model_.quadrature.size(); ++q) {
     const Mat<dim> F = lagrangian_deformation_gradient<double>(q, pos, c.x, cell_now);
-    W += stabilise<double>(q, pos, c.x, cell_now, F, [](std::size_t, const Vec<dim>&) {});
+    W += stabilise<double>(q, pos, c.x, cell_now, F,
+                           [&](std::size_t k, const Vec<dim>& fk) { sink(q, k, fk); });
   }
   return W;
+}
+
+template <int dim>
+double InternalForce<dim>::stabilisation_energy(const Configuration<dim>& c) const {
+  if (!stabilisation_.active()) return 0.0;
+  return stabilisation_pass(c, [](std::size_t, std::size_t, const Vec<dim>&) {});
 }
 
 template <int dim>
 std::vector<Vec<dim>> InternalForce<dim>::stabilisation_force(const Configuration<dim>& c) const {
   std::vector<Vec<dim>> f(model_.X.size(), Vec<dim>::Zero());
   if (!stabilisation_.active()) return f;
-  if (c.x.size() != model_.X.size())
-    throw InvalidInput("configuration has " + std::to_string(c.x.size()) +
-                       " positions but the model has " + std::to_string(model_.X.size()) +
-                       " particles");
-  auto pos = [&](int J) -> const Vec<dim>& { return c.x[J]; };
-  const Mat<dim> cell_now = c.cell_deformation * model_.box.cell;
-  for (std::size_t q = 0; q < model_.quadrature.size(); ++q) {
-    const Mat<dim> F = lagrangian_deformation_gradient<double>(q, pos, c.x, cell_now);
-    const std::vector<int>& J = stencil_[q].particle;
-    stabilise<double>(q, pos, c.x, cell_now, F,
-                      [&](std::size_t k, const Vec<dim>& fk) { f[J[k]] += fk; });
-  }
+  stabilisation_pass(c, [&](std::size_t q, std::size_t k, const Vec<dim>& fk) {
+    f[stencil_[q].particle[k]] += fk;
+  });
   return f;
 }
 

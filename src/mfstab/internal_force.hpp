@@ -230,6 +230,11 @@ private:
 
   std::string describe(std::size_t q) const;
   void flatten_stencils(); // flat_* from stencil_
+  /// InvalidInput unless c holds one position per particle.
+  void require_positions(const Configuration<dim>& c) const;
+  /// W_s at c point by point; sink(q, k, f_k) receives the force on point q's k-th neighbour.
+  template <class Sink>
+  double stabilisation_pass(const Configuration<dim>& c, const Sink& sink) const;
 
   /// The stabilisation of Lagrangian point q at F_q (stabilisation.hpp): its forces through
   /// sink(k, f_k) for stencil entry k, its energy returned.

@@ -83,6 +83,11 @@ mesh="$(dirname "$0")/../../analysis/meshes/plate_with_hole.msh"
 check "modes runs on the shipped mesh" test $? -eq 0
 check "modes finds the three rigid-body modes and calls the mesh stable" grep -q "verdict: stable (3 zero modes: 3 rigid expected, 0 spurious; 0 unstable)" "$work/modes.txt"
 check "modes writes the table, the sidecar and the mode shapes" test -s "$work/modes/modes.csv" -a -s "$work/modes/modes.json" -a -s "$work/modes/mode_003.vtu"
+check "modes records omega^2 in rad^2/s^2 for a mesh" grep -q '"omega2_unit": "rad^2/s^2"' "$work/modes/modes.json"
+"$mfstab" modes --scene "$scenes/nanoplate.toml" --set plate.atoms_x=40 --set plate.atoms_y=46 --set plate.particles=10 --set loading.steps=2 --output "$work/modes_np" > "$work/modes_np.txt"
+check "modes takes the nanoplate scene, in reduced units, at its loaded strain" \
+  grep -q '"omega2_unit": "1/tau^2"' "$work/modes_np/modes.json"
+check "the nanoplate's modes.json records the loaded strain" grep -q '"loaded_strain": 0.02' "$work/modes_np/modes.json"
 "$mfstab" modes --mesh "$mesh" --fix boundary --lambda1 2.2 --lambda2 1.4 --output "$work/modes2" > "$work/modes2.txt"
 check "a clamped plate stretched past the material's limit is unstable" grep -q "^verdict: unstable" "$work/modes2.txt"
 "$mfstab" modes --mesh "$mesh" --lambda1 1.5 --output "$work/modes3" 2> "$work/err.txt"

@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # mfstab used from outside its build: `cmake --install` of a built tree into a temporary prefix, then
 # the project in this folder (ten lines of CMake, one verdict) configured with find_package(mfstab),
-# built and run, and the same program compiled with `pkg-config --cflags --libs mfstab`. Only the
-# consumer is compiled, never mfstab itself.
+# built and run, and the same program compiled with `pkg-config --cflags --libs mfstab`; the
+# installed program finds the installed scenes. Only the consumer is compiled, never mfstab itself.
 #   bash tests/consumer/test_consumer.sh build
 set -u
 build="$(cd "$1" && pwd)"
@@ -33,6 +33,23 @@ check "installed mfstabConfig.cmake, mfstabConfigVersion.cmake and mfstabTargets
 check "installed mfstab.pc" test -n "$pc"
 "$prefix/bin/mfstab" point --lambda1 1.1 --lambda2 0.9 > "$work/point.txt"
 check "the installed mfstab gives the same verdict" grep -qx "verdict: neutral" "$work/point.txt"
+
+# the shipped scenes in P/share/mfstab/solver, found by the installed program from a folder without
+# solver/ (after the current folder, before the source tree); the Taylor bar's scene names its mesh
+# source relative to itself; a damaged installed scene is refused by its installed path
+data="$prefix/share/mfstab/solver"
+check "the scenes are installed" test -f "$data/scenes/chain_bridging.toml"
+check "the Taylor bar's mesh source is installed where its scene names it" \
+  test -f "$data/scenes/$(sed -n 's/^geo *= *"\([^"]*\)".*/\1/p' "$data/scenes/taylor_bar.toml")"
+mkdir -p "$work/elsewhere"
+(cd "$work/elsewhere" && "$prefix/bin/mfstab" bridging figure7 --output-dir "$work/f7") > "$work/f7.txt" 2>&1
+check "the installed mfstab bridging figure7 runs from a folder without scenes" test $? -eq 0 ||
+  show "$work/f7.txt"
+echo "unknown_key = 1" >> "$data/scenes/chain_bridging.toml"
+(cd "$work/elsewhere" && "$prefix/bin/mfstab" bridging figure7 --output-dir "$work/f7b") > "$work/f7b.txt" 2>&1
+check "a damaged installed scene is refused (exit 2)" test $? -eq 2
+check "the message names the installed scene" grep -qF "$data/scenes" "$work/f7b.txt" ||
+  show "$work/f7b.txt"
 
 # (1) CMake: find_package(mfstab) from the prefix, link mfstab::analysis (in the background while
 # (2) compiles the same file through pkg-config)

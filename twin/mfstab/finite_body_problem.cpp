@@ -63,6 +63,7 @@ FiniteBody make_finite_body(const FiniteBodyRequest& r) {
       b.density = 1.0 / p.material.reference_volume();
       b.spec.kernel = p.kernel;
       b.loaded_strain = p.strain;
+      b.omega2_unit = "1/tau^2";
       if (std::find(b.fixed.begin(), b.fixed.end(), 1) == b.fixed.end()) b.fixed.clear();
       return b;
     }

@@ -10,6 +10,7 @@
 #include "mfstab/vtk_writer.hpp"
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -34,7 +35,8 @@ struct FiniteBody {
   double density = 0.0;    // kg/m^3
   VtkCells cells;          // a mesh's triangles (empty otherwise)
   std::size_t mesh_nodes = 0, mesh_triangles = 0;
-  double loaded_strain = 0.0; // a nanoplate scene: the strain d / H of the loaded state
+  std::optional<double> loaded_strain;   // a nanoplate scene: the strain d / H of the loaded state
+  std::string omega2_unit = "rad^2/s^2"; // the nanoplate's: 1/tau^2 (reduced LJ units)
   const InternalForce<2>& force() const { return system ? system->force() : *owned; }
 
   std::unique_ptr<InternalForce<2>> owned;   // a mesh or a lattice
