@@ -46,7 +46,10 @@ public:
                      "coarse, paper, fine (comma-separated for several)")
         ->delimiter(',')
         ->capture_default_str();
-    app_->add_option("--model", model_, "quarter or full")->capture_default_str();
+    app_->add_option("--model", model_,
+                     "quarter (mirror particles at its two symmetry planes), full (the whole bar "
+                     "on its own mesh) or unfolded (the whole bar on the quarter's mesh mirrored)")
+        ->capture_default_str();
     app_->add_option("--set", sets_, "override a scene key: section.key=value (repeatable)");
     app_->add_option("--output-dir", dir_, "folder for figures, data and runs")
         ->capture_default_str();
@@ -57,8 +60,8 @@ public:
 
   int run() override {
     if (scene_ == "solver/scenes/taylor_bar.toml") scene_ = shipped_path(scene_, "--scene FILE");
-    if (model_ != "quarter" && model_ != "full")
-      throw InvalidInput("--model = '" + model_ + "': allowed are quarter, full");
+    if (model_ != "quarter" && model_ != "full" && model_ != "unfolded")
+      throw InvalidInput("--model = '" + model_ + "': allowed are quarter, full, unfolded");
     for (const std::string& r : resolutions_)
       if (r != "coarse" && r != "paper" && r != "fine")
         throw InvalidInput("--resolution '" + r + "': allowed are coarse, paper, fine");
@@ -81,8 +84,8 @@ public:
         add_rows(rows, s, res, kernel + " kernel, " + integration + " integration");
       }
     }
-    // rows of resolutions not run now (the --full job's paper and fine bars) are kept, in the
-    // order coarse, paper, fine
+    // rows of resolutions and models not run now (the --full job's paper and fine bars, another
+    // model's) are kept, in the order coarse, paper, fine
     nlohmann::json all = nlohmann::json::array();
     {
       std::ifstream in(dir_ + "/paper_numbers.json");
@@ -92,16 +95,18 @@ public:
         } catch (const nlohmann::json::exception&) {
           old = nlohmann::json(); // unreadable: written afresh
         }
+      const nlohmann::json kept = old.is_object() && old.contains("rows") && old["rows"].is_array()
+                                      ? old["rows"]
+                                      : nlohmann::json::array();
       for (const char* res : {"coarse", "paper", "fine"}) {
         const bool now =
             std::find(resolutions_.begin(), resolutions_.end(), res) != resolutions_.end();
-        const nlohmann::json kept =
-            old.is_object() && old.contains("rows") && old["rows"].is_array()
-                ? old["rows"]
-                : nlohmann::json::array();
-        const nlohmann::json& source = now ? rows : kept;
-        for (const nlohmann::json& r : source)
-          if (r.is_object() && row_resolution(r) == res) all.push_back(r);
+        for (const nlohmann::json& r : kept)
+          if (r.is_object() && row_resolution(r) == res && !(now && row_model(r) == model_))
+            all.push_back(r);
+        if (now)
+          for (const nlohmann::json& r : rows)
+            if (row_resolution(r) == res) all.push_back(r);
       }
     }
     nlohmann::json table = {{"source", "Xiao & Yang 2006, section 4.1, Table 1 (Taylor bar); "
@@ -211,6 +216,14 @@ private:
   }
 
   // the resolution a row of paper_numbers.json belongs to: its "(coarse" ... in the quantity
+  // the model of a row: "(paper, full model)"; the quarter's rows name none
+  static std::string row_model(const nlohmann::json& row) {
+    const std::string q = row.value("quantity", std::string());
+    for (const char* model : {"full", "unfolded"})
+      if (q.find(std::string(", ") + model + " model") != std::string::npos) return model;
+    return "quarter";
+  }
+
   static std::string row_resolution(const nlohmann::json& row) {
     const std::string q = row.value("quantity", std::string());
     for (const char* res : {"coarse", "paper", "fine"})
@@ -236,8 +249,11 @@ private:
     const bool main_method = method.rfind("Lagrangian kernel, stress", 0) == 0;
     const std::string when =
         status == "finished" ? "" : ", at t = " + num(s["final_time_s"].get<double>()) + " s";
+    const std::string model = m["model"].get<std::string>();
     auto add = [&](std::string q, const std::string& unit, nlohmann::json paper, double ours,
                    const std::string& note) {
+      if (model != "quarter")
+        q.insert(q.size() - 1, ", " + model + " model");              // "(paper, full model)"
       if (!main_method) q.insert(q.size() - 1, ", " + method + when); // "(coarse, ...)"
       rows.push_back({{"quantity", q},
                       {"unit", unit},

@@ -10,6 +10,7 @@ add_library(mfstab_core
   mfstab/particle_model.cpp
   mfstab/neighbour_search.cpp
   mfstab/finite_element_mapping.cpp
+  mfstab/mesh_unfolding.cpp
   mfstab/gmsh_reader.cpp
   mfstab/arrangement.cpp
   mfstab/discretisation.cpp

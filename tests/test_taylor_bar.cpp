@@ -186,6 +186,56 @@ TEST_CASE("the coarse quarter Taylor bar: energy balance, symmetry planes, plast
         Approx(t["impact_face_radius_mm"].get<double>()).epsilon(0.15)); // another mesh
 }
 
+TEST_CASE("the quarter bar with mirror particles moves as the whole bar on its unfolded mesh",
+          "[taylor][mirror]") {
+  // The whole bar on the quarter's mesh and its three mirror images, against the quarter with
+  // mirror particles at its planes: the same step (the whole bar's own estimate is larger, it
+  // has the antisymmetric modes too) and the same wall; after the impact and the onset of plastic
+  // flow the quarter's particles sit where the whole bar's first particles (the quarter's own
+  // nodes) sit, to round-off. Without the mirror particles they do not.
+  const RunSettings rs = read_run(taylor(1.0), "unused");
+  nlohmann::json info;
+  SceneSetup<3> quarter = setup_taylor_bar(taylor(1.0), rs, info);
+  RunSettings fixed = rs;
+  fixed.dt = quarter.dt;
+  SceneSetup<3> whole = setup_taylor_bar(taylor(1.0, {"taylor.model=\"unfolded\""}), fixed, info);
+  SceneSetup<3> one_sided =
+      setup_taylor_bar(taylor(1.0, {"taylor.mirror_particles=false"}), fixed, info);
+  REQUIRE(whole.dt == quarter.dt);
+  const std::size_t n = quarter.system->force().model().num_particles();
+  REQUIRE(whole.system->force().model().num_particles() > 2 * n);
+  const double h = quarter.system->force().model().spacing;
+  auto advance = [&](SceneSetup<3>& st, int steps) {
+    LeapfrogState x = st.initial;
+    const Leapfrog lf(st.dt);
+    lf.start(*st.system, x);
+    for (int k = 0; k < steps; ++k) { // the run loop's step: shorter where a point is crushed
+      lf.advance(*st.system, x, st.dt * std::min(1.0, st.system->smallest_stretch()));
+      st.system->accept_step();
+    }
+    return x;
+  };
+  const int steps = 400;
+  const LeapfrogState xq = advance(quarter, steps), xw = advance(whole, steps),
+                      xo = advance(one_sided, steps);
+  double worst = 0.0, one_sided_worst = 0.0, moved = 0.0;
+  for (std::size_t I = 0; I < n; ++I) {
+    worst = std::max(worst, (xq.x.segment<3>(3 * I) - xw.x.segment<3>(3 * I)).norm() / h);
+    one_sided_worst =
+        std::max(one_sided_worst, (xo.x.segment<3>(3 * I) - xw.x.segment<3>(3 * I)).norm() / h);
+    moved = std::max(moved, (xq.x.segment<3>(3 * I) - quarter.initial.x.segment<3>(3 * I)).norm());
+  }
+  double eps_p = 0.0;
+  for (std::size_t q = 0; q < quarter.system->force().model().quadrature.size(); ++q)
+    eps_p = std::max(eps_p, quarter.system->equivalent_plastic_strain(q));
+  INFO("t = " << xq.t << " s, largest displacement " << moved / h << " h, eps_p " << eps_p
+              << ", quarter - whole " << worst << " h, one-sided - whole " << one_sided_worst
+              << " h");
+  CHECK(eps_p > 0.2); // the face has yielded
+  CHECK(worst < 1e-9);
+  CHECK(one_sided_worst > 1e-3);
+}
+
 TEST_CASE("an interrupted Taylor bar resumes to bit-identical results (history in checkpoints)",
           "[taylor]") {
   const std::string whole = temp_dir("whole"), part = temp_dir("part");

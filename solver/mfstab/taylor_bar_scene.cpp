@@ -3,6 +3,7 @@
 #include "mfstab/gmsh_reader.hpp"
 #include "mfstab/history_material.hpp"
 #include "mfstab/input_checks.hpp"
+#include "mfstab/mesh_unfolding.hpp"
 #include "mfstab/time_step_choice.hpp"
 
 #include <algorithm>
@@ -91,10 +92,13 @@ std::vector<SurfacePoint> first_order_points(const InternalForce<3>& force,
     SurfacePoint p;
     p.X = X;
     std::vector<Vec3> offsets;
-    search.for_each_within(p.X, [&](int j, const Vec3& d, const Eigen::Matrix<int, 3, 1>&) {
-      p.particle.push_back(j);
-      offsets.push_back(d);
-    });
+    m.mirrors.for_each_neighbour(
+        search, p.X, m.X, 1e-6 * m.spacing,
+        [&](int j, const Vec3& d, const Eigen::Matrix<int, 3, 1>&, unsigned mask) {
+          p.particle.push_back(j);
+          p.mirror.push_back(static_cast<unsigned char>(mask));
+          offsets.push_back(d);
+        });
     const KernelAtPoint<3, double> k = evaluate_kernel<3, double>(
         offsets, force.settings().weight, force.support_radius(), GradientKind::corrected);
     Vec3 centre = Vec3::Zero(); // sum_K w_K X_K - X
@@ -105,6 +109,15 @@ std::vector<SurfacePoint> first_order_points(const InternalForce<3>& force,
     out.push_back(std::move(p));
   }
   return out;
+}
+
+Vec3 SurfacePoint::approximation(const Eigen::VectorXd& x, const MirrorPlanes<3>& planes) const {
+  Vec3 xh = Vec3::Zero();
+  for (std::size_t k = 0; k < particle.size(); ++k) {
+    const Vec3 xk = x.segment<3>(3 * particle[k]);
+    xh += phi[k] * (mirror[k] != 0 ? planes.reflect_point(xk, mirror[k]) : xk);
+  }
+  return xh;
 }
 
 std::vector<SurfacePoint> taylor_surface_points(const InternalForce<3>& force, double R,
@@ -138,20 +151,16 @@ void TaylorBarObserver::record(const LeapfrogState& s, const ParticleSystem<3>& 
   for (Eigen::Index I = 0; I < n; ++I)
     max_radius = std::max(max_radius, std::hypot(s.x(3 * I), s.x(3 * I + 1)));
   surface_radius = 0.0, face_radius = 0.0;
+  const MirrorPlanes<3>& planes = sys.force().model().mirrors;
   for (const SurfacePoint& p : rim) {
-    double x = 0.0, y = 0.0; // x^h(X) = sum_J phi_J x_J
-    for (std::size_t k = 0; k < p.particle.size(); ++k)
-      x += p.phi[k] * s.x(3 * p.particle[k]), y += p.phi[k] * s.x(3 * p.particle[k] + 1);
-    const double r = std::hypot(x, y);
+    const Vec3 xh = p.approximation(s.x, planes); // x^h(X) = sum_J phi_J x_J
+    const double r = std::hypot(xh(0), xh(1));
     surface_radius = std::max(surface_radius, r);
     if (p.X(2) == wall_reference) face_radius = std::max(face_radius, r);
   }
   // the particles' scatter about the approximation: |x_I - x^h(X_I)| / h
   auto scatter = [&](std::size_t I) {
-    const SurfacePoint& p = at_particles[I];
-    Vec3 xh = Vec3::Zero();
-    for (std::size_t k = 0; k < p.particle.size(); ++k)
-      xh += p.phi[k] * s.x.segment<3>(3 * p.particle[k]);
+    const Vec3 xh = at_particles[I].approximation(s.x, planes);
     return (s.x.segment<3>(3 * I) - xh).norm() / h;
   };
   double sum_face = 0.0, sum_all = 0.0;
@@ -306,10 +315,13 @@ std::vector<std::pair<std::string, std::string>> TaylorBarObserver::files() cons
 SceneSetup<3> setup_taylor_bar(const Scene& s, const RunSettings& rs, nlohmann::json& info) {
   DiscretisationSpec spec = read_discretisation(s, 3);
   const std::string resolution = s.text("taylor.resolution", "coarse");
+  // quarter: two symmetry planes; full: the whole bar on its own mesh; unfolded: the whole bar on
+  // the quarter's mesh and its three mirror images (mesh_unfolding.hpp), which the quarter with
+  // mirror particles must equal under symmetric motion
   const std::string model_kind = s.text("taylor.model", "quarter");
-  if (model_kind != "quarter" && model_kind != "full")
-    throw InvalidInput("taylor.model = '" + model_kind + "': allowed are quarter, full");
-  const bool quarter = model_kind == "quarter";
+  if (model_kind != "quarter" && model_kind != "full" && model_kind != "unfolded")
+    throw InvalidInput("taylor.model = '" + model_kind + "': allowed are quarter, full, unfolded");
+  const bool quarter = model_kind == "quarter", unfolded = model_kind == "unfolded";
   const double h_mesh = s.number("taylor.element_size", 0.0) > 0.0
                             ? s.number("taylor.element_size", 0.0)
                             : taylor_bar_element_size(resolution);
@@ -335,10 +347,13 @@ SceneSetup<3> setup_taylor_bar(const Scene& s, const RunSettings& rs, nlohmann::
   const std::string geo = resolve(s, s.text("mesh.geo", "../meshes/taylor_bar.geo"));
   const std::string cache = s.text("mesh.cache", "out/meshes");
   const std::string gmsh = s.text("mesh.gmsh", "gmsh");
-  if (msh.empty()) msh = generate_mesh(gmsh, geo, h_mesh, quarter, cache);
+  if (msh.empty()) msh = generate_mesh(gmsh, geo, h_mesh, quarter || unfolded, cache);
   if (gmsh_dimension(msh) != 3)
     throw InvalidInput("mesh '" + msh + "' holds no tetrahedra: the Taylor bar needs a 3D mesh");
-  const SimplexMesh<3> mesh = read_gmsh<3>(msh);
+  MirrorPlanes<3> quarter_planes;
+  quarter_planes.mirrored = {true, true, false};
+  SimplexMesh<3> mesh = read_gmsh<3>(msh);
+  if (unfolded) mesh = unfold_mesh<3>(mesh, quarter_planes, 1e-6 * h_mesh);
   require_memory(double(mesh.nodes.size() + mesh.elements.size()) * bytes_per_particle(3),
                  "the mesh '" + msh + "'");
   const double h = mean_edge_length<3>(mesh);
@@ -356,6 +371,11 @@ SceneSetup<3> setup_taylor_bar(const Scene& s, const RunSettings& rs, nlohmann::
       if (q.is_stress_point()) qs.push_back({q.X, q.volume / parent_centroid_fraction(3), -1});
     model.quadrature = qs;
   }
+  // the quarter's symmetry planes X = 0 and Y = 0 by mirror particles (mirror_planes.hpp): the
+  // kernels there two-sided as in the whole bar; taylor.mirror_particles = false leaves them
+  // one-sided, as at a free surface (the README's comparison)
+  const bool mirrors = s.boolean("taylor.mirror_particles", true) && quarter;
+  if (mirrors) model.mirrors = quarter_planes;
   double z_min = INFINITY, z_max = -INFINITY;
   for (const Vec3& X : model.X)
     z_min = std::min(z_min, X(2)), z_max = std::max(z_max, X(2));
@@ -411,6 +431,7 @@ SceneSetup<3> setup_taylor_bar(const Scene& s, const RunSettings& rs, nlohmann::
   info["taylor_bar_model"] = {
       {"resolution", resolution},
       {"model", model_kind},
+      {"mirror_particles", mirrors},
       {"mesh", msh},
       {"element_size_m", h_mesh},
       {"mean_edge_length_m", h},

@@ -43,10 +43,15 @@ namespace mfstab {
 /// x^h(X) = sum_J phi_J x_J, phi_J = w_J + g~_J . (X - sum_K w_K X_K), the Shepard functions w_J and
 /// corrected gradients g~_J of the Lagrangian kernel at X (kernel.hpp): x^h reproduces every
 /// linear field, x^h(X) = F X + c for x_J = F X_J + c, and its gradient is the method's F (eq. 15).
+/// Beside symmetry planes the neighbours include mirror images (mirror_planes.hpp): entry k is
+/// then R_m x_J with mask mirror[k].
 struct SurfacePoint {
   Vec3 X;
   std::vector<int> particle;
   std::vector<double> phi;
+  std::vector<unsigned char> mirror; // per entry, 0 = the particle itself
+  /// x^h(X) = sum_k phi_k x_k for the particles' stacked positions x (m).
+  Vec3 approximation(const Eigen::VectorXd& x, const MirrorPlanes<3>& planes) const;
 };
 
 struct TaylorBarObserver : Observer<3> {

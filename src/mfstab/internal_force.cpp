@@ -1,5 +1,6 @@
 #include "mfstab/internal_force.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <exception>
 
@@ -128,7 +129,10 @@ void make_zero_sum(const QuadraturePoint<dim>& qp, ReferenceStencil<dim>& st) {
   for (std::size_t k = 0; k < st.grad.size(); ++k) {
     double phi = st.w[k];
     if (!qp.is_stress_point())
-      phi = (st.particle[k] == qp.particle && st.image[k].isZero()) ? 1.0 : 0.0;
+      phi = (st.particle[k] == qp.particle && st.image[k].isZero() &&
+             (!st.any_mirror || st.mirror[k] == 0))
+                ? 1.0
+                : 0.0;
     st.grad[k] -= phi * G;
   }
   Mat<dim> M = Mat<dim>::Zero();
@@ -157,8 +161,10 @@ InternalForce<dim>::InternalForce(ParticleModel<dim> model, KernelSettings setti
     throw InvalidInput("diffraction exponent lambda = " + num(model_.diffraction_exponent) +
                        ": allowed [1, 10]");
   const double R0 = support_radius();
+  check_mirror_planes();
   // A bent path is never shorter than the straight one: the search within R0 finds them all.
   const NeighbourSearch<dim> search(model_.X, model_.box, R0);
+  const MirrorPlanes<dim>& planes = model_.mirrors;
   stencil_.resize(model_.quadrature.size());
   std::vector<BentDistance<dim>> bent;
   for (std::size_t q = 0; q < model_.quadrature.size(); ++q) {
@@ -166,7 +172,9 @@ InternalForce<dim>::InternalForce(ParticleModel<dim> model, KernelSettings setti
     const Vec<dim>& Xq = model_.quadrature[q].X;
     bent.clear();
     bool any_bent = false;
-    search.for_each_within(Xq, [&](int j, const Vec<dim>& d, const Eigen::Matrix<int, dim, 1>& n) {
+    // the neighbours and, beside symmetry planes, their mirror images (mirror_planes.hpp; not
+    // with cracks, checked above)
+    auto add = [&](int j, const Vec<dim>& d, const Eigen::Matrix<int, dim, 1>& n, unsigned m) {
       BentDistance<dim> path;
       for (const CrackSegment<dim>& c : model_.cracks) {
         if (!crosses<dim>(Xq, d, c)) continue;
@@ -181,11 +189,15 @@ InternalForce<dim>::InternalForce(ParticleModel<dim> model, KernelSettings setti
       st.particle.push_back(j);
       st.image.push_back(n);
       st.offset.push_back(d);
-    });
-    std::vector<double> volumes; // the neighbours' V^0, needed by the SPH gradient only
-    if (settings_.gradient == GradientKind::sph)
+      if (planes.any()) st.mirror.push_back(static_cast<unsigned char>(m));
+      st.any_mirror = st.any_mirror || m != 0;
+    };
+    planes.for_each_neighbour(search, Xq, model_.X, plane_tolerance_, add);
+    std::vector<double> volumes; // the neighbours' V^0, needed by the SPH gradient only; a
+    if (settings_.gradient == GradientKind::sph) // particle on k planes: 2^k V^0 in the whole body
       for (int j : st.particle)
-        volumes.push_back(model_.mass_volume[j]);
+        volumes.push_back(model_.mass_volume[j] *
+                          planes.multiplicity(model_.X[j], plane_tolerance_));
     try {
       KernelAtPoint<dim, double> k =
           evaluate_kernel<dim, double>(st.offset, settings_.weight, R0, settings_.gradient,
@@ -211,14 +223,55 @@ InternalForce<dim>::InternalForce(ParticleModel<dim> model, KernelSettings setti
 }
 
 template <int dim>
+void InternalForce<dim>::check_mirror_planes() {
+  const MirrorPlanes<dim>& planes = model_.mirrors;
+  if (!planes.any()) return;
+  if (periodic_)
+    throw InvalidInput("mirror (symmetry) planes with periodic directions: not offered; use one "
+                       "or the other");
+  if (!model_.cracks.empty())
+    throw InvalidInput("mirror (symmetry) planes with cracks: not offered (a crack's rule would "
+                       "need its mirrored segments)");
+  plane_tolerance_ = 1e-6 * model_.spacing;
+  for (int a = 0; a < dim; ++a) {
+    if (!planes.mirrored[a]) continue;
+    double lo = INFINITY, hi = -INFINITY; // the modelled part lies on one side of the plane
+    for (const Vec<dim>& X : model_.X)
+      lo = std::min(lo, X(a) - planes.position(a)), hi = std::max(hi, X(a) - planes.position(a));
+    if (lo < -plane_tolerance_ && hi > plane_tolerance_)
+      throw InvalidInput("mirror plane X_" + std::to_string(a) + " = " + num(planes.position(a)) +
+                         " m cuts the model (particles from " + num(lo) + " to " + num(hi) +
+                         " m off it): the particles must lie on one side of each symmetry plane");
+  }
+}
+
+template <int dim>
+Vec<dim> InternalForce<dim>::entry_point(const ReferenceStencil<dim>& st, std::size_t k,
+                                         const std::vector<Vec<dim>>& x,
+                                         const Mat<dim>& cell_now) const {
+  const Vec<dim>& xJ = x[st.particle[k]];
+  if (st.any_mirror && st.mirror[k] != 0) return model_.mirrors.reflect_point(xJ, st.mirror[k]);
+  return xJ + cell_now * st.image[k].template cast<double>();
+}
+
+template <int dim>
 void InternalForce<dim>::flatten_stencils() {
   flat_start_.assign(1, 0);
   flat_particle_.clear();
   flat_grad_.clear();
+  flat_sign_.clear();
+  flat_shift_.clear();
+  const MirrorPlanes<dim>& planes = model_.mirrors;
   for (const ReferenceStencil<dim>& st : stencil_) {
     flat_particle_.insert(flat_particle_.end(), st.particle.begin(), st.particle.end());
     flat_grad_.insert(flat_grad_.end(), st.grad.begin(), st.grad.end());
     flat_start_.push_back(flat_particle_.size());
+    if (!planes.any()) continue;
+    for (std::size_t k = 0; k < st.particle.size(); ++k) { // R_m x = S_m x + R_m 0
+      const unsigned m = st.mirror[k];
+      flat_sign_.push_back(MirrorPlanes<dim>::reflect_vector(Vec<dim>(Vec<dim>::Ones()), m));
+      flat_shift_.push_back(planes.reflect_point(Vec<dim>(Vec<dim>::Zero()), m));
+    }
   }
 }
 
@@ -304,13 +357,17 @@ void InternalForce<dim>::assemble(const Configuration<dim>& c, std::vector<Vec<d
     const Mat<dim> cell_now = c.cell_deformation * model_.box.cell;
     auto scatter = [&](long q) { // f_J += G_q g_J, G_q = V_q P_q (eq. 8)
       const Mat<dim> G = Ps[q] * model_.quadrature[q].volume;
-      for (std::size_t k = flat_start_[q]; k < flat_start_[q + 1]; ++k)
-        f[flat_particle_[k]] += G * flat_grad_[k];
-      if (stabilisation_.active() && !stabilisation_.has_matrix()) {
-        const std::vector<int>& J = stencil_[q].particle;
-        stabilise<double>(q, pos, c.x, cell_now, Fs[q],
-                          [&](std::size_t k, const Vec<dim>& fk) { f[J[k]] += fk; });
-      }
+      const ReferenceStencil<dim>& st = stencil_[q];
+      if (!st.any_mirror)
+        for (std::size_t k = flat_start_[q]; k < flat_start_[q + 1]; ++k)
+          f[flat_particle_[k]] += G * flat_grad_[k];
+      else // a mirror image's force acts on its particle as S_m f
+        for (std::size_t k = flat_start_[q]; k < flat_start_[q + 1]; ++k)
+          f[flat_particle_[k]] += flat_sign_[k].cwiseProduct(G * flat_grad_[k]);
+      if (stabilisation_.active() && !stabilisation_.has_matrix())
+        stabilise<double>(q, pos, c.x, cell_now, Fs[q], [&](std::size_t k, const Vec<dim>& fk) {
+          f[st.particle[k]] += to_particle<double>(st, k, fk);
+        });
     };
     // without periodic images: the stabilisation as one sparse product f += K_s u, by rows
     auto stabilise_rows = [&](int parts) {
@@ -406,7 +463,7 @@ std::vector<Vec<dim>> InternalForce<dim>::stabilisation_force(const Configuratio
   std::vector<Vec<dim>> f(model_.X.size(), Vec<dim>::Zero());
   if (!stabilisation_.active()) return f;
   stabilisation_pass(c, [&](std::size_t q, std::size_t k, const Vec<dim>& fk) {
-    f[stencil_[q].particle[k]] += fk;
+    f[stencil_[q].particle[k]] += to_particle<double>(stencil_[q], k, fk);
   });
   return f;
 }

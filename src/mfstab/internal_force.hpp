@@ -116,14 +116,18 @@ struct QuadratureContribution {
   std::vector<Vec<dim, S>> force; // force on each of them (added to f_int)
 };
 
-/// The reference-frame stencil of a quadrature point: neighbours with their periodic images,
-/// Shepard functions (used for slaving stress points) and gradients (Lagrangian kernel; for SPH
-/// gradients the zero-sum g^_J above).
+/// The reference-frame stencil of a quadrature point: neighbours with their periodic or mirror
+/// images, Shepard functions (used for slaving stress points) and gradients (Lagrangian kernel; for
+/// SPH gradients the zero-sum g^_J above).
 template <int dim>
 struct ReferenceStencil {
   std::vector<int> particle;
   std::vector<Eigen::Matrix<int, dim, 1>> image;
-  std::vector<Vec<dim>> offset; // X_J + cell * image - X_q
+  /// Per entry the mirror mask m (mirror_planes.hpp): the entry is particle J's image R_m X_J, its
+  /// force acts on J as S_m f; 0 = the particle itself. Empty unless the model has mirror planes.
+  std::vector<unsigned char> mirror;
+  bool any_mirror = false;      // some entry is a mirror image
+  std::vector<Vec<dim>> offset; // X_J + cell * image - X_q (R_m X_J - X_q for a mirror image)
   std::vector<double> w;
   std::vector<Vec<dim>> grad;
   /// C_q = I - M_q, M_q = sum_J offset_J (x) grad_J: F_q = sum_J (x_J - x_c) (x) grad_J + C_q for
@@ -221,15 +225,21 @@ private:
   std::vector<ReferenceStencil<dim>> stencil_;
   NonAffineStabilisation<dim> stabilisation_;
   Mat<dim> cell_inverse_;
-  bool periodic_ = false; // any periodic direction (else every neighbour image is zero)
+  bool periodic_ = false;        // any periodic direction (else every neighbour image is zero)
+  double plane_tolerance_ = 0.0; // a particle within this of a mirror plane lies on it (m)
   // The stencils' particles and gradients once more, end to end in point order (point q holds
   // entries flat_start_[q] to flat_start_[q + 1]): the solver's passes stream them from memory.
   std::vector<std::size_t> flat_start_;
   std::vector<int> flat_particle_;
   std::vector<Vec<dim>> flat_grad_;
+  // with mirror planes, per entry: the image's position sign * x_J + shift (S_m x_J + 2 p_m)
+  std::vector<Vec<dim>> flat_sign_, flat_shift_;
 
   std::string describe(std::size_t q) const;
   void flatten_stencils(); // flat_* from stencil_
+  /// plane_tolerance_ for the model's mirror planes; InvalidInput for a model on both sides of a
+  /// plane, or with periodic directions or cracks.
+  void check_mirror_planes();
   /// InvalidInput unless c holds one position per particle.
   void require_positions(const Configuration<dim>& c) const;
   /// W_s at c point by point; sink(q, k, f_k) receives the force on point q's k-th neighbour.
@@ -241,6 +251,22 @@ private:
   template <class S, class Positions, class Sink>
   S stabilise(std::size_t q, const Positions& pos, const std::vector<Vec<dim>>& x,
               const Mat<dim>& cell_now, const Mat<dim, S>& F, const Sink& sink) const;
+
+  /// The current position of stencil entry k of st minus the fixed point c (m): its particle's
+  /// position at its periodic image, or reflected to its mirror image.
+  template <class S, class Positions>
+  Vec<dim, S> entry_offset(const ReferenceStencil<dim>& st, std::size_t k, const Positions& pos,
+                           const Mat<dim>& cell_now, const Vec<dim>& c) const;
+  /// The position of entry k as doubles (the fixed point of the sums).
+  Vec<dim> entry_point(const ReferenceStencil<dim>& st, std::size_t k,
+                       const std::vector<Vec<dim>>& x, const Mat<dim>& cell_now) const;
+  /// A force on entry k as it acts on its particle: S_m f for a mirror image, else f.
+  template <class S>
+  static Vec<dim, S> to_particle(const ReferenceStencil<dim>& st, std::size_t k,
+                                 const Vec<dim, S>& f) {
+    if (!st.any_mirror || st.mirror[k] == 0) return f;
+    return MirrorPlanes<dim>::reflect_vector(f, st.mirror[k]);
+  }
 
   /// Lagrangian kernel: F_q (eq. 15, det F > 0 checked) and P_q of point q (the stress half of
   /// contribution; its forces are f_J = V_q P_q g_J, quadrature_forces).
@@ -259,11 +285,12 @@ private:
                                               const std::vector<Vec<dim>>& x,
                                               const Mat<dim>& cell_now) const;
   /// eq. 15 in the current frame, Eulerian kernel: F_q^-1 from the current neighbours nb (images
-  /// img, offsets d_J = x_J - x_q) and their gradients gamma_J.
+  /// img, mirror masks mir, offsets d_J = x_J - x_q) and their gradients gamma_J.
   template <class S>
   Mat<dim, S> eulerian_inverse_deformation_gradient(
       std::size_t q, const std::vector<int>& nb, const std::vector<Eigen::Matrix<int, dim, 1>>& img,
-      const std::vector<Vec<dim, S>>& offsets, const std::vector<Vec<dim, S>>& gamma) const;
+      const std::vector<unsigned char>& mir, const std::vector<Vec<dim, S>>& offsets,
+      const std::vector<Vec<dim, S>>& gamma) const;
   /// eq. 8 for one quadrature point: f_J = G g_J for each gradient g_J.
   template <class S, class Gradient>
   static void quadrature_forces(const Mat<dim, S>& G, const std::vector<Gradient>& grad,
@@ -286,6 +313,11 @@ Vec<dim, S> InternalForce<dim>::quadrature_position(std::size_t q, const Positio
   const Mat<dim> cell_ref = model_.box.cell;
   for (std::size_t k = 0; k < st.particle.size(); ++k) {
     const int J = st.particle[k];
+    if (st.any_mirror && st.mirror[k] != 0) { // x^m - X^m = S_m (x_J - X_J)
+      const Vec<dim, S> u = Vec<dim, S>(pos(J)) - model_.X[J].template cast<S>();
+      x += MirrorPlanes<dim>::reflect_vector(u, st.mirror[k]) * S(st.w[k]);
+      continue;
+    }
     const Vec<dim> shift =
         (cell_now - cell_ref) * st.image[k].template cast<double>() - model_.X[J];
     x += (pos(J) + shift.template cast<S>()) * S(st.w[k]);
@@ -313,6 +345,9 @@ void InternalForce<dim>::contribution(std::size_t q, const Positions& pos,
     if (stabilisation_.active())
       stabilise<S>(q, pos, cfg.x, cell_now, out.F,
                    [&](std::size_t k, const Vec<dim, S>& f) { out.force[k] += f; });
+    if (st.any_mirror) // the forces on mirror images act on their particles
+      for (std::size_t k = 0; k < out.force.size(); ++k)
+        out.force[k] = to_particle<S>(st, k, out.force[k]);
     return;
   }
 
@@ -325,14 +360,22 @@ void InternalForce<dim>::contribution(std::size_t q, const Positions& pos,
     xq_value(a) = value_of(xq(a));
   std::vector<int> nb;
   std::vector<Eigen::Matrix<int, dim, 1>> img;
-  search->for_each_within(xq_value,
-                          [&](int j, const Vec<dim>&, const Eigen::Matrix<int, dim, 1>& n) {
-                            nb.push_back(j);
-                            img.push_back(n);
-                          });
+  std::vector<unsigned char> mir; // mirror images in the current support (mirror_planes.hpp)
+  const MirrorPlanes<dim>& planes = model_.mirrors;
+  planes.for_each_neighbour(
+      *search, xq_value, model_.X, plane_tolerance_,
+      [&](int j, const Vec<dim>&, const Eigen::Matrix<int, dim, 1>& n, unsigned m) {
+        nb.push_back(j);
+        img.push_back(n);
+        mir.push_back(static_cast<unsigned char>(m));
+      });
   std::vector<Vec<dim, S>> offsets(nb.size());
   for (std::size_t k = 0; k < nb.size(); ++k)
-    offsets[k] = pos(nb[k]) + (cell_now * img[k].template cast<double>()).template cast<S>() - xq;
+    offsets[k] =
+        mir[k] != 0
+            ? Vec<dim, S>(planes.reflect_point(Vec<dim, S>(pos(nb[k])), mir[k]) - xq)
+            : Vec<dim, S>(pos(nb[k]) +
+                          (cell_now * img[k].template cast<double>()).template cast<S>() - xq);
   KernelAtPoint<dim, S> kern;
   try {
     kern = evaluate_kernel<dim, S>(offsets, settings_.weight, current_support_radius(Fbox),
@@ -341,7 +384,8 @@ void InternalForce<dim>::contribution(std::size_t q, const Positions& pos,
     throw DegenerateDiscretisation(std::string(e.what()) + ", at " + describe(q) +
                                    " (current x = " + format_point(xq_value) + ")");
   }
-  const Mat<dim, S> Finv = eulerian_inverse_deformation_gradient<S>(q, nb, img, offsets, kern.grad);
+  const Mat<dim, S> Finv =
+      eulerian_inverse_deformation_gradient<S>(q, nb, img, mir, offsets, kern.grad);
   if (!(value_of(Finv.determinant()) > 0.0))
     throw DegenerateDiscretisation("det F^-1 = " + num(value_of(Finv.determinant())) + " at " +
                                    describe(q) + ": must be positive");
@@ -352,6 +396,8 @@ void InternalForce<dim>::contribution(std::size_t q, const Positions& pos,
   const Mat<dim, S> G = (out.P * out.F.transpose()) * S(qp.volume);
   out.particle = nb;
   quadrature_forces<S>(G, kern.grad, out.force);
+  for (std::size_t k = 0; k < nb.size(); ++k)
+    if (mir[k] != 0) out.force[k] = MirrorPlanes<dim>::reflect_vector(out.force[k], mir[k]);
 }
 
 template <int dim>
@@ -393,13 +439,28 @@ S InternalForce<dim>::stabilise(std::size_t q, const Positions& pos, const std::
   const ReferenceStencil<dim>& st = stencil_[q];
   // positions relative to the first neighbour, as in lagrangian_deformation_gradient, so that
   // F = sum_k y_k (x) g_k with the same round-off
-  const Vec<dim> c = x[st.particle[0]] + cell_now * st.image[0].template cast<double>();
+  const Vec<dim> c = entry_point(st, 0, x, cell_now);
+  const std::size_t flat = flat_start_[q];
   auto y = [&](std::size_t k) -> Vec<dim, S> {
-    if (!periodic_) return Vec<dim, S>(pos(st.particle[k]) - c.template cast<S>());
-    const Vec<dim> shift = cell_now * st.image[k].template cast<double>() - c;
-    return Vec<dim, S>(pos(st.particle[k]) + shift.template cast<S>());
+    if (periodic_) return entry_offset<S>(st, k, pos, cell_now, c);
+    const Vec<dim, S> xJ = pos(st.particle[k]);
+    if (!st.any_mirror) return Vec<dim, S>(xJ - c.template cast<S>());
+    return Vec<dim, S>(xJ.cwiseProduct(flat_sign_[flat + k].template cast<S>()) +
+                       (flat_shift_[flat + k] - c).template cast<S>());
   };
   return stabilisation_.template point<S>(q, st, F, y, sink);
+}
+
+template <int dim>
+template <class S, class Positions>
+Vec<dim, S> InternalForce<dim>::entry_offset(const ReferenceStencil<dim>& st, std::size_t k,
+                                             const Positions& pos, const Mat<dim>& cell_now,
+                                             const Vec<dim>& c) const {
+  const Vec<dim, S> xJ = pos(st.particle[k]);
+  if (st.any_mirror && st.mirror[k] != 0)
+    return Vec<dim, S>(model_.mirrors.reflect_point(xJ, st.mirror[k]) - c.template cast<S>());
+  const Vec<dim> shift = cell_now * st.image[k].template cast<double>() - c;
+  return Vec<dim, S>(xJ + shift.template cast<S>());
 }
 
 template <int dim>
@@ -411,18 +472,21 @@ Mat<dim, S> InternalForce<dim>::lagrangian_deformation_gradient(std::size_t q, c
   // F = I + sum_J (u_J - u_q) (x) g_J = sum_J (x_J + image - c) (x) g_J + C_q (eq. 15): c (any
   // constant, here the first neighbour) drops out since sum_J g_J = 0, and keeps round-off
   // independent of the distance to the origin.
-  const Vec<dim> c = x[st.particle[0]] + cell_now * st.image[0].template cast<double>();
+  const Vec<dim> c = entry_point(st, 0, x, cell_now);
   if constexpr (std::is_same_v<S, double>) {
-    if (!periodic_) { // the solver's path without images: the same sum, accumulated in registers
+    if (!periodic_) { // the solver's path without periodic images: the same sum, accumulated in
+                      // registers (mirror images: x = sign * x_J + shift)
       std::array<double, dim * dim> a;
       for (int i = 0; i < dim; ++i)
         for (int j = 0; j < dim; ++j)
           a[i * dim + j] = st.deformation_offset(i, j);
+      const bool mirrored = st.any_mirror;
       for (std::size_t k = flat_start_[q]; k < flat_start_[q + 1]; ++k) {
         const Vec<dim>& xJ = pos(flat_particle_[k]);
         const Vec<dim>& g = flat_grad_[k];
         for (int i = 0; i < dim; ++i) {
-          const double d = xJ(i) - c(i);
+          const double d =
+              mirrored ? flat_sign_[k](i) * xJ(i) + flat_shift_[k](i) - c(i) : xJ(i) - c(i);
           for (int j = 0; j < dim; ++j)
             a[i * dim + j] += d * g(j);
         }
@@ -435,11 +499,8 @@ Mat<dim, S> InternalForce<dim>::lagrangian_deformation_gradient(std::size_t q, c
     }
   }
   Mat<dim, S> F = st.deformation_offset.template cast<S>();
-  for (std::size_t k = 0; k < st.particle.size(); ++k) {
-    const Vec<dim> shift = cell_now * st.image[k].template cast<double>() - c;
-    F += (pos(st.particle[k]) + shift.template cast<S>()) *
-         st.grad[k].template cast<S>().transpose();
-  }
+  for (std::size_t k = 0; k < st.particle.size(); ++k)
+    F += entry_offset<S>(st, k, pos, cell_now, c) * st.grad[k].template cast<S>().transpose();
   return F;
 }
 
@@ -447,7 +508,8 @@ template <int dim>
 template <class S>
 Mat<dim, S> InternalForce<dim>::eulerian_inverse_deformation_gradient(
     std::size_t q, const std::vector<int>& nb, const std::vector<Eigen::Matrix<int, dim, 1>>& img,
-    const std::vector<Vec<dim, S>>& offsets, const std::vector<Vec<dim, S>>& gamma) const {
+    const std::vector<unsigned char>& mir, const std::vector<Vec<dim, S>>& offsets,
+    const std::vector<Vec<dim, S>>& gamma) const {
   // F^-1 = I - sum_J (u_J - u_q) (x) gamma_J = I + sum_J (dX_J - d_J) (x) gamma_J (eq. 15 in the
   // current frame), with dX_J = X_J + reference image - X_q and d_J = x_J - x_q; for corrected
   // gradients sum_J d_J (x) gamma_J = I, leaving F^-1 = sum_J dX_J (x) gamma_J.
@@ -456,7 +518,10 @@ Mat<dim, S> InternalForce<dim>::eulerian_inverse_deformation_gradient(
   Mat<dim, S> Finv = Mat<dim, S>::Constant(S(0.0));
   if (!corrected) Finv = Mat<dim, S>::Identity();
   for (std::size_t k = 0; k < nb.size(); ++k) {
-    const Vec<dim> dX = model_.X[nb[k]] + model_.box.cell * img[k].template cast<double>() - qp.X;
+    const Vec<dim> XJ =
+        mir[k] != 0 ? model_.mirrors.reflect_point(model_.X[nb[k]], mir[k])
+                    : Vec<dim>(model_.X[nb[k]] + model_.box.cell * img[k].template cast<double>());
+    const Vec<dim> dX = XJ - qp.X;
     if (corrected)
       Finv += dX.template cast<S>() * gamma[k].transpose();
     else

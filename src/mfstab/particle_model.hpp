@@ -9,6 +9,7 @@
 // volumes.
 #pragma once
 
+#include "mfstab/mirror_planes.hpp"
 #include "mfstab/types.hpp"
 
 #include <array>
@@ -94,6 +95,8 @@ struct ParticleModel {
   std::vector<CrackSegment<dim>> cracks; // 2D, Lagrangian kernel
   CrackRule crack_rule = CrackRule::visibility;
   double diffraction_exponent = 1.0; // lambda of the diffraction rule, in [1, 10]
+  /// Symmetry planes by mirror particles (mirror_planes.hpp; not with periodic directions or cracks).
+  MirrorPlanes<dim> mirrors;
 
   std::size_t num_particles() const { return X.size(); }
   /// Sum of the quadrature volumes (m^dim); equals the body's volume for a consistent model.

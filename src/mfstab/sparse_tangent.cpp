@@ -153,9 +153,14 @@ const Eigen::SparseMatrix<double>& LagrangianTangent<dim>::assemble(const Config
       for (std::size_t k = 0; k < nb; ++k)
         for (int a = 0; a < dim; ++a)
           for (int b = 0; b < dim; ++b, ++i)
-            if (place_[i] >= 0)
-              value[place_[i]] += V * block_entry<dim>(st, H, j, k, a, b) +
-                                  (a == b && !S.empty() ? S[j * nb + k] : 0.0);
+            if (place_[i] >= 0) {
+              // mirror images (mirror_planes.hpp): x_j - X_j = S_j (x_J - X_J), f_J = S_j f_j
+              const double sign = st.any_mirror ? MirrorPlanes<dim>::sign(st.mirror[j], a) *
+                                                      MirrorPlanes<dim>::sign(st.mirror[k], b)
+                                                : 1.0;
+              value[place_[i]] += sign * (V * block_entry<dim>(st, H, j, k, a, b) +
+                                          (a == b && !S.empty() ? S[j * nb + k] : 0.0));
+            }
   }
   return K_;
 }

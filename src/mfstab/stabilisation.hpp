@@ -29,12 +29,17 @@
 //   S_jk = c_q sum_J N_J c_qJj c_qJk
 //        = c_q (N_j delta_jk - N_j N_k - N_j g_k.d_j - N_k g_j.d_k + g_j . M_q g_k),
 // M_q = sum_J N_J d_J (x) d_J, c_q = alpha G V_q / R0^2, uses sum_J N_J = 1, sum_J N_J d_J = 0.
+// Mirror images (mirror_planes.hpp): entry j at particle J with mask m_j has x_j - X_j =
+// S_j (x_J - X_J) and passes its force on as S_j f_j, so the block adds
+// S_jk sign_a(m_j) sign_a(m_k) to component a of K_JK: one matrix per component then.
 #pragma once
 
 #include "mfstab/types.hpp"
 
 #include <Eigen/Sparse>
 
+#include <array>
+#include <stdexcept>
 #include <vector>
 
 namespace mfstab {
@@ -123,46 +128,80 @@ public:
   }
 
   /// Assembles K (n_particles x n_particles) from the points' blocks; the stencils' `particle`
-  /// names the rows and columns. For a model without periodic images only.
+  /// names the rows and columns, their `mirror` masks the signs (one K per component if any
+  /// entry is a mirror image). For a model without periodic images only.
   template <class Stencil>
   void assemble_matrix(const std::vector<Stencil>& stencils, std::size_t n_particles) {
+    bool mirrored = false;
+    for (const Stencil& st : stencils)
+      mirrored = mirrored || st.any_mirror;
+    const int parts = mirrored ? dim : 1;
     const Eigen::Index n = Eigen::Index(n_particles);
-    Eigen::SparseMatrix<double, Eigen::RowMajor> K(n, n);
-    std::vector<Eigen::Triplet<double>> t;
+    std::vector<Eigen::SparseMatrix<double, Eigen::RowMajor>> K(parts);
+    std::vector<std::vector<Eigen::Triplet<double>>> t(parts);
+    for (int a = 0; a < parts; ++a)
+      K[a].resize(n, n);
     auto flush = [&] { // batches bound the triplets' memory
-      Eigen::SparseMatrix<double, Eigen::RowMajor> part(n, n);
-      part.setFromTriplets(t.begin(), t.end());
-      K += part;
-      t.clear();
+      for (int a = 0; a < parts; ++a) {
+        Eigen::SparseMatrix<double, Eigen::RowMajor> part(n, n);
+        part.setFromTriplets(t[a].begin(), t[a].end());
+        K[a] += part;
+        t[a].clear();
+      }
     };
     for (std::size_t q = 0; q < stencils.size(); ++q) {
-      const std::vector<double> S = point_block(q, stencils[q]);
-      const std::size_t nb = stencils[q].w.size();
+      const Stencil& st = stencils[q];
+      const std::vector<double> S = point_block(q, st);
+      const std::size_t nb = st.w.size();
       for (std::size_t j = 0; j < nb; ++j)
         for (std::size_t k = 0; k < nb; ++k)
-          t.emplace_back(stencils[q].particle[j], stencils[q].particle[k], S[j * nb + k]);
-      if (t.size() > 4000000) flush();
+          for (int a = 0; a < parts; ++a) {
+            double sign = 1.0;
+            if (st.any_mirror && ((st.mirror[j] ^ st.mirror[k]) >> a & 1u)) sign = -1.0;
+            t[a].emplace_back(st.particle[j], st.particle[k], sign * S[j * nb + k]);
+          }
+      if (t[0].size() > 4000000) flush();
     }
     flush();
-    K.makeCompressed();
+    for (int a = 0; a < parts; ++a) {
+      K[a].makeCompressed();
+      if (K[a].nonZeros() != K[0].nonZeros()) // setFromTriplets keeps explicit zeros: one pattern
+        throw std::logic_error("stabilisation: the components' patterns differ");
+    }
     matrix_ = std::move(K);
   }
-  /// K, empty unless assemble_matrix() was called.
-  const Eigen::SparseMatrix<double, Eigen::RowMajor>& matrix() const { return matrix_; }
-  bool has_matrix() const { return matrix_.rows() > 0; }
+  bool has_matrix() const { return !matrix_.empty(); }
 
   /// f_I += sum_J K_IJ u_J for the rows lo <= I < hi (u_J = x_J - X_J; each row summed in its
   /// stored order, so any split of the rows gives the same bits).
   template <class Vectors>
   void add_matrix_forces(const std::vector<Vec<dim>>& x, const std::vector<Vec<dim>>& X, Vectors& f,
                          Eigen::Index lo, Eigen::Index hi) const {
-    const int* outer = matrix_.outerIndexPtr();
-    const int* inner = matrix_.innerIndexPtr();
-    const double* value = matrix_.valuePtr();
+    if (matrix_.size() == 1) { // one scalar K for every component
+      const int* outer = matrix_[0].outerIndexPtr();
+      const int* inner = matrix_[0].innerIndexPtr();
+      const double* value = matrix_[0].valuePtr();
+      for (Eigen::Index I = lo; I < hi; ++I) {
+        Vec<dim> s = Vec<dim>::Zero();
+        for (int p = outer[I]; p < outer[I + 1]; ++p)
+          s += value[p] * (x[inner[p]] - X[inner[p]]);
+        f[I] += s;
+      }
+      return;
+    }
+    // mirror images: K per component, on one pattern (the same triplets' places for each)
+    const int* outer = matrix_[0].outerIndexPtr();
+    const int* inner = matrix_[0].innerIndexPtr();
+    std::array<const double*, dim> value;
+    for (int a = 0; a < dim; ++a)
+      value[a] = matrix_[a].valuePtr();
     for (Eigen::Index I = lo; I < hi; ++I) {
       Vec<dim> s = Vec<dim>::Zero();
-      for (int p = outer[I]; p < outer[I + 1]; ++p)
-        s += value[p] * (x[inner[p]] - X[inner[p]]);
+      for (int p = outer[I]; p < outer[I + 1]; ++p) {
+        const Vec<dim> u = x[inner[p]] - X[inner[p]];
+        for (int a = 0; a < dim; ++a)
+          s(a) += value[a][p] * u(a);
+      }
       f[I] += s;
     }
   }
@@ -184,7 +223,7 @@ private:
   double alpha_ = 0.0;
   std::vector<double> coef_;
   std::vector<Vec<dim>> centroid_;
-  Eigen::SparseMatrix<double, Eigen::RowMajor> matrix_;
+  std::vector<Eigen::SparseMatrix<double, Eigen::RowMajor>> matrix_; // one, or one per component
 };
 
 } // namespace mfstab

@@ -58,18 +58,30 @@ std::vector<int> quadrature_sources(const InternalForce<dim>& force, std::size_t
                                     const NeighbourSearch<dim>* search) {
   const ParticleModel<dim>& m = force.model();
   const ReferenceStencil<dim>& st = force.stencil(q);
-  if (force.settings().frame == KernelFrame::lagrangian) return st.particle;
   std::vector<int> dofs;
+  auto add = [&](int j) { // once each (a particle and its mirror images are one unknown)
+    if (std::find(dofs.begin(), dofs.end(), j) == dofs.end()) dofs.push_back(j);
+  };
+  if (force.settings().frame == KernelFrame::lagrangian) {
+    if (!st.any_mirror) return st.particle;
+    for (int j : st.particle)
+      add(j);
+    return dofs;
+  }
   if (m.quadrature[q].is_stress_point())
-    dofs = st.particle;
+    for (int j : st.particle)
+      add(j);
   else
     dofs.push_back(m.quadrature[q].particle);
   auto value_pos = [&](int J) -> const Vec<dim>& { return c.x[J]; };
   const Vec<dim> xq =
       force.template quadrature_position<double>(q, value_pos, c.cell_deformation * m.box.cell);
-  search->for_each_within(xq, [&](int j, const Vec<dim>&, const Eigen::Matrix<int, dim, 1>&) {
-    if (std::find(dofs.begin(), dofs.end(), j) == dofs.end()) dofs.push_back(j);
-  });
+  search->for_each_within(
+      xq, [&](int j, const Vec<dim>&, const Eigen::Matrix<int, dim, 1>&) { add(j); });
+  for (unsigned mask : m.mirrors.masks()) // the Eulerian kernel's current mirror images
+    search->for_each_within(
+        m.mirrors.reflect_point(xq, mask),
+        [&](int j, const Vec<dim>&, const Eigen::Matrix<int, dim, 1>&) { add(j); });
   return dofs;
 }
 
