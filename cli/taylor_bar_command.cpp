@@ -101,9 +101,14 @@ public:
       for (const char* res : {"coarse", "paper", "fine"}) {
         const bool now =
             std::find(resolutions_.begin(), resolutions_.end(), res) != resolutions_.end();
+        auto run_now =
+            [&](const nlohmann::json& old_row) { // this invocation's resolution and model
+              for (const nlohmann::json& r : rows)
+                if (row_resolution(r) == res && row_model(r) == row_model(old_row)) return true;
+              return false;
+            };
         for (const nlohmann::json& r : kept)
-          if (r.is_object() && row_resolution(r) == res && !(now && row_model(r) == model_))
-            all.push_back(r);
+          if (r.is_object() && row_resolution(r) == res && !(now && run_now(r))) all.push_back(r);
         if (now)
           for (const nlohmann::json& r : rows)
             if (row_resolution(r) == res) all.push_back(r);
@@ -176,7 +181,9 @@ private:
       scene.set("discretisation.stabilisation=0");
     for (const std::string& a : sets_)
       scene.set(a);
-    const std::string tag = res + "_" + model_ + (kernel == "lagrangian" ? "" : "_" + kernel) +
+    const bool one_sided = model_ == "quarter" && !scene.boolean("taylor.mirror_particles", true);
+    const std::string tag = res + "_" + model_ + (one_sided ? "_one_sided" : "") +
+                            (kernel == "lagrangian" ? "" : "_" + kernel) +
                             (integration == "nodal" ? "_nodal" : "");
     RunOptions opt;
     opt.output_dir = dir_ + "/runs/" + tag;
@@ -216,10 +223,10 @@ private:
   }
 
   // the resolution a row of paper_numbers.json belongs to: its "(coarse" ... in the quantity
-  // the model of a row: "(paper, full model)"; the quarter's rows name none
+  // the model of a row: "(paper, full model)"; the quarter's rows (mirror particles) name none
   static std::string row_model(const nlohmann::json& row) {
     const std::string q = row.value("quantity", std::string());
-    for (const char* model : {"full", "unfolded"})
+    for (const char* model : {"full", "unfolded", "one-sided quarter"})
       if (q.find(std::string(", ") + model + " model") != std::string::npos) return model;
     return "quarter";
   }
@@ -249,7 +256,8 @@ private:
     const bool main_method = method.rfind("Lagrangian kernel, stress", 0) == 0;
     const std::string when =
         status == "finished" ? "" : ", at t = " + num(s["final_time_s"].get<double>()) + " s";
-    const std::string model = m["model"].get<std::string>();
+    std::string model = m["model"].get<std::string>();
+    if (model == "quarter" && !m.value("mirror_particles", true)) model = "one-sided quarter";
     auto add = [&](std::string q, const std::string& unit, nlohmann::json paper, double ours,
                    const std::string& note) {
       if (model != "quarter")

@@ -6,6 +6,7 @@
 // without the stabilisation; the stress points move alike, the stabilisation's energy is a
 // quarter; the tangent by automatic differentiation equals the closed form with mirror signs;
 // without the mirrors the same comparison fails (the test has teeth).
+#include "mfstab/mesh_unfolding.hpp"
 #include "mfstab/sparse_tangent.hpp"
 
 #include <catch2/catch.hpp>
@@ -245,13 +246,83 @@ TEST_CASE("mirror planes: the AD tangent equals the closed form with the mirror 
   CHECK((fd - Kdx).norm() < 1e-6 * Kdx.norm());
 }
 
+TEST_CASE("mirror planes: the Eulerian kernel's AD tangent is the derivative of its force",
+          "[mirror]") {
+  // its local unknowns include the current mirror images' particles (tangent.hpp)
+  KernelSettings k;
+  k.frame = KernelFrame::eulerian;
+  const Block<2> whole = lattice_block<2>(3, false, Integration::stress_points);
+  const Block<2> quarter = lattice_block<2>(3, true, Integration::stress_points);
+  const InternalForce<2> fq(quarter.model, k, NeoHookean{2e9, 3e9});
+  const Configuration<2> cq = symmetric_states<2>(whole, quarter, 9).first;
+  const Eigen::SparseMatrix<double> K = assemble_tangent<2>(fq, cq);
+  std::mt19937 rng(4);
+  std::normal_distribution<double> n(0.0, 1.0);
+  Eigen::VectorXd dx(2 * cq.x.size());
+  for (Eigen::Index i = 0; i < dx.size(); ++i)
+    dx(i) = n(rng);
+  const double eps = 1e-9;
+  Configuration<2> plus = cq, minus = cq;
+  for (std::size_t I = 0; I < cq.x.size(); ++I)
+    plus.x[I] += eps * dx.segment<2>(2 * I), minus.x[I] -= eps * dx.segment<2>(2 * I);
+  const std::vector<Vec<2>> fp = fq.assemble(plus), fm = fq.assemble(minus);
+  Eigen::VectorXd fd(dx.size());
+  for (std::size_t I = 0; I < cq.x.size(); ++I)
+    fd.segment<2>(2 * I) = (fp[I] - fm[I]) / (2.0 * eps);
+  const Eigen::VectorXd Kdx = K * dx;
+  REQUIRE(Kdx.norm() > 0.0);
+  CHECK((fd - Kdx).norm() < 1e-6 * Kdx.norm());
+}
+
 TEST_CASE("mirror planes: a model on both sides of a plane, or periodic, is refused", "[mirror]") {
   Block<2> whole = lattice_block<2>(2, false, Integration::nodal);
   whole.model.mirrors.mirrored[0] = true;
   CHECK_THROWS_WITH(InternalForce<2>(whole.model, KernelSettings{}, NeoHookean{}),
                     Catch::Contains("cuts the model") && Catch::Contains("X_0 = 0"));
   Block<2> quarter = lattice_block<2>(2, true, Integration::nodal);
+  Block<2> far = quarter;
+  far.model.mirrors.position(1) = -1e-2; // 10 h below the model: no kernel sees its images
+  CHECK_THROWS_WITH(InternalForce<2>(far.model, KernelSettings{}, NeoHookean{}),
+                    Catch::Contains("X_1 = -0.01") && Catch::Contains("beyond the support"));
+  far.model.mirrors.position(1) = NAN;
+  CHECK_THROWS_WITH(InternalForce<2>(far.model, KernelSettings{}, NeoHookean{}),
+                    Catch::Contains("must be finite"));
   quarter.model.box.periodic[1] = true;
   CHECK_THROWS_WITH(InternalForce<2>(quarter.model, KernelSettings{}, NeoHookean{}),
                     Catch::Contains("periodic"));
+}
+
+TEST_CASE("unfold_mesh: the whole square from its quarter, one orientation, shared plane nodes",
+          "[mirror]") {
+  // the quarter [0, 2] x [0, 2] in 8 triangles -> the whole [-2, 2]^2: 25 nodes, 32 triangles
+  SimplexMesh<2> quarter;
+  for (int j = 0; j <= 2; ++j)
+    for (int i = 0; i <= 2; ++i)
+      quarter.nodes.emplace_back(i, j);
+  for (int j = 0; j < 2; ++j)
+    for (int i = 0; i < 2; ++i) {
+      const int a = 3 * j + i;
+      quarter.elements.push_back({a, a + 1, a + 4});
+      quarter.elements.push_back({a, a + 4, a + 3});
+    }
+  MirrorPlanes<2> planes;
+  planes.mirrored = {true, true};
+  const SimplexMesh<2> whole = unfold_mesh<2>(quarter, planes, 1e-9);
+  CHECK(whole.nodes.size() == 25);
+  REQUIRE(whole.elements.size() == 32);
+  for (std::size_t i = 0; i < quarter.nodes.size(); ++i) // the part's nodes first, in order
+    CHECK(whole.nodes[i] == quarter.nodes[i]);
+  double area = 0.0;
+  for (const auto& e : whole.elements) {
+    const Vec<2> u = whole.nodes[e[1]] - whole.nodes[e[0]],
+                 v = whole.nodes[e[2]] - whole.nodes[e[0]];
+    const double signed_area = 0.5 * (u(0) * v(1) - u(1) * v(0));
+    CHECK(signed_area > 0.0); // every element keeps the part's orientation
+    area += signed_area;
+  }
+  CHECK(area == Approx(16.0));
+  const ParticleModel<2> m = model_from_mesh<2>(whole, Integration::stress_points, 1.0);
+  CHECK(m.quadrature_volume() == Approx(16.0));
+  // a mesh on both sides of a plane is not a part
+  CHECK_THROWS_WITH(unfold_mesh<2>(whole, planes, 1e-9), Catch::Contains("both sides"));
 }

@@ -234,6 +234,23 @@ TEST_CASE("the quarter bar with mirror particles moves as the whole bar on its u
   CHECK(eps_p > 0.2); // the face has yielded
   CHECK(worst < 1e-9);
   CHECK(one_sided_worst > 1e-3);
+  // the approximation x^h (the face radius is measured on it) with the quarter's mirror images is
+  // the whole bar's at the same points: the quarter's rim and every quarter particle
+  std::vector<Vec3> points;
+  for (const SurfacePoint& p : taylor_surface_points(quarter.system->force(), 3.2e-3, 0.0, h, true))
+    points.push_back(p.X);
+  for (std::size_t I = 0; I < n; ++I)
+    points.push_back(quarter.system->force().model().X[I]);
+  const std::vector<SurfacePoint> pq = first_order_points(quarter.system->force(), points),
+                                  pw = first_order_points(whole.system->force(), points);
+  const MirrorPlanes<3>& planes = quarter.system->force().model().mirrors;
+  double worst_xh = 0.0;
+  for (std::size_t i = 0; i < points.size(); ++i)
+    worst_xh = std::max(
+        worst_xh,
+        (pq[i].approximation(xq.x, planes) - pw[i].approximation(xw.x, MirrorPlanes<3>{})).norm() /
+            h);
+  CHECK(worst_xh < 1e-9);
 }
 
 TEST_CASE("an interrupted Taylor bar resumes to bit-identical results (history in checkpoints)",

@@ -238,10 +238,20 @@ void InternalForce<dim>::check_mirror_planes() {
     double lo = INFINITY, hi = -INFINITY; // the modelled part lies on one side of the plane
     for (const Vec<dim>& X : model_.X)
       lo = std::min(lo, X(a) - planes.position(a)), hi = std::max(hi, X(a) - planes.position(a));
+    const std::string plane =
+        "mirror plane X_" + std::to_string(a) + " = " + num(planes.position(a)) + " m";
+    if (!std::isfinite(planes.position(a))) throw InvalidInput(plane + ": must be finite");
     if (lo < -plane_tolerance_ && hi > plane_tolerance_)
-      throw InvalidInput("mirror plane X_" + std::to_string(a) + " = " + num(planes.position(a)) +
-                         " m cuts the model (particles from " + num(lo) + " to " + num(hi) +
+      throw InvalidInput(plane + " cuts the model (particles from " + num(lo) + " to " + num(hi) +
                          " m off it): the particles must lie on one side of each symmetry plane");
+    const double gap = std::min(std::abs(lo), std::abs(hi));
+    if (gap > support_radius())
+      throw InvalidInput(plane + " lies " + num(gap) +
+                         " m from the nearest particle, beyond the "
+                         "support radius R0 = " +
+                         num(support_radius()) +
+                         " m: no kernel would see its images (a plane through the model's face "
+                         "is meant)");
   }
 }
 
@@ -259,19 +269,12 @@ void InternalForce<dim>::flatten_stencils() {
   flat_start_.assign(1, 0);
   flat_particle_.clear();
   flat_grad_.clear();
-  flat_sign_.clear();
-  flat_shift_.clear();
-  const MirrorPlanes<dim>& planes = model_.mirrors;
+  flat_mirror_.clear();
   for (const ReferenceStencil<dim>& st : stencil_) {
     flat_particle_.insert(flat_particle_.end(), st.particle.begin(), st.particle.end());
     flat_grad_.insert(flat_grad_.end(), st.grad.begin(), st.grad.end());
+    flat_mirror_.insert(flat_mirror_.end(), st.mirror.begin(), st.mirror.end()); // or none
     flat_start_.push_back(flat_particle_.size());
-    if (!planes.any()) continue;
-    for (std::size_t k = 0; k < st.particle.size(); ++k) { // R_m x = S_m x + R_m 0
-      const unsigned m = st.mirror[k];
-      flat_sign_.push_back(MirrorPlanes<dim>::reflect_vector(Vec<dim>(Vec<dim>::Ones()), m));
-      flat_shift_.push_back(planes.reflect_point(Vec<dim>(Vec<dim>::Zero()), m));
-    }
   }
 }
 
@@ -363,7 +366,8 @@ void InternalForce<dim>::assemble(const Configuration<dim>& c, std::vector<Vec<d
           f[flat_particle_[k]] += G * flat_grad_[k];
       else // a mirror image's force acts on its particle as S_m f
         for (std::size_t k = flat_start_[q]; k < flat_start_[q + 1]; ++k)
-          f[flat_particle_[k]] += flat_sign_[k].cwiseProduct(G * flat_grad_[k]);
+          f[flat_particle_[k]] +=
+              MirrorPlanes<dim>::reflect_vector(Vec<dim>(G * flat_grad_[k]), flat_mirror_[k]);
       if (stabilisation_.active() && !stabilisation_.has_matrix())
         stabilise<double>(q, pos, c.x, cell_now, Fs[q], [&](std::size_t k, const Vec<dim>& fk) {
           f[st.particle[k]] += to_particle<double>(st, k, fk);

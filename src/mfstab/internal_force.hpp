@@ -232,8 +232,8 @@ private:
   std::vector<std::size_t> flat_start_;
   std::vector<int> flat_particle_;
   std::vector<Vec<dim>> flat_grad_;
-  // with mirror planes, per entry: the image's position sign * x_J + shift (S_m x_J + 2 p_m)
-  std::vector<Vec<dim>> flat_sign_, flat_shift_;
+  // with mirror planes, per entry: its mirror mask (the image R_m x_J; 0 = the particle itself)
+  std::vector<unsigned char> flat_mirror_;
 
   std::string describe(std::size_t q) const;
   void flatten_stencils(); // flat_* from stencil_
@@ -440,13 +440,9 @@ S InternalForce<dim>::stabilise(std::size_t q, const Positions& pos, const std::
   // positions relative to the first neighbour, as in lagrangian_deformation_gradient, so that
   // F = sum_k y_k (x) g_k with the same round-off
   const Vec<dim> c = entry_point(st, 0, x, cell_now);
-  const std::size_t flat = flat_start_[q];
   auto y = [&](std::size_t k) -> Vec<dim, S> {
-    if (periodic_) return entry_offset<S>(st, k, pos, cell_now, c);
-    const Vec<dim, S> xJ = pos(st.particle[k]);
-    if (!st.any_mirror) return Vec<dim, S>(xJ - c.template cast<S>());
-    return Vec<dim, S>(xJ.cwiseProduct(flat_sign_[flat + k].template cast<S>()) +
-                       (flat_shift_[flat + k] - c).template cast<S>());
+    if (periodic_ || st.any_mirror) return entry_offset<S>(st, k, pos, cell_now, c);
+    return Vec<dim, S>(pos(st.particle[k]) - c.template cast<S>());
   };
   return stabilisation_.template point<S>(q, st, F, y, sink);
 }
@@ -481,12 +477,13 @@ Mat<dim, S> InternalForce<dim>::lagrangian_deformation_gradient(std::size_t q, c
         for (int j = 0; j < dim; ++j)
           a[i * dim + j] = st.deformation_offset(i, j);
       const bool mirrored = st.any_mirror;
+      const Vec<dim>& p = model_.mirrors.position;
       for (std::size_t k = flat_start_[q]; k < flat_start_[q + 1]; ++k) {
         const Vec<dim>& xJ = pos(flat_particle_[k]);
         const Vec<dim>& g = flat_grad_[k];
+        const unsigned m = mirrored ? flat_mirror_[k] : 0u;
         for (int i = 0; i < dim; ++i) {
-          const double d =
-              mirrored ? flat_sign_[k](i) * xJ(i) + flat_shift_[k](i) - c(i) : xJ(i) - c(i);
+          const double d = ((m >> i & 1u) ? 2.0 * p(i) - xJ(i) : xJ(i)) - c(i); // (R_m x_J - c)_i
           for (int j = 0; j < dim; ++j)
             a[i * dim + j] += d * g(j);
         }

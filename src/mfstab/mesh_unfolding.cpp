@@ -1,5 +1,8 @@
 #include "mfstab/mesh_unfolding.hpp"
 
+#include <algorithm>
+#include <cmath>
+#include <string>
 #include <utility>
 
 namespace mfstab {
@@ -10,6 +13,17 @@ SimplexMesh<dim> unfold_mesh(const SimplexMesh<dim>& part, const MirrorPlanes<di
   if (part.box.any_periodic())
     throw InvalidInput("unfolding a periodic mesh across symmetry planes: not offered");
   const std::size_t n = part.nodes.size();
+  for (int a = 0; a < dim; ++a) { // the part lies on one side of each plane
+    if (!planes.mirrored[a]) continue;
+    double lo = INFINITY, hi = -INFINITY;
+    for (const Vec<dim>& X : part.nodes)
+      lo = std::min(lo, X(a) - planes.position(a)), hi = std::max(hi, X(a) - planes.position(a));
+    if (lo < -tol && hi > tol)
+      throw InvalidInput("unfolding across the plane X_" + std::to_string(a) + " = " +
+                         num(planes.position(a)) + " m: the mesh has nodes on both sides of it (" +
+                         num(lo) + " to " + num(hi) +
+                         " m off it); a mesh of the modelled part alone is unfolded");
+  }
   std::vector<unsigned> on(n, 0); // the planes each node lies on
   for (std::size_t i = 0; i < n; ++i)
     for (int a = 0; a < dim; ++a)

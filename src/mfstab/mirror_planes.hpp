@@ -80,12 +80,18 @@ struct MirrorPlanes {
                           double tol, const Fn& fn) const {
     search.for_each_within(
         y, [&](int j, const Vec<dim>& d, const Eigen::Matrix<int, dim, 1>& n) { fn(j, d, n, 0u); });
-    if (!any()) return;
-    for (unsigned m : masks())
+    // the images of mask m can lie within the cutoff only if y is within it of each of m's
+    // planes (no allocation: this runs per point and step on the Eulerian path)
+    unsigned near = 0;
+    for (int a = 0; a < dim; ++a)
+      if (mirrored[a] && std::abs(y(a) - position(a)) < search.cutoff()) near |= 1u << a;
+    for (unsigned m = 1; m < (1u << dim); ++m) {
+      if ((m & ~near) != 0) continue;
       search.for_each_within(reflect_point(y, m),
                              [&](int j, const Vec<dim>& d, const Eigen::Matrix<int, dim, 1>& n) {
                                if (distinct_image(X[j], m, tol)) fn(j, reflect_vector(d, m), n, m);
                              });
+    }
   }
   /// 2^k for a point on k planes: how many copies of it the whole body holds per modelled one.
   int multiplicity(const Vec<dim>& X, double tol) const {

@@ -38,6 +38,7 @@
 
 #include <Eigen/Sparse>
 
+#include <algorithm>
 #include <array>
 #include <stdexcept>
 #include <vector>
@@ -165,8 +166,12 @@ public:
     flush();
     for (int a = 0; a < parts; ++a) {
       K[a].makeCompressed();
-      if (K[a].nonZeros() != K[0].nonZeros()) // setFromTriplets keeps explicit zeros: one pattern
-        throw std::logic_error("stabilisation: the components' patterns differ");
+      const bool same =
+          K[a].nonZeros() == K[0].nonZeros() && // setFromTriplets keeps explicit
+          std::equal(K[a].innerIndexPtr(),      // zeros: one pattern
+                     K[a].innerIndexPtr() + K[a].nonZeros(), K[0].innerIndexPtr()) &&
+          std::equal(K[a].outerIndexPtr(), K[a].outerIndexPtr() + n + 1, K[0].outerIndexPtr());
+      if (!same) throw std::logic_error("stabilisation: the components' patterns differ");
     }
     matrix_ = std::move(K);
   }

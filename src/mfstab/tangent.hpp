@@ -76,12 +76,10 @@ std::vector<int> quadrature_sources(const InternalForce<dim>& force, std::size_t
   auto value_pos = [&](int J) -> const Vec<dim>& { return c.x[J]; };
   const Vec<dim> xq =
       force.template quadrature_position<double>(q, value_pos, c.cell_deformation * m.box.cell);
-  search->for_each_within(
-      xq, [&](int j, const Vec<dim>&, const Eigen::Matrix<int, dim, 1>&) { add(j); });
-  for (unsigned mask : m.mirrors.masks()) // the Eulerian kernel's current mirror images
-    search->for_each_within(
-        m.mirrors.reflect_point(xq, mask),
-        [&](int j, const Vec<dim>&, const Eigen::Matrix<int, dim, 1>&) { add(j); });
+  // the current neighbours and their mirror images (a superset of the force's: no plane test)
+  m.mirrors.for_each_neighbour(
+      *search, xq, m.X, -1.0,
+      [&](int j, const Vec<dim>&, const Eigen::Matrix<int, dim, 1>&, unsigned) { add(j); });
   return dofs;
 }
 
