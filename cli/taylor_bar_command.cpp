@@ -222,7 +222,6 @@ private:
     return s;
   }
 
-  // the resolution a row of paper_numbers.json belongs to: its "(coarse" ... in the quantity
   // the model of a row: "(paper, full model)"; the quarter's rows (mirror particles) name none
   static std::string row_model(const nlohmann::json& row) {
     const std::string q = row.value("quantity", std::string());
@@ -231,6 +230,7 @@ private:
     return "quarter";
   }
 
+  // the resolution a row of paper_numbers.json belongs to: its "(coarse" ... in the quantity
   static std::string row_resolution(const nlohmann::json& row) {
     const std::string q = row.value("quantity", std::string());
     for (const char* res : {"coarse", "paper", "fine"})

@@ -172,6 +172,30 @@ void check_whole_equals_quarter(KernelSettings k, Integration integration) {
   CHECK(worst < 1e-15);
 }
 
+// |f(c + eps dx) - f(c - eps dx)| / (2 eps) against K dx for a random direction dx: the defect
+// |fd - K dx| and the scale |K dx|.
+template <int dim>
+std::pair<double, double> against_differences(const InternalForce<dim>& force,
+                                              const Configuration<dim>& c,
+                                              const Eigen::SparseMatrix<double>& K, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> n(0.0, 1.0);
+  Eigen::VectorXd dx(dim * c.x.size());
+  for (Eigen::Index i = 0; i < dx.size(); ++i)
+    dx(i) = n(rng);
+  const double eps = 1e-9;
+  Configuration<dim> plus = c, minus = c;
+  for (std::size_t I = 0; I < c.x.size(); ++I)
+    plus.x[I] += eps * dx.template segment<dim>(dim * I),
+        minus.x[I] -= eps * dx.template segment<dim>(dim * I);
+  const std::vector<Vec<dim>> fp = force.assemble(plus), fm = force.assemble(minus);
+  Eigen::VectorXd fd(dx.size());
+  for (std::size_t I = 0; I < c.x.size(); ++I)
+    fd.template segment<dim>(dim * I) = (fp[I] - fm[I]) / (2.0 * eps);
+  const Eigen::VectorXd Kdx = K * dx;
+  return {(fd - Kdx).norm(), Kdx.norm()};
+}
+
 } // namespace
 
 TEST_CASE("mirror planes: the quarter is the whole body under symmetric motion", "[mirror]") {
@@ -229,21 +253,8 @@ TEST_CASE("mirror planes: the AD tangent equals the closed form with the mirror 
   REQUIRE(Eigen::MatrixXd(ad).norm() > 0.0);
   CHECK(diff.norm() < 1e-10 * Eigen::MatrixXd(ad).norm());
   // and K is the derivative of the force: central differences along a random direction
-  std::mt19937 rng(3);
-  std::normal_distribution<double> n(0.0, 1.0);
-  Eigen::VectorXd dx(3 * cq.x.size());
-  for (Eigen::Index i = 0; i < dx.size(); ++i)
-    dx(i) = n(rng);
-  const double eps = 1e-9;
-  Configuration<3> plus = cq, minus = cq;
-  for (std::size_t I = 0; I < cq.x.size(); ++I)
-    plus.x[I] += eps * dx.segment<3>(3 * I), minus.x[I] -= eps * dx.segment<3>(3 * I);
-  const std::vector<Vec3> fp = fq.assemble(plus), fm = fq.assemble(minus);
-  Eigen::VectorXd fd(dx.size());
-  for (std::size_t I = 0; I < cq.x.size(); ++I)
-    fd.segment<3>(3 * I) = (fp[I] - fm[I]) / (2.0 * eps);
-  const Eigen::VectorXd Kdx = ad * dx;
-  CHECK((fd - Kdx).norm() < 1e-6 * Kdx.norm());
+  const auto [defect, scale] = against_differences<3>(fq, cq, ad, 3);
+  CHECK(defect < 1e-6 * scale);
 }
 
 TEST_CASE("mirror planes: the Eulerian kernel's AD tangent is the derivative of its force",
@@ -256,22 +267,9 @@ TEST_CASE("mirror planes: the Eulerian kernel's AD tangent is the derivative of 
   const InternalForce<2> fq(quarter.model, k, NeoHookean{2e9, 3e9});
   const Configuration<2> cq = symmetric_states<2>(whole, quarter, 9).first;
   const Eigen::SparseMatrix<double> K = assemble_tangent<2>(fq, cq);
-  std::mt19937 rng(4);
-  std::normal_distribution<double> n(0.0, 1.0);
-  Eigen::VectorXd dx(2 * cq.x.size());
-  for (Eigen::Index i = 0; i < dx.size(); ++i)
-    dx(i) = n(rng);
-  const double eps = 1e-9;
-  Configuration<2> plus = cq, minus = cq;
-  for (std::size_t I = 0; I < cq.x.size(); ++I)
-    plus.x[I] += eps * dx.segment<2>(2 * I), minus.x[I] -= eps * dx.segment<2>(2 * I);
-  const std::vector<Vec<2>> fp = fq.assemble(plus), fm = fq.assemble(minus);
-  Eigen::VectorXd fd(dx.size());
-  for (std::size_t I = 0; I < cq.x.size(); ++I)
-    fd.segment<2>(2 * I) = (fp[I] - fm[I]) / (2.0 * eps);
-  const Eigen::VectorXd Kdx = K * dx;
-  REQUIRE(Kdx.norm() > 0.0);
-  CHECK((fd - Kdx).norm() < 1e-6 * Kdx.norm());
+  const auto [defect, scale] = against_differences<2>(fq, cq, K, 4);
+  REQUIRE(scale > 0.0);
+  CHECK(defect < 1e-6 * scale);
 }
 
 TEST_CASE("mirror planes: a model on both sides of a plane, or periodic, is refused", "[mirror]") {

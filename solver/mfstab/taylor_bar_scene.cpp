@@ -93,7 +93,7 @@ std::vector<SurfacePoint> first_order_points(const InternalForce<3>& force,
     p.X = X;
     std::vector<Vec3> offsets;
     m.mirrors.for_each_neighbour(
-        search, p.X, m.X, 1e-6 * m.spacing,
+        search, p.X, m.X, force.plane_tolerance(),
         [&](int j, const Vec3& d, const Eigen::Matrix<int, 3, 1>&, unsigned mask) {
           p.particle.push_back(j);
           p.mirror.push_back(static_cast<unsigned char>(mask));

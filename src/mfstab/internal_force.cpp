@@ -224,6 +224,7 @@ InternalForce<dim>::InternalForce(ParticleModel<dim> model, KernelSettings setti
 
 template <int dim>
 void InternalForce<dim>::check_mirror_planes() {
+  plane_tolerance_ = 1e-6 * model_.spacing;
   const MirrorPlanes<dim>& planes = model_.mirrors;
   if (!planes.any()) return;
   if (periodic_)
@@ -232,7 +233,6 @@ void InternalForce<dim>::check_mirror_planes() {
   if (!model_.cracks.empty())
     throw InvalidInput("mirror (symmetry) planes with cracks: not offered (a crack's rule would "
                        "need its mirrored segments)");
-  plane_tolerance_ = 1e-6 * model_.spacing;
   for (int a = 0; a < dim; ++a) {
     if (!planes.mirrored[a]) continue;
     double lo = INFINITY, hi = -INFINITY; // the modelled part lies on one side of the plane

@@ -163,6 +163,8 @@ public:
   /// The virgin history of every quadrature point (empty for a hyperelastic material).
   std::vector<double> initial_history() const;
   const ReferenceStencil<dim>& stencil(std::size_t q) const { return stencil_[q]; }
+  /// A particle within this distance of a mirror plane lies on it (m; 1e-6 h).
+  double plane_tolerance() const { return plane_tolerance_; }
   /// Reference support radius R0 = ratio * h (m).
   double support_radius() const { return settings_.support_ratio * model_.spacing; }
   /// Eulerian support radius in the current frame for this cell deformation (m).
@@ -471,7 +473,7 @@ Mat<dim, S> InternalForce<dim>::lagrangian_deformation_gradient(std::size_t q, c
   const Vec<dim> c = entry_point(st, 0, x, cell_now);
   if constexpr (std::is_same_v<S, double>) {
     if (!periodic_) { // the solver's path without periodic images: the same sum, accumulated in
-                      // registers (mirror images: x = sign * x_J + shift)
+                      // registers (a mirror image at R_m x_J)
       std::array<double, dim * dim> a;
       for (int i = 0; i < dim; ++i)
         for (int j = 0; j < dim; ++j)
