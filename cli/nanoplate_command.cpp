@@ -14,6 +14,7 @@
 #include "shipped_files.hpp"
 
 #include "mfstab/atomic_file.hpp"
+#include "mfstab/line_fit.hpp"
 #include "mfstab/nanoplate_comparison.hpp"
 #include "nanoplate_plots.hpp"
 
@@ -26,20 +27,6 @@
 namespace mfstab::cli {
 
 namespace {
-
-// Least squares of log e = log C + rate log N over the points with e > 0.
-std::pair<double, double> power_fit(const std::vector<double>& N, const std::vector<double>& e) {
-  double sx = 0, sy = 0, sxx = 0, sxy = 0;
-  int n = 0;
-  for (std::size_t i = 0; i < N.size(); ++i) {
-    if (!(e[i] > 0.0)) continue;
-    const double x = std::log(N[i]), y = std::log(e[i]);
-    sx += x, sy += y, sxx += x * x, sxy += x * y, ++n;
-  }
-  if (n < 2) return {std::nan(""), std::nan("")};
-  const double rate = (n * sxy - sx * sy) / (n * sxx - sx * sx);
-  return {std::exp((sy - rate * sx) / n), rate};
-}
 
 class NanoplateCommand : public Command {
 public:
@@ -184,7 +171,8 @@ public:
          << "\n";
     }
     write_file_atomically(dir_ + "/convergence.csv", cv.str());
-    const auto [C, rate] = power_fit(N, err);
+    const LineFit fit = fit_log_log(N, err); // e = C N^rate over the points with e > 0
+    const double C = std::exp(fit.intercept), rate = fit.slope;
 
     // stress_yy_step<k>.csv: the atoms of every s-th even row and s-th column (at most ~3,000
     // points), at each stress step

@@ -2,6 +2,7 @@
 add_library(mfstab_core
   mfstab/atomic_file.cpp
   mfstab/input_checks.cpp
+  mfstab/line_fit.cpp
   mfstab/vtk_writer.cpp
   mfstab/weight_function.cpp
   mfstab/material.cpp

@@ -1,5 +1,7 @@
 #include "mfstab/observers.hpp"
 
+#include "mfstab/line_fit.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -20,16 +22,11 @@ double perturbation_amplitude(const Eigen::VectorXd& x, const Eigen::VectorXd& x
 
 std::pair<double, int> log_slope(const std::vector<double>& t, const std::vector<double>& y,
                                  double lo, double hi) {
-  double st = 0, sy = 0, stt = 0, sty = 0;
-  int n = 0;
+  std::vector<double> t_in, y_in;
   for (std::size_t i = 0; i < t.size(); ++i)
-    if (y[i] >= lo && y[i] <= hi && y[i] > 0) {
-      const double l = std::log(y[i]);
-      st += t[i], sy += l, stt += t[i] * t[i], sty += t[i] * l, ++n;
-    }
-  if (n < 3) return {0.0, n};
-  const double den = n * stt - st * st;
-  return {den > 0 ? (n * sty - st * sy) / den : 0.0, n};
+    if (y[i] >= lo && y[i] <= hi) t_in.push_back(t[i]), y_in.push_back(y[i]);
+  const LineFit f = fit_log_linear(t_in, y_in);
+  return {f.points >= 3 && f.ok ? f.slope : 0.0, f.points};
 }
 
 // ---- periodic patch ---------------------------------------------------------------------------
