@@ -39,6 +39,13 @@ std::vector<T> list_of(const std::string& text, const std::string& option, Parse
   return out;
 }
 
+// "a,b,c": each a name of E.
+template <class E>
+std::vector<E> enum_list(const std::string& text, const std::string& option) {
+  return list_of<E>(text, option,
+                    [&](const std::string& item) { return parse_enum<E>(item, option); });
+}
+
 class AdviseCommand : public Command {
 public:
   AdviseCommand(CLI::App& app, Invocation inv)
@@ -80,14 +87,14 @@ public:
     r.material = material_.to_material();
     r.density = density_;
     r.spacing = spacing_;
-    r.kernels = list_of<KernelFrame>(kernels_, "--kernels", kernel_frame_from_string);
-    r.gradients = list_of<GradientKind>(gradients_, "--gradients", gradient_kind_from_string);
-    r.integrations = list_of<Integration>(integrations_, "--integrations", integration_from_string);
-    r.arrangements = list_of<Arrangement>(arrangements_, "--arrangements", arrangement_from_string);
+    r.kernels = enum_list<KernelFrame>(kernels_, "--kernels");
+    r.gradients = enum_list<GradientKind>(gradients_, "--gradients");
+    r.integrations = enum_list<Integration>(integrations_, "--integrations");
+    r.arrangements = enum_list<Arrangement>(arrangements_, "--arrangements");
     for (Arrangement a : r.arrangements)
       if (a == Arrangement::tetrahedra)
         throw InvalidInput("--arrangements: tetrahedra is 3D; the advisor takes plane states");
-    r.weights = list_of<WeightKind>(weights_, "--weights", weight_kind_from_string);
+    r.weights = enum_list<WeightKind>(weights_, "--weights");
     r.supports = supports();
     r.stability.k_samples = k_samples_;
     r.prune = !no_prune_;

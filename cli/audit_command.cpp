@@ -52,7 +52,7 @@ public:
   }
 
   int run() override {
-    const FailOn gate = fail_on_from_string(fail_on_);
+    const FailOn gate = parse_enum<FailOn>(fail_on_, "--fail-on");
     options_.cache = !no_cache_;
     if (::isatty(2)) options_.progress = progress;
     const RunAudit a = audit_run(folder_, options_);
@@ -68,7 +68,7 @@ public:
   }
 
 private:
-  std::string folder_, fail_on_, plot_;
+  std::string folder_, fail_on_ = "never", plot_;
   AuditOptions options_;
   bool no_cache_ = false, no_plot_ = false;
 

@@ -110,7 +110,7 @@ void boundary_chart(const std::string& dir, bool quick, int threads, nlohmann::j
   Progress bar("charts: boundary maps computed", 0); // a count, on a terminal only
   for (const Case& c : cases) {
     DiscretisationSpec spec;
-    spec.kernel.frame = kernel_frame_from_string(c.kernel);
+    spec.kernel.frame = parse_enum<KernelFrame>(c.kernel, "kernel");
     auto make_request = [&](int n, double tol) {
       return square_request(c.lo, c.hi, n, tol, threads);
     };

@@ -20,20 +20,19 @@ public:
                 inv) {
     add_material_options(*app_, material_);
     add_map_grid_options(*app_, map_grid_);
-    app_->add_option("--density", density_, "reference density rho0 in kg/m^3")
-        ->capture_default_str();
+    density_option_.add(*app_);
     app_->add_option("--output", output_, "CSV file of states")->required();
   }
 
   int run() override {
     require_output(output_);
     const Material material = material_.to_material();
-    if (!(density_ > 0.0)) throw InvalidInput("density = " + num(density_) + ": must be > 0");
+    const double density = density_option_.value();
     const MapRequest request = map_grid_.to_request();
     const auto t0 = Clock::now();
     Progress bar("exact map", long(request.lambda1.n) * request.lambda2.n);
     const StabilityMap map = compute_map(request, [&](const Mat<2>& F) {
-      StateResult<2> x = exact_state<2>(material, density_, F);
+      StateResult<2> x = exact_state<2>(material, density, F);
       bar.tick();
       return x;
     });
@@ -42,7 +41,7 @@ public:
     j["what"] =
         "material (PDE) stable domain: least eigenvalue of the acoustic tensor over directions";
     j["material"] = to_json(material);
-    j["density_kg_m3"] = density_;
+    j["density_kg_m3"] = density;
     j["grid"] = to_json(request);
     j["columns"] = exact_columns(request);
     j["seconds"] = seconds_since(t0);
@@ -55,7 +54,7 @@ public:
 private:
   MaterialOptions material_;
   MapGridOptions map_grid_;
-  double density_ = DiscretisationOptions{}.density;
+  DensityOption density_option_;
   std::string output_;
 };
 

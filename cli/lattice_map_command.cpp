@@ -54,7 +54,7 @@ public:
     DiscretisationSpec spec;
     spec.dim = 2;
     spec.integration = Integration::stress_points;
-    spec.arrangement = arrangement_from_string(arrangement_);
+    spec.arrangement = parse_enum<Arrangement>(arrangement_, "--arrangement");
     spec.kernel.support_ratio = support_;
     spec.spacing = 10.0 * lattice.spacing;
     spec.density = phonon_.mass / lattice.reference_volume();

@@ -23,11 +23,8 @@ public:
                      "CSV file of states (also writes <stem>_boundary.csv and "
                      "<file>.json)")
         ->required();
-    app_->add_flag("--no-boundary", no_boundary_, "skip locating the boundary");
-    app_->add_option("--dimension", dimension_,
-                     "2 (plane strain lattices) | 3 (3D lattices at --lambda3: cubic with "
-                     "--arrangement centre, or tetrahedra)")
-        ->capture_default_str();
+    locate_boundary_.add(*app_);
+    dimension_.add(*app_);
     app_->add_option("--plot", plot_,
                      "draw the map: STEM.png, STEM.svg, STEM.gp and STEM_exact_boundary.csv");
     app_->add_option("--vtk", vtk_,
@@ -40,13 +37,11 @@ public:
 
   int run() override {
     require_output(output_);
-    if (dimension_ != 2 && dimension_ != 3)
-      throw InvalidInput("--dimension = " + std::to_string(dimension_) + ": allowed 2, 3");
-    const DiscretisationSpec spec = method_.disc.to_spec(dimension_);
+    const DiscretisationSpec spec = method_.disc.to_spec(dimension_.value());
     const Material material = method_.material.to_material();
     const StabilityOptions options = method_.analysis.to_options();
     MapRequest request = map_grid_.to_request();
-    request.locate_boundary = !no_boundary_;
+    request.locate_boundary = locate_boundary_.value();
     if (!tile_.empty()) parse_tile(tile_, request);
     if (!plot_.empty() && (request.tile_count > 1 || !request.locate_boundary))
       throw InvalidInput("--plot draws a whole map with its boundary: not with --tile or "
@@ -91,8 +86,8 @@ private:
   MethodOptions method_;
   MapGridOptions map_grid_;
   std::string output_, tile_, plot_, vtk_;
-  bool no_boundary_ = false;
-  int dimension_ = 2;
+  BoundaryOption locate_boundary_;
+  DimensionOption dimension_;
 
   // The map with the method's and the exact material's boundaries (an empty one is not drawn).
   void plot(const DiscretisationSpec& spec, const MapRequest& request, const MapRun& r) const {

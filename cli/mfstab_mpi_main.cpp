@@ -30,7 +30,7 @@ int run(int argc, char** argv, int rank, int size) {
   MaterialOptions mat;
   AnalysisOptions an;
   MapGridOptions grid;
-  grid.threads = 1;
+  grid.default_threads = 1;
   std::string output;
   CLI::App* map = app.add_subcommand("map", "stable-domain map (the options of mfstab map)");
   add_discretisation_options(*map, disc);

@@ -8,6 +8,7 @@
 #include "mfstab/finite_body_problem.hpp"
 #include "mfstab/gmsh_reader.hpp"
 #include "mfstab/mode_output.hpp"
+#include "mfstab/modes_options.hpp"
 #include "mfstab/run.hpp"
 #include "mfstab/timing.hpp"
 
@@ -25,66 +26,47 @@ public:
                                             "particle model (ARPACK, shift-invert): free "
                                             "surfaces, irregular meshes"),
                 inv) {
-    add_discretisation_options(*app_, disc_);
-    spacing_option_ = app_->get_option("--spacing");
-    add_material_options(*app_, material_);
-    app_->add_option("--mesh", mesh_,
-                     "Gmsh mesh (.msh, ASCII 2.2 or 4.1) of triangles: particles at the "
-                     "nodes, stress points by the finite-element mapping");
-    app_->add_option("--scene", scene_,
-                     "instead of a mesh: a 2D scene file (periodic_patch, plate, or nanoplate: "
-                     "its equilibrium at the end of its load path); "
-                     "its prescribed unknowns are held; --set overrides its keys");
+    options_.add(*app_);
     app_->add_option("--set", sets_, "override a scene key: section.key=value (repeatable)");
-    app_->add_option("--lattice", lattice_,
-                     "instead of a mesh: a periodic lattice of n x n cells "
-                     "(--arrangement) under the stretch --lambda1, --lambda2");
-    app_->add_option("--lambda1", l1_, "stretch lambda1 (lattice, or a mesh with --fix boundary)")
-        ->capture_default_str();
-    app_->add_option("--lambda2", l2_, "stretch lambda2")->capture_default_str();
-    app_->add_option("--fix", fix_, "none (free body) | boundary (mesh boundary nodes held)")
-        ->capture_default_str();
-    app_->add_option("--modes", modes_count_, "number of modes")->capture_default_str();
-    app_->add_option("--solver", solver_, "auto | dense | arpack")->capture_default_str();
     app_->add_option("--output", output_, "output folder: modes.csv, modes.json, mode_*.vtu")
         ->required();
   }
 
   int run() override {
-    if (int(!mesh_.empty()) + int(lattice_ != 0) + int(!scene_.empty()) != 1)
-      throw InvalidInput("give one of --mesh FILE, --lattice N, --scene FILE");
-    const ModesOptions o = modes_options();
-    const Material material = material_.to_material();
-    FiniteBodyRequest request;
-    request.spec = disc_.to_spec(2);
-    request.spacing_given = spacing_option_->count() > 0;
-    request.material = material;
-    request.mesh = mesh_, request.scene = scene_, request.lattice = lattice_, request.sets = sets_;
-    request.fix = fix_, request.lambda1 = l1_, request.lambda2 = l2_;
+    ModesRequest m = options_.value();
+    require_one_body(options_, m.body);
+    m.body.sets = sets_;
+    const FiniteBodyRequest& request = m.body;
+    const ModesOptions& o = m.modes;
+    const Material& material = request.material;
     const FiniteBody body = make_finite_body(request);
     const DiscretisationSpec& spec = body.spec;
     const Configuration<2>& c = body.configuration;
     nlohmann::json j = provenance(invocation_.argc, invocation_.argv);
-    if (!mesh_.empty())
-      j["mesh"] = {{"file", mesh_}, {"nodes", body.mesh_nodes}, {"triangles", body.mesh_triangles}};
-    else if (lattice_ != 0)
-      j["lattice"] = {{"cells", lattice_}, {"arrangement", to_string(spec.arrangement)}};
+    if (!request.mesh.empty())
+      j["mesh"] = {
+          {"file", request.mesh}, {"nodes", body.mesh_nodes}, {"triangles", body.mesh_triangles}};
+    else if (request.lattice != 0)
+      j["lattice"] = {{"cells", request.lattice}, {"arrangement", to_string(spec.arrangement)}};
     else
-      j["scene"] = scene_;
+      j["scene"] = request.scene;
     if (body.loaded_strain) j["loaded_strain"] = *body.loaded_strain;
     const auto t0 = Clock::now();
     const ModesResult<2> r = lowest_modes<2>(body.force(), c, body.density, body.fixed, o);
     const double seconds = seconds_since(t0);
     write_modes(output_, r, c, body.cells);
     j["what"] = "lowest modes of a finite particle model";
-    if (scene_.empty()) {
+    if (request.scene.empty()) {
       j["discretisation"] = to_json(spec);
-      if (!mesh_.empty()) // the model's arrangement is the mesh's, not --arrangement's lattice
-        j["discretisation"]["arrangement"] = "mesh " + mesh_ + " (particles at its nodes)";
+      if (!request.mesh
+               .empty()) // the model's arrangement is the mesh's, not --arrangement's lattice
+        j["discretisation"]["arrangement"] = "mesh " + request.mesh + " (particles at its nodes)";
       else
         j["discretisation"]["arrangement"] = to_string(spec.arrangement) + " (periodic lattice)";
       j["material"] = to_json(material);
-      j["state"] = {{"lambda1", l1_}, {"lambda2", l2_}, {"fix", fix_}};
+      j["state"] = {{"lambda1", request.lambda1},
+                    {"lambda2", request.lambda2},
+                    {"fix", to_string(request.fix)}};
     }
     j["unknowns"] = r.unknowns;
     j["omega0_sq_rad2_s2"] = r.omega0_sq;
@@ -104,28 +86,9 @@ public:
   }
 
 private:
-  DiscretisationOptions disc_;
-  MaterialOptions material_;
-  CLI::Option* spacing_option_ = nullptr;
-  std::string mesh_, scene_, fix_ = "none", solver_ = "auto", output_;
+  ReaderOptions<&read_modes_request> options_;
   std::vector<std::string> sets_;
-  int lattice_ = 0, modes_count_ = 10;
-  double l1_ = 1.0, l2_ = 1.0;
-
-  ModesOptions modes_options() const {
-    ModesOptions o;
-    o.modes = modes_count_;
-    if (solver_ == "auto")
-      o.solver = ModesOptions::Solver::automatic;
-    else if (solver_ == "dense")
-      o.solver = ModesOptions::Solver::dense;
-    else if (solver_ == "arpack")
-      o.solver = ModesOptions::Solver::arpack;
-    else
-      throw InvalidInput("--solver = '" + solver_ + "': allowed are auto, dense, arpack");
-    o.validate();
-    return o;
-  }
+  std::string output_;
 
   void print_modes(const ModesResult<2>& r, double seconds, const std::string& unit) const {
     std::cout << "modes: " << r.unknowns << " free unknowns, " << r.modes.size() << " modes in "

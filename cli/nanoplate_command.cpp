@@ -88,11 +88,7 @@ public:
                                                                      : CrackRule::visibility};
     } else {
       for (const std::string& r : rules_) {
-        try {
-          o.rules.push_back(crack_rule_from_string(r));
-        } catch (const InvalidInput&) {
-          throw InvalidInput("--crack-rules '" + r + "': allowed are visibility, diffraction");
-        }
+        o.rules.push_back(parse_enum<CrackRule>(r, "--crack-rules"));
         if (std::count(o.rules.begin(), o.rules.end(), o.rules.back()) > 1)
           throw InvalidInput("--crack-rules lists '" + r + "' twice");
       }

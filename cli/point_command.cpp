@@ -27,12 +27,8 @@ public:
                 inv) {
     add_method_options(*app_, method_);
     add_state_options(*app_, state_);
-    app_->add_option("--dimension", dimension_,
-                     "2 (plane strain) | 3 (3D lattice: --F with nine numbers or the stretches "
-                     "and --lambda3)")
-        ->capture_default_str();
-    app_->add_option("--points-per-leg", path_points_, "samples per leg of the path")
-        ->capture_default_str();
+    dimension_.add(*app_);
+    path_points_.add(*app_);
     app_->add_option("--output", output_, "CSV file of the branches (optional)");
     app_->add_option("--plot", plot_,
                      "file stem for a PNG and SVG plot of the branches (optional)");
@@ -42,16 +38,12 @@ public:
   }
 
   int run() override {
-    fail_on_from_string(fail_on_); // a bad value is refused before any work
-    if (dimension_ == 3) return run_3d();
-    if (dimension_ != 2)
-      throw InvalidInput("--dimension = " + std::to_string(dimension_) + ": allowed 2, 3");
+    parse_enum<FailOn>(fail_on_, "--fail-on"); // a bad value is refused before any work
+    if (dimension_.value() == 3) return run_3d();
     const DiscretisationSpec spec = method_.disc.to_spec(2);
     const Material material = method_.material.to_material();
     const StabilityOptions options = method_.analysis.to_options();
-    if (path_points_ < 2 || path_points_ > 100000)
-      throw InvalidInput("--points-per-leg = " + std::to_string(path_points_) +
-                         ": allowed 2 to 100000");
+    const int path_points = path_points_.value();
     const Mat<2> F = state_.to_F();
     const StateAnalyser<2> analyser(spec, material, options);
     const StateResult<2> res = analyser.analyse(F);
@@ -63,7 +55,7 @@ public:
     const int code = gate(res.verdict, ex.verdict);
     if (output_.empty() && plot_.empty()) return code;
     const bool degenerate = res.verdict == Verdict::degenerate; // no branches: the record says why
-    const BandPath path = degenerate ? BandPath{} : band_path(analyser, F, path_points_);
+    const BandPath path = degenerate ? BandPath{} : band_path(analyser, F, path_points);
     std::ostringstream csv;
     csv << "s,k1,k2,omega2_1,omega2_2,omega2_1_imag,omega2_2_imag,growth_rate\n";
     for (const BandSample& b : path.samples)
@@ -111,11 +103,11 @@ public:
 private:
   MethodOptions method_;
   StateOptions state_;
-  std::string fail_on_;
+  std::string fail_on_ = "never";
 
   /// 0, or audit_failure_exit_code when --fail-on is set and the state fails it (said on stderr).
   int gate(Verdict method, Verdict material) const {
-    const FailOn f = fail_on_from_string(fail_on_);
+    const FailOn f = parse_enum<FailOn>(fail_on_, "--fail-on");
     AuditedState s;
     s.verdict = method;
     s.material = material;
@@ -124,8 +116,8 @@ private:
               << " where the material is " << to_string(material) << "\n";
     return audit_failure_exit_code;
   }
-  int dimension_ = 2;
-  int path_points_ = 60;
+  DimensionOption dimension_;
+  PathPointsOption path_points_;
   std::string output_, plot_;
 
   template <int dim>

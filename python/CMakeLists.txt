@@ -5,7 +5,8 @@
 find_package(Python 3 REQUIRED COMPONENTS Interpreter Development.Module)
 find_package(pybind11 CONFIG REQUIRED)
 
-pybind11_add_module(mfstab_python MODULE mfstab_module.cpp)
+pybind11_add_module(mfstab_python MODULE mfstab_module.cpp keyword_options.cpp state_calls.cpp
+                    map_calls.cpp modes_call.cpp run_call.cpp)
 set_target_properties(mfstab_python PROPERTIES OUTPUT_NAME mfstab LIBRARY_OUTPUT_DIRECTORY
                                                ${CMAKE_CURRENT_BINARY_DIR})
 # the program's version.hpp (version and git revision), recorded in what run writes

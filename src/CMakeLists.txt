@@ -2,6 +2,8 @@
 add_library(mfstab_core
   mfstab/atomic_file.cpp
   mfstab/input_checks.cpp
+  mfstab/option_source.cpp
+  mfstab/method_options.cpp
   mfstab/line_fit.cpp
   mfstab/vtk_writer.cpp
   mfstab/weight_function.cpp

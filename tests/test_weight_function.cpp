@@ -40,7 +40,7 @@ TEST_CASE("the quartic spline is eq. (4) of the paper") {
 }
 
 TEST_CASE("unknown weight names are refused with the allowed list") {
-  CHECK_THROWS_WITH(weight_kind_from_string("gauss"),
-                    Catch::Contains("quartic, cubic, wendland-c2"));
-  CHECK(weight_kind_from_string("wendland-c2") == WeightKind::wendland_c2);
+  CHECK_THROWS_WITH(parse_enum<WeightKind>("gauss", "--weight"),
+                    Catch::Contains("--weight = 'gauss': allowed are quartic, cubic, wendland-c2"));
+  CHECK(parse_enum<WeightKind>("wendland-c2", "--weight") == WeightKind::wendland_c2);
 }

@@ -20,6 +20,7 @@
 
 #include <Eigen/Sparse>
 
+#include <array>
 #include <complex>
 #include <vector>
 
@@ -35,6 +36,10 @@ struct ModesOptions {
   enum class Solver { automatic, dense, arpack } solver = Solver::automatic;
   void validate() const;
 };
+constexpr std::array<EnumName<ModesOptions::Solver>, 3> names_of(ModesOptions::Solver) {
+  using S = ModesOptions::Solver;
+  return {{{S::automatic, "auto"}, {S::dense, "dense"}, {S::arpack, "arpack"}}};
+}
 
 struct Mode {
   std::complex<double> omega2; // rad^2/s^2

@@ -8,20 +8,6 @@
 
 namespace mfstab {
 
-std::string to_string(Verdict v) {
-  switch (v) {
-  case Verdict::stable:
-    return "stable";
-  case Verdict::neutral:
-    return "neutral";
-  case Verdict::unstable:
-    return "unstable";
-  case Verdict::degenerate:
-    return "degenerate";
-  }
-  return "?";
-}
-
 Mat<2> plane_state(double lambda1, double lambda2, double gamma, double theta) {
   for (const auto& [name, v] : {std::pair<const char*, double>{"lambda1", lambda1},
                                 {"lambda2", lambda2},

@@ -22,6 +22,7 @@
 #include "mfstab/dispersion.hpp"
 #include "mfstab/material_stability.hpp"
 
+#include <array>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -31,7 +32,12 @@
 namespace mfstab {
 
 enum class Verdict { stable, neutral, unstable, degenerate };
-std::string to_string(Verdict v);
+constexpr std::array<EnumName<Verdict>, 4> names_of(Verdict) {
+  return {{{Verdict::stable, "stable"},
+           {Verdict::neutral, "neutral"},
+           {Verdict::unstable, "unstable"},
+           {Verdict::degenerate, "degenerate"}}};
+}
 
 /// Whether a verdict lies inside the stable domain: no exponentially growing mode (stable or
 /// neutral). This is the paper's criterion (unstable iff some omega has a negative imaginary part).

@@ -47,14 +47,8 @@ void GridRange::validate(const std::string& name, bool stretch) const {
     throw InvalidInput(name + " = " + num(lo) + ":" + num(hi) + ": hi must exceed lo when n > 1");
 }
 
-std::string to_string(MapAxes a) {
-  return a == MapAxes::stretches ? "lambda1:lambda2" : "lambda1:gamma";
-}
-
 MapAxes map_axes_from_string(const std::string& name) {
-  if (name == "lambda1:lambda2") return MapAxes::stretches;
-  if (name == "lambda1:gamma") return MapAxes::stretch_shear;
-  throw InvalidInput("unknown map axes '" + name + "': allowed are lambda1:lambda2, lambda1:gamma");
+  return parse_enum<MapAxes>(name, "axes");
 }
 
 Mat<2> MapRequest::state(double a, double b) const {

@@ -36,8 +36,10 @@ enum class MapAxes {
   stretches,    // (lambda1, lambda2): F = plane_state(lambda1, lambda2, 0, theta)
   stretch_shear // (lambda1, gamma): F = plane_state(lambda1, fixed_lambda2, gamma, theta)
 };
-/// "lambda1:lambda2", "lambda1:gamma".
-std::string to_string(MapAxes a);
+constexpr std::array<EnumName<MapAxes>, 2> names_of(MapAxes) {
+  return {{{MapAxes::stretches, "lambda1:lambda2"}, {MapAxes::stretch_shear, "lambda1:gamma"}}};
+}
+/// parse_enum<MapAxes>(name, "axes"): kept for cli/map_job.cpp's sidecar reader (issue 27).
 MapAxes map_axes_from_string(const std::string& name);
 
 struct MapRequest {

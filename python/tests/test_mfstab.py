@@ -142,13 +142,18 @@ def cli_error(*args):
 
 
 def test_a_bad_value_is_a_value_error_with_the_cli_message():
+    # one reader, one message: the CLI's names the flag where Python's names the keyword
     with pytest.raises(ValueError) as e:
         mfstab.point(kernel="eulerain")
-    assert str(e.value) == cli_error("point", "--kernel", "eulerain")
-    assert "unknown kernel 'eulerain': allowed are lagrangian, eulerian" in str(e.value)
+    assert "--" + str(e.value) == cli_error("point", "--kernel", "eulerain")
+    assert str(e.value) == "kernel = 'eulerain': allowed are lagrangian, eulerian"
     with pytest.raises(ValueError) as e:
         mfstab.map(support=20.0, lambda1="1:2:3", lambda2="1:2:3")
-    assert str(e.value) == cli_error("map", "--support", 20, "--output", "never.csv")
+    assert "--" + str(e.value) == cli_error("map", "--support", 20, "--output", "never.csv")
+    assert str(e.value) == "support = 20: allowed (1, 10]"
+    with pytest.raises(ValueError) as e:
+        mfstab.point(k_samples=1)
+    assert "--" + str(e.value).replace("k_samples", "k-samples") == cli_error("point", "--k-samples", 1)
     with pytest.raises(ValueError, match="lambda1 = '0.5:3': expected lo:hi:n"):
         mfstab.map(lambda1="0.5:3")
     with pytest.raises(ValueError, match=r"support = 'two': expected a number"):

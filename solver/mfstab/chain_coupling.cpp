@@ -13,35 +13,6 @@ constexpr double pi = 3.14159265358979323846;
 constexpr double tiny = 1e-9; // relative slack on region bounds (positions are multiples of r0)
 } // namespace
 
-std::string to_string(ChainModelKind k) {
-  switch (k) {
-  case ChainModelKind::full_md:
-    return "full_md";
-  case ChainModelKind::bridging:
-    return "bridging";
-  case ChainModelKind::handshake:
-    return "handshake";
-  }
-  return "?";
-}
-
-ChainModelKind chain_model_kind_from_string(const std::string& name) {
-  if (name == "full_md") return ChainModelKind::full_md;
-  if (name == "bridging") return ChainModelKind::bridging;
-  if (name == "handshake") return ChainModelKind::handshake;
-  throw InvalidInput("chain model '" + name + "': allowed are full_md, bridging, handshake");
-}
-
-std::string to_string(ConstraintFunctions f) {
-  return f == ConstraintFunctions::shepard ? "shepard" : "linear";
-}
-
-ConstraintFunctions constraint_functions_from_string(const std::string& name) {
-  if (name == "shepard") return ConstraintFunctions::shepard;
-  if (name == "linear") return ConstraintFunctions::linear;
-  throw InvalidInput("constraint functions '" + name + "': allowed are shepard, linear");
-}
-
 void ChainWave::evaluate(double X, double r0, double K, double m, double& u, double& v) const {
   u = v = 0.0;
   const double xi = X - centre * r0, s = width * r0, Lc = cut * r0;

@@ -45,12 +45,16 @@
 namespace mfstab {
 
 enum class ChainModelKind { full_md, bridging, handshake };
-std::string to_string(ChainModelKind k);
-ChainModelKind chain_model_kind_from_string(const std::string& name);
+constexpr std::array<EnumName<ChainModelKind>, 3> names_of(ChainModelKind) {
+  return {{{ChainModelKind::full_md, "full_md"},
+           {ChainModelKind::bridging, "bridging"},
+           {ChainModelKind::handshake, "handshake"}}};
+}
 
 enum class ConstraintFunctions { shepard, linear };
-std::string to_string(ConstraintFunctions f);
-ConstraintFunctions constraint_functions_from_string(const std::string& name);
+constexpr std::array<EnumName<ConstraintFunctions>, 2> names_of(ConstraintFunctions) {
+  return {{{ConstraintFunctions::shepard, "shepard"}, {ConstraintFunctions::linear, "linear"}}};
+}
 
 struct ChainWave {
   double amplitude = 0.015; // A (sigma)

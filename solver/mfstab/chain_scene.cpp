@@ -1,6 +1,7 @@
 #include "mfstab/chain_scene.hpp"
 
 #include "mfstab/atomic_file.hpp"
+#include "mfstab/scene_settings.hpp"
 #include "mfstab/timing.hpp"
 
 #include <cmath>
@@ -21,7 +22,7 @@ void ChainRunSettings::validate() const {
 
 ChainSettings read_chain_settings(const Scene& s) {
   ChainSettings c;
-  c.kind = chain_model_kind_from_string(s.text("chain.model", "bridging"));
+  c.kind = scene_choice(s, "chain.model", ChainModelKind::bridging);
   c.full_atoms = int(s.integer("chain.full_atoms", 2001, 3, 10000000));
   c.atoms = int(s.integer("chain.atoms", 1001, 3, 10000000));
   c.particles = int(s.integer("chain.particles", 100, 2, 1000000));
@@ -39,18 +40,18 @@ ChainSettings read_chain_settings(const Scene& s) {
   else
     throw InvalidInput("continuum.material = '" + material +
                        "': allowed cauchy-born-lj-chain, small-strain");
-  c.integration = integration_from_string(s.text("continuum.integration", "stress-points"));
+  c.integration = scene_choice(s, "continuum.integration", Integration::stress_points);
   c.kernel.support_ratio = s.number("continuum.support", 2.0);
-  c.kernel.weight = weight_kind_from_string(s.text("continuum.weight", "quartic"));
+  c.kernel.weight = scene_choice(s, "continuum.weight", WeightKind::quartic);
   c.overlap = s.number("bridging.overlap", 10.0);
   c.md_weight = {s.number("bridging.md_weight_left", 1.0),
                  s.number("bridging.md_weight_right", 0.0)};
   c.continuum_weight = {s.number("bridging.continuum_weight_left", 0.0),
                         s.number("bridging.continuum_weight_right", 1.0)};
   c.weight_floor = s.number("bridging.weight_floor", 1e-3);
-  c.coupling.matrix = multiplier_matrix_from_string(s.text("bridging.multipliers", "lumped"));
+  c.coupling.matrix = scene_choice(s, "bridging.multipliers", MultiplierMatrix::lumped);
   c.coupling.displacement_correction = s.boolean("bridging.displacement_correction", false);
-  c.functions = constraint_functions_from_string(s.text("bridging.functions", "linear"));
+  c.functions = scene_choice(s, "bridging.functions", ConstraintFunctions::linear);
   c.band = int(s.integer("handshake.band", 1, 1, 10000000));
   c.graded = s.boolean("handshake.graded", true);
   c.grading = s.number("handshake.grading", 1.25);

@@ -8,16 +8,6 @@
 
 namespace mfstab {
 
-std::string to_string(MultiplierMatrix m) {
-  return m == MultiplierMatrix::consistent ? "consistent" : "lumped";
-}
-
-MultiplierMatrix multiplier_matrix_from_string(const std::string& name) {
-  if (name == "consistent") return MultiplierMatrix::consistent;
-  if (name == "lumped") return MultiplierMatrix::lumped;
-  throw InvalidInput("multiplier matrix '" + name + "': allowed are consistent, lumped");
-}
-
 CoupledSystem::CoupledSystem(std::vector<SecondOrderSystem*> parts,
                              std::vector<Eigen::VectorXd> masses, std::vector<ConstraintRow> rows,
                              Eigen::VectorXd reference, CouplingOptions options)

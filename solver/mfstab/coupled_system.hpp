@@ -32,10 +32,12 @@
 //   Leapfrog(dt).advance(c, state);   // c.displacement_residual(state.x) stays at round-off
 #pragma once
 
+#include "mfstab/enum_names.hpp"
 #include "mfstab/second_order_system.hpp"
 
 #include <Eigen/Sparse>
 
+#include <array>
 #include <string>
 #include <vector>
 
@@ -48,8 +50,9 @@ struct ConstraintRow {
 };
 
 enum class MultiplierMatrix { consistent, lumped };
-std::string to_string(MultiplierMatrix m);
-MultiplierMatrix multiplier_matrix_from_string(const std::string& name);
+constexpr std::array<EnumName<MultiplierMatrix>, 2> names_of(MultiplierMatrix) {
+  return {{{MultiplierMatrix::consistent, "consistent"}, {MultiplierMatrix::lumped, "lumped"}}};
+}
 
 struct CouplingOptions {
   MultiplierMatrix matrix = MultiplierMatrix::lumped;

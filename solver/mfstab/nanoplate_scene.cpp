@@ -80,12 +80,7 @@ NanoplateSettings read_nanoplate_settings(const Scene& s) {
   p.atoms_x = int(s.integer("plate.atoms_x", 270, -100000000, 100000000));
   p.atoms_y = int(s.integer("plate.atoms_y", 322, -100000000, 100000000));
   p.crack_fraction = s.number("plate.crack_fraction", 0.5, -big, big);
-  const std::string rule = s.text("plate.crack_rule", "visibility");
-  try {
-    p.crack_rule = crack_rule_from_string(rule);
-  } catch (const InvalidInput&) {
-    throw InvalidInput("plate.crack_rule = '" + rule + "': allowed are visibility, diffraction");
-  }
+  p.crack_rule = scene_choice(s, "plate.crack_rule", CrackRule::visibility);
   p.diffraction_exponent = s.number("plate.diffraction_exponent", 1.0, -big, big);
   p.particles = int(s.integer("plate.particles", 20, -100000000, 100000000));
   p.strain = s.number("loading.strain", 0.02, -big, big);

@@ -35,6 +35,8 @@ public:
   long integer(const std::string& key, long fallback, long lo, long hi) const;
   bool boolean(const std::string& key, bool fallback) const;
   std::string text(const std::string& key, const std::string& fallback) const;
+  /// Whether the scene (or an override) sets the key.
+  bool contains(const std::string& key) const { return find(key) != nullptr; }
 
   /// Throws InvalidInput naming every key in the file that no accessor asked for.
   void reject_unused() const;

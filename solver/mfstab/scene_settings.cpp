@@ -1,34 +1,40 @@
 #include "mfstab/scene_settings.hpp"
 
+#include <limits>
+
 namespace mfstab {
 
+bool SceneOptions::given(const OptionName& o) const {
+  return !o.toml.empty() && scene_.contains(std::string(o.toml));
+}
+
+std::string SceneOptions::spelling(const OptionName& o) const {
+  return scene_.name() + ": " + std::string(o.toml);
+}
+
+std::string SceneOptions::text_or(const OptionName& o, const std::string& fallback) const {
+  return scene_.text(std::string(o.toml), fallback);
+}
+
+double SceneOptions::number_or(const OptionName& o, double fallback) const {
+  return scene_.number(std::string(o.toml), fallback);
+}
+
+long SceneOptions::integer_or(const OptionName& o, long fallback) const {
+  return scene_.integer(std::string(o.toml), fallback, std::numeric_limits<long>::min(),
+                        std::numeric_limits<long>::max());
+}
+
+bool SceneOptions::flag_or(const OptionName& o, bool fallback) const {
+  return scene_.boolean(std::string(o.toml), fallback);
+}
+
 DiscretisationSpec read_discretisation(const Scene& s, int dim) {
-  DiscretisationSpec d;
-  d.dim = dim;
-  d.kernel.frame = kernel_frame_from_string(s.text("discretisation.kernel", "lagrangian"));
-  d.integration = integration_from_string(s.text("discretisation.integration", "stress-points"));
-  d.arrangement = arrangement_from_string(s.text("discretisation.arrangement", "centre"));
-  d.kernel.weight = weight_kind_from_string(s.text("discretisation.weight", "quartic"));
-  d.kernel.support_ratio = s.number("discretisation.support", 2.0);
-  d.kernel.gradient = gradient_kind_from_string(s.text("discretisation.gradient", "corrected"));
-  d.kernel.eulerian_support =
-      eulerian_support_from_string(s.text("discretisation.eulerian_support", "fixed"));
-  d.kernel.stabilisation = s.number("discretisation.stabilisation", 0.0, 0.0, 10.0); // alpha, 0 off
-  d.spacing = s.number("discretisation.spacing", 1e-3, 1e-12, 1e3);                  // m
-  d.density = s.number("material.density", 1000.0, 1e-6, 1e8);                       // kg/m^3
-  d.kernel.validate();
-  if (!(d.spacing > 0.0 && d.spacing <= 1e3))
-    throw InvalidInput("discretisation.spacing = " + num(d.spacing) + " m: allowed (0, 1000]");
-  if (!(d.density > 0.0))
-    throw InvalidInput("material.density = " + num(d.density) + " kg/m^3: must be > 0");
-  return d;
+  return read_discretisation(SceneOptions(s), dim);
 }
 
 Material read_material(const Scene& s) {
-  // moduli in MPa, within 1e-9 to 1e9 MPa (1 mPa to 1 PPa) in size
-  return make_material(s.text("material.name", "paper"),
-                       s.number("material.mu", 1.0, 1e-9, 1e9) * 1e6,
-                       s.number("material.lame_lambda", 1.0, -1e9, 1e9) * 1e6);
+  return read_material(SceneOptions(s));
 }
 
 double bytes_per_particle(int dim) {
@@ -36,17 +42,18 @@ double bytes_per_particle(int dim) {
 }
 
 nlohmann::json discretisation_json(const DiscretisationSpec& s) {
-  return {{"dim", s.dim},
-          {"kernel", to_string(s.kernel.frame)},
-          {"integration", to_string(s.integration)},
-          {"arrangement", to_string(s.arrangement)},
-          {"weight", to_string(s.kernel.weight)},
-          {"support_ratio", s.kernel.support_ratio},
-          {"gradient", to_string(s.kernel.gradient)},
-          {"eulerian_support", to_string(s.kernel.eulerian_support)},
-          {"stabilisation", s.kernel.stabilisation},
-          {"spacing_m", s.spacing},
-          {"density_kg_m3", s.density}};
+  auto key = [](const OptionName& o) { return std::string(o.json); };
+  return {{key(option::spec_dim), s.dim},
+          {key(option::kernel), to_string(s.kernel.frame)},
+          {key(option::integration), to_string(s.integration)},
+          {key(option::arrangement), to_string(s.arrangement)},
+          {key(option::weight), to_string(s.kernel.weight)},
+          {key(option::support), s.kernel.support_ratio},
+          {key(option::gradient), to_string(s.kernel.gradient)},
+          {key(option::eulerian_support), to_string(s.kernel.eulerian_support)},
+          {key(option::stabilisation), s.kernel.stabilisation},
+          {key(option::spacing), s.spacing},
+          {key(option::density), s.density}};
 }
 
 RunSettings read_run(const Scene& s, const std::string& default_output) {
@@ -58,10 +65,7 @@ RunSettings read_run(const Scene& s, const std::string& default_output) {
   r.dt_safety = s.number("run.dt_safety", 0.5);
   r.force_dt = s.boolean("run.force_dt", false);
   r.vtk = s.boolean("run.vtk", true);
-  const std::string format = s.text("run.vtk_format", "binary");
-  if (format != "binary" && format != "ascii")
-    throw InvalidInput("run.vtk_format = '" + format + "': allowed binary, ascii");
-  r.vtk_binary = format == "binary";
+  r.vtk_binary = scene_choice(s, "run.vtk_format", VtkFormat::binary) == VtkFormat::binary;
   r.adaptive_dt = s.boolean("run.adaptive_dt", false);
   r.output_every = s.integer("run.output_every", 50, 1, max_steps);
   r.checkpoint_every = s.integer("run.checkpoint_every", 5000, 1, max_steps);

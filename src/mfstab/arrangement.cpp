@@ -2,26 +2,6 @@
 
 namespace mfstab {
 
-std::string to_string(Arrangement a) {
-  switch (a) {
-  case Arrangement::centre:
-    return "centre";
-  case Arrangement::triangles:
-    return "triangles";
-  case Arrangement::tetrahedra:
-    return "tetrahedra";
-  }
-  return "?";
-}
-
-Arrangement arrangement_from_string(const std::string& name) {
-  if (name == "centre") return Arrangement::centre;
-  if (name == "triangles") return Arrangement::triangles;
-  if (name == "tetrahedra") return Arrangement::tetrahedra;
-  throw InvalidInput("unknown arrangement '" + name +
-                     "': allowed are centre, triangles (2D), tetrahedra (3D)");
-}
-
 namespace {
 
 // Share of a lattice particle's Voronoi cell inside a free block, per direction: 1/2 on a face.

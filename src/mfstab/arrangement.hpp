@@ -27,8 +27,11 @@ namespace mfstab {
 /// centre: cell-centre stress points (2D square, 3D cubic); triangles: 2D only; tetrahedra: 3D
 /// only.
 enum class Arrangement { centre, triangles, tetrahedra };
-std::string to_string(Arrangement a);
-Arrangement arrangement_from_string(const std::string& name);
+constexpr std::array<EnumName<Arrangement>, 3> names_of(Arrangement) {
+  return {{{Arrangement::centre, "centre"},
+           {Arrangement::triangles, "triangles", "2D"},
+           {Arrangement::tetrahedra, "tetrahedra", "3D"}}};
+}
 
 /// 1D chain of n cells of spacing h (m). Periodic: n particles; free: n + 1 particles.
 ParticleModel<1> make_chain(int n, double h, Integration integration, bool periodic);

@@ -6,40 +6,6 @@
 
 namespace mfstab {
 
-std::string to_string(KernelFrame k) {
-  return k == KernelFrame::lagrangian ? "lagrangian" : "eulerian";
-}
-KernelFrame kernel_frame_from_string(const std::string& name) {
-  if (name == "lagrangian") return KernelFrame::lagrangian;
-  if (name == "eulerian") return KernelFrame::eulerian;
-  throw InvalidInput("unknown kernel '" + name + "': allowed are lagrangian, eulerian");
-}
-std::string to_string(EulerianSupport s) {
-  return s == EulerianSupport::fixed ? "fixed" : "scaled";
-}
-EulerianSupport eulerian_support_from_string(const std::string& name) {
-  if (name == "fixed") return EulerianSupport::fixed;
-  if (name == "scaled") return EulerianSupport::scaled;
-  throw InvalidInput("unknown Eulerian support '" + name + "': allowed are fixed, scaled");
-}
-std::string to_string(GradientKind kind) {
-  switch (kind) {
-  case GradientKind::shepard:
-    return "shepard";
-  case GradientKind::corrected:
-    return "corrected";
-  case GradientKind::sph:
-    return "sph";
-  }
-  return "?";
-}
-GradientKind gradient_kind_from_string(const std::string& name) {
-  if (name == "shepard") return GradientKind::shepard;
-  if (name == "corrected") return GradientKind::corrected;
-  if (name == "sph") return GradientKind::sph;
-  throw InvalidInput("unknown gradient '" + name + "': allowed are corrected, shepard, sph");
-}
-
 void KernelSettings::validate() const {
   if (!(support_ratio > 1.0) || !(support_ratio <= 10.0))
     throw InvalidInput("support ratio R0/h = " + num(support_ratio) +

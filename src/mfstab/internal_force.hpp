@@ -68,10 +68,12 @@ namespace mfstab {
 
 enum class KernelFrame { lagrangian, eulerian };
 enum class EulerianSupport { fixed, scaled };
-std::string to_string(KernelFrame k);
-KernelFrame kernel_frame_from_string(const std::string& name);
-std::string to_string(EulerianSupport s);
-EulerianSupport eulerian_support_from_string(const std::string& name);
+constexpr std::array<EnumName<KernelFrame>, 2> names_of(KernelFrame) {
+  return {{{KernelFrame::lagrangian, "lagrangian"}, {KernelFrame::eulerian, "eulerian"}}};
+}
+constexpr std::array<EnumName<EulerianSupport>, 2> names_of(EulerianSupport) {
+  return {{{EulerianSupport::fixed, "fixed"}, {EulerianSupport::scaled, "scaled"}}};
+}
 
 struct KernelSettings {
   KernelFrame frame = KernelFrame::lagrangian;

@@ -28,6 +28,7 @@
 // positions.
 #pragma once
 
+#include "mfstab/enum_names.hpp"
 #include "mfstab/types.hpp"
 #include "mfstab/weight_function.hpp"
 
@@ -37,10 +38,11 @@
 namespace mfstab {
 
 enum class GradientKind { shepard, corrected, sph };
-
-/// "shepard", "corrected", "sph".
-std::string to_string(GradientKind kind);
-GradientKind gradient_kind_from_string(const std::string& name);
+constexpr std::array<EnumName<GradientKind>, 3> names_of(GradientKind) {
+  return {{{GradientKind::corrected, "corrected"},
+           {GradientKind::shepard, "shepard"},
+           {GradientKind::sph, "sph"}}};
+}
 
 /// Kernel values and gradients at one evaluation point; entry J belongs to the J-th neighbour
 /// offset.

@@ -2,34 +2,42 @@
 
 namespace mfstab {
 
-std::string material_name(const Material& m) {
-  switch (m.index()) {
-  case 0:
-    return "paper";
-  case 1:
-    return "neo-hookean";
-  case 2:
-    return "stvk";
-  case 3:
-    return "cauchy-born-lj";
-  default:
-    return "cauchy-born-lj-chain";
-  }
-}
+// kind_of reads the variant's index as a MaterialKind: the two orders are one
+static_assert(std::is_same_v<std::variant_alternative_t<int(MaterialKind::paper), Material>,
+                             PaperHyperelastic>);
+static_assert(std::is_same_v<std::variant_alternative_t<int(MaterialKind::neo_hookean), Material>,
+                             NeoHookean>);
+static_assert(std::is_same_v<std::variant_alternative_t<int(MaterialKind::stvk), Material>,
+                             StVenantKirchhoff>);
+static_assert(
+    std::is_same_v<std::variant_alternative_t<int(MaterialKind::cauchy_born_lj), Material>,
+                   CauchyBornTriangular>);
+static_assert(
+    std::is_same_v<std::variant_alternative_t<int(MaterialKind::cauchy_born_lj_chain), Material>,
+                   CauchyBornChain>);
 
-Material make_material(const std::string& name, double mu, double lambda) {
-  if (name == "paper") return PaperHyperelastic{};
-  if (name == "cauchy-born-lj") return CauchyBornTriangular{};
-  if (name == "cauchy-born-lj-chain") return CauchyBornChain{};
+Material make_material(MaterialKind kind, double mu, double lambda) {
+  switch (kind) {
+  case MaterialKind::paper:
+    return PaperHyperelastic{};
+  case MaterialKind::cauchy_born_lj:
+    return CauchyBornTriangular{};
+  case MaterialKind::cauchy_born_lj_chain:
+    return CauchyBornChain{};
+  case MaterialKind::neo_hookean:
+  case MaterialKind::stvk:
+    break;
+  }
   if (!(mu > 0.0)) throw InvalidInput("shear modulus mu = " + num(mu) + " Pa: must be > 0");
   if (!(lambda > -2.0 / 3.0 * mu))
     throw InvalidInput("Lame lambda = " + num(lambda) +
                        " Pa: must exceed -2/3 mu (positive bulk modulus)");
-  if (name == "neo-hookean") return NeoHookean{mu, lambda};
-  if (name == "stvk") return StVenantKirchhoff{mu, lambda};
-  throw InvalidInput("unknown material '" + name +
-                     "': allowed are paper, neo-hookean, stvk, "
-                     "cauchy-born-lj, cauchy-born-lj-chain");
+  if (kind == MaterialKind::neo_hookean) return NeoHookean{mu, lambda};
+  return StVenantKirchhoff{mu, lambda};
+}
+
+Material make_material(const std::string& name, double mu, double lambda) {
+  return make_material(parse_enum<MaterialKind>(name, "material"), mu, lambda);
 }
 
 double shear_modulus(const Material& m) {

@@ -26,8 +26,10 @@
 #pragma once
 
 #include "mfstab/cauchy_born.hpp"
+#include "mfstab/enum_names.hpp"
 #include "mfstab/types.hpp"
 
+#include <array>
 #include <cmath>
 #include <string>
 #include <type_traits>
@@ -83,11 +85,29 @@ template <class M>
 constexpr bool is_direct_material =
     std::is_same_v<M, CauchyBornTriangular> || std::is_same_v<M, CauchyBornChain>;
 
+/// The kinds of Material, in the variant's order.
+enum class MaterialKind { paper, neo_hookean, stvk, cauchy_born_lj, cauchy_born_lj_chain };
+constexpr std::array<EnumName<MaterialKind>, 5> names_of(MaterialKind) {
+  using K = MaterialKind;
+  return {{{K::paper, "paper"},
+           {K::neo_hookean, "neo-hookean"},
+           {K::stvk, "stvk"},
+           {K::cauchy_born_lj, "cauchy-born-lj"},
+           {K::cauchy_born_lj_chain, "cauchy-born-lj-chain"}}};
+}
+inline MaterialKind kind_of(const Material& m) {
+  return static_cast<MaterialKind>(m.index());
+}
 /// "paper", "neo-hookean", "stvk", "cauchy-born-lj", "cauchy-born-lj-chain".
-std::string material_name(const Material& m);
-/// Builds a material from its name and Lame-type constants in Pa (ignored for "paper", which uses
+inline std::string material_name(const Material& m) {
+  return to_string(kind_of(m));
+}
+/// Builds a material from its kind and Lame-type constants in Pa (ignored for "paper", which uses
 /// the paper's constants, and for the Cauchy-Born materials, which use the reduced LJ potential
-/// epsilon = sigma = 1, spacing r0 = 2^(1/6), cutoff 1.5 r0). Throws InvalidInput on an unknown name or non-positive moduli.
+/// epsilon = sigma = 1, spacing r0 = 2^(1/6), cutoff 1.5 r0). Throws InvalidInput on non-positive
+/// moduli.
+Material make_material(MaterialKind kind, double mu = 1.0e6, double lambda = 1.0e6);
+/// The same by name; throws InvalidInput "material = 'x': allowed are ..." on an unknown name.
 Material make_material(const std::string& name, double mu = 1.0e6, double lambda = 1.0e6);
 
 /// Small-strain shear modulus mu0 (Pa): the material's stiffness scale, used to make tolerances

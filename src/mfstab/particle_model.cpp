@@ -2,26 +2,6 @@
 
 namespace mfstab {
 
-std::string to_string(Integration i) {
-  return i == Integration::nodal ? "nodal" : "stress-points";
-}
-
-Integration integration_from_string(const std::string& name) {
-  if (name == "nodal") return Integration::nodal;
-  if (name == "stress-points") return Integration::stress_points;
-  throw InvalidInput("unknown integration '" + name + "': allowed are nodal, stress-points");
-}
-
-std::string to_string(CrackRule rule) {
-  return rule == CrackRule::visibility ? "visibility" : "diffraction";
-}
-
-CrackRule crack_rule_from_string(const std::string& name) {
-  if (name == "visibility") return CrackRule::visibility;
-  if (name == "diffraction") return CrackRule::diffraction;
-  throw InvalidInput("unknown crack rule '" + name + "': allowed are visibility, diffraction");
-}
-
 template <int dim>
 double ParticleModel<dim>::quadrature_volume() const {
   double v = 0.0;

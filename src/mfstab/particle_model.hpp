@@ -9,6 +9,7 @@
 // volumes.
 #pragma once
 
+#include "mfstab/enum_names.hpp"
 #include "mfstab/mirror_planes.hpp"
 #include "mfstab/types.hpp"
 
@@ -20,8 +21,9 @@
 namespace mfstab {
 
 enum class Integration { nodal, stress_points };
-std::string to_string(Integration i);
-Integration integration_from_string(const std::string& name);
+constexpr std::array<EnumName<Integration>, 2> names_of(Integration) {
+  return {{{Integration::nodal, "nodal"}, {Integration::stress_points, "stress-points"}}};
+}
 
 /// A parallelepiped cell; periodic along the directions flagged. Columns of `cell` are the cell
 /// vectors (m).
@@ -81,8 +83,9 @@ struct CrackSegment {
 enum class CrackRule { visibility, diffraction };
 
 /// "visibility", "diffraction".
-std::string to_string(CrackRule rule);
-CrackRule crack_rule_from_string(const std::string& name);
+constexpr std::array<EnumName<CrackRule>, 2> names_of(CrackRule) {
+  return {{{CrackRule::visibility, "visibility"}, {CrackRule::diffraction, "diffraction"}}};
+}
 
 template <int dim>
 struct ParticleModel {

@@ -6,25 +6,6 @@
 
 namespace mfstab {
 
-std::string to_string(WeightKind kind) {
-  switch (kind) {
-  case WeightKind::quartic:
-    return "quartic";
-  case WeightKind::cubic:
-    return "cubic";
-  case WeightKind::wendland_c2:
-    return "wendland-c2";
-  }
-  return "?";
-}
-
-WeightKind weight_kind_from_string(const std::string& name) {
-  for (WeightKind k : all_weight_kinds)
-    if (to_string(k) == name) return k;
-  throw InvalidInput("unknown weight function '" + name +
-                     "': allowed are quartic, cubic, wendland-c2");
-}
-
 double weight_slope(WeightKind kind, double q) {
   return q * weight_slope_over_q(kind, q);
 }

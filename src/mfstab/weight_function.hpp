@@ -13,19 +13,21 @@
 // grad_x W = W'(q)/(q R0^2) (x - x_J) are evaluated without dividing by R.
 #pragma once
 
+#include "mfstab/enum_names.hpp"
+
 #include <array>
 #include <string>
 
 namespace mfstab {
 
 enum class WeightKind { quartic, cubic, wendland_c2 };
-
-/// "quartic", "cubic", "wendland-c2".
-std::string to_string(WeightKind kind);
-/// Inverse of to_string; throws InvalidInput naming the text and the allowed names.
-WeightKind weight_kind_from_string(const std::string& name);
-inline constexpr std::array<WeightKind, 3> all_weight_kinds{WeightKind::quartic, WeightKind::cubic,
-                                                            WeightKind::wendland_c2};
+/// The weights' names (enum_names.hpp: to_string, parse_enum).
+constexpr std::array<EnumName<WeightKind>, 3> names_of(WeightKind) {
+  return {{{WeightKind::quartic, "quartic"},
+           {WeightKind::cubic, "cubic"},
+           {WeightKind::wendland_c2, "wendland-c2"}}};
+}
+inline constexpr std::array<WeightKind, 3> all_weight_kinds = all_values<WeightKind>();
 
 /// Value W(q), dimensionless, q = r / R0 (eq. 4 for the quartic spline). Zero for q >= 1. q must
 /// be >= 0.

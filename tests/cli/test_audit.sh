@@ -58,7 +58,7 @@ bad() { # bad <text> <run folder> <arguments...>
 }
 mkdir -p "$work/empty"
 bad "is not a run of mfstab run" "$work/empty"
-bad "--fail-on 'sometimes'" "$work/lagrangian" --fail-on sometimes
+bad "--fail-on = 'sometimes': allowed are never, unstable, neutral" "$work/lagrangian" --fail-on sometimes
 bad "audit tolerance = 0.5" "$work/lagrangian" --tolerance 0.5
 # a scene changed since the run
 cp "$scene" "$work/scene.toml"

@@ -42,7 +42,7 @@ chain=(run "$scenes/chain_bridging.toml" --output "$out/run")
 bad "bridging overlap = 0.5 h" "${chain[@]}" --set bridging.overlap=0.5
 bad "must be 1 (a partition of unity)" "${chain[@]}" --set bridging.md_weight_right=0.3
 bad "would not be covered by the continuum" "${chain[@]}" --set chain.particles=5
-bad "multiplier matrix 'exact'" "${chain[@]}" --set bridging.multipliers=exact
+bad "bridging.multipliers = 'exact': allowed are consistent, lumped" "${chain[@]}" --set bridging.multipliers=exact
 bad "run.dt = 0.5 tau" "${chain[@]}" --set run.dt=0.5
 
 # the nanoplate (issue 12): lattice spacing, LJ constants, crack, load step, particles on the crack
@@ -59,7 +59,7 @@ bad "lies on the crack line" "${nano[@]}" --set plate.particles=21
 bad "plate.particles = 2" "${nano[@]}" --set plate.particles=2
 bad "plate.crack_rule = 'opaque'" "${nano[@]}" --set plate.crack_rule=opaque
 bad "plate.diffraction_exponent = 0.5" "${nano[@]}" --set plate.diffraction_exponent=0.5
-bad "--crack-rules 'shadow'" nanoplate --scene "$scenes/nanoplate.toml" --nx 20 --ny 24 --crack-rules diffraction,shadow --output-dir "$out/np" --work-dir "$out/npw"
+bad "--crack-rules = 'shadow': allowed are visibility, diffraction" nanoplate --scene "$scenes/nanoplate.toml" --nx 20 --ny 24 --crack-rules diffraction,shadow --output-dir "$out/np" --work-dir "$out/npw"
 bad "--crack-rules lists 'visibility' twice" nanoplate --scene "$scenes/nanoplate.toml" --nx 20 --ny 24 --crack-rules visibility,visibility --output-dir "$out/np" --work-dir "$out/npw"
 bad "material.spacing = -1" nanoplate --scene "$scenes/nanoplate.toml" --set material.spacing=-1 --nx 20 --ny 24 --output-dir "$out/np" --work-dir "$out/npw"
 bad "--stress-particles = 25" nanoplate --scene "$scenes/nanoplate.toml" --nx 20 --ny 24 --particles 20,30 --stress-particles 25 --output-dir "$out/np" --work-dir "$out/npw"
@@ -103,8 +103,8 @@ bad "--lambda3 = inf" map --dimension 3 --lambda3 inf --output "$csv"
 bad "--boundary-tolerance = inf" map --boundary-tolerance inf --output "$csv"
 bad "--boundary-tolerance = -1" map --boundary-tolerance -1 --output "$csv"
 bad "--rotation = nan" map --rotation nan --output "$csv"
-bad "support ratio R0/h = inf" map --support inf --output "$csv"
-bad "stabilisation alpha = 11" map --stabilisation 11 --output "$csv"
+bad "--support = inf: must be a finite number" map --support inf --output "$csv"
+bad "--stabilisation = 11: allowed 0 to 10" map --stabilisation 11 --output "$csv"
 bad "--tile = '0/4294967297'" map --tile 0/4294967297 --output "$csv"
 # run: every scene number finite, integers whole and in range, sizes budgeted
 bad "run.end_time = inf" "${patch[@]}" --set run.end_time=inf
@@ -115,7 +115,7 @@ bad "run.periods = inf" "${patch[@]}" --set run.periods=inf
 bad "run.dt_safety = nan" "${patch[@]}" --set run.dt_safety=nan
 bad "run.output_every = 0" "${patch[@]}" --set run.output_every=0
 bad "run.output_every must be an integer" "${patch[@]}" --set run.output_every=2.5
-bad "run.vtk_format = 'xml': allowed binary, ascii" "${patch[@]}" --set run.vtk_format=xml
+bad "run.vtk_format = 'xml': allowed are binary, ascii" "${patch[@]}" --set run.vtk_format=xml
 bad "run.max_steps = 9223372036854775807" "${patch[@]}" --set run.max_steps=9223372036854775807
 bad "run.checkpoint_every = -1" "${patch[@]}" --set run.checkpoint_every=-1
 bad "run.threads = 0" "${patch[@]}" --set run.threads=0

@@ -19,7 +19,7 @@ done
 "$mfstab" map --support 0.5 --lambda1 1:2:3 --lambda2 1:2:3 --output "$work/bad.csv" 2> "$work/err.txt"
 rc=$?
 check "bad support ratio exits with 2" test "$rc" -eq 2
-check "bad support ratio names the value and the range" grep -q "support ratio R0/h = 0.5: must lie in (1, 10]" "$work/err.txt"
+check "bad support ratio names the value and the range" grep -qF -- "--support = 0.5: allowed (1, 10]" "$work/err.txt"
 check "no output file after bad input" test ! -e "$work/bad.csv"
 
 "$mfstab" map --lambda1 -1:2:3 --lambda2 1:2:3 --output "$work/bad.csv" 2> "$work/err.txt"

@@ -70,13 +70,6 @@ std::string exact(double v) {
 
 } // namespace
 
-FailOn fail_on_from_string(const std::string& name) {
-  if (name == "unstable") return FailOn::unstable;
-  if (name == "neutral") return FailOn::neutral;
-  if (name == "never" || name.empty()) return FailOn::never;
-  throw InvalidInput("--fail-on '" + name + "': allowed unstable, neutral");
-}
-
 bool fails(const AuditedState& s, FailOn f) {
   if (f == FailOn::never) return false;
   if (s.method_only_unstable()) return true;

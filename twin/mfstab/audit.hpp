@@ -81,7 +81,9 @@ int verdict_code(Verdict v);
 /// What `--fail-on` gates on: method-only instabilities (unstable), and also method-only zero
 /// modes (neutral).
 enum class FailOn { never, unstable, neutral };
-FailOn fail_on_from_string(const std::string& name);
+constexpr std::array<EnumName<FailOn>, 3> names_of(FailOn) {
+  return {{{FailOn::never, "never"}, {FailOn::unstable, "unstable"}, {FailOn::neutral, "neutral"}}};
+}
 bool fails(const AuditedState& s, FailOn f);
 /// The exit code of a gated failure (documented in the README): 4.
 constexpr int audit_failure_exit_code = 4;

@@ -12,8 +12,6 @@ namespace mfstab {
 FiniteBody make_finite_body(const FiniteBodyRequest& r) {
   if (int(!r.mesh.empty()) + int(r.lattice != 0) + int(!r.scene.empty()) != 1)
     throw InvalidInput("give one of a mesh file, a lattice size and a scene file");
-  if (r.fix != "none" && r.fix != "boundary")
-    throw InvalidInput("fix = '" + r.fix + "': allowed are none, boundary");
   if (!(r.lambda1 > 0.0) || !(r.lambda2 > 0.0))
     throw InvalidInput("stretches (" + num(r.lambda1) + ", " + num(r.lambda2) +
                        "): must be positive");
@@ -29,7 +27,7 @@ FiniteBody make_finite_body(const FiniteBodyRequest& r) {
       b.cells.push_back({e[0], e[1], e[2]});
     b.mesh_nodes = mesh.nodes.size();
     b.mesh_triangles = mesh.elements.size();
-    if (r.fix == "boundary") {
+    if (r.fix == HeldNodes::boundary) {
       b.fixed.assign(model.num_particles() * 2, 0);
       for (int n : boundary_nodes<2>(mesh))
         b.fixed[2 * n] = b.fixed[2 * n + 1] = 1;

@@ -9,12 +9,19 @@
 #include "mfstab/particle_system.hpp"
 #include "mfstab/vtk_writer.hpp"
 
+#include <array>
 #include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
 namespace mfstab {
+
+/// What a finite body holds: nothing (a free body), or a mesh's boundary nodes.
+enum class HeldNodes { none, boundary };
+constexpr std::array<EnumName<HeldNodes>, 2> names_of(HeldNodes) {
+  return {{{HeldNodes::none, "none"}, {HeldNodes::boundary, "boundary"}}};
+}
 
 struct FiniteBodyRequest {
   DiscretisationSpec spec;    // dim 2
@@ -23,7 +30,7 @@ struct FiniteBodyRequest {
   std::string mesh, scene;       // a Gmsh file, or a 2D scene file (one of mesh, scene, lattice)
   int lattice = 0;               // n x n periodic cells
   std::vector<std::string> sets; // scene overrides, section.key=value
-  std::string fix = "none";      // none | boundary (a mesh's boundary nodes held)
+  HeldNodes fix = HeldNodes::none;
   double lambda1 = 1.0,
          lambda2 = 1.0; // plane stretch of a lattice, or of a mesh held at its boundary
 };
@@ -44,7 +51,7 @@ struct FiniteBody {
 };
 
 /// Builds the body; throws InvalidInput naming the value for a lattice outside 3 to 2000 cells,
-/// an unknown `fix`, non-positive stretches, a stretched mesh that is free (not in equilibrium)
+/// non-positive stretches, a stretched mesh that is free (not in equilibrium)
 /// and none or more than one of mesh, lattice and scene.
 FiniteBody make_finite_body(const FiniteBodyRequest& request);
 
