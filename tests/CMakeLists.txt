@@ -29,6 +29,7 @@ add_executable(mfstab_tests
   test_crack_rules.cpp
   test_stabilisation.cpp
   test_mirror_planes.cpp
+  test_option_readers.cpp
   test_line_fit.cpp)
 target_link_libraries(mfstab_tests PRIVATE mfstab::analysis mfstab::solver mfstab::twin mfstab_cli Catch2::Catch2
                       mfstab_warnings)
