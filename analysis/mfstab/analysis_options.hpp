@@ -32,9 +32,10 @@ inline constexpr OptionName refine_margin{"", "", "refine_margin"};
 inline constexpr OptionName fast_path{"", "", "fast_path"};
 inline constexpr OptionName use_symmetry{"", "", "use_symmetry"};
 
-inline constexpr OptionName dimension{"dimension", "", "",
-                                      "2 (plane strain lattices) | 3 (3D lattices: cubic with "
-                                      "--arrangement centre, or tetrahedra)"};
+inline constexpr OptionName dimension{
+    "dimension", "", "",
+    "2 (plane strain lattices) | 3 (3D lattices: cubic with --arrangement centre, or tetrahedra; "
+    "a state by --F with nine numbers or the stretches and --lambda3, a map at --lambda3)"};
 
 // one state (the help is the command line's, where it names other options)
 inline constexpr OptionName F{"F", "", "",
