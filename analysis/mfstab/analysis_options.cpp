@@ -8,7 +8,7 @@ namespace mfstab {
 
 StabilityOptions read_stability_options(const OptionSource& s) {
   const StabilityOptions d; // the defaults
-  const Interval tolerance{0.0, 1.0, true, true};
+  const Interval tolerance{0.0, 1.0, true, true, {}};
   StabilityOptions o;
   o.k_samples = int(s.integer(option::k_samples, d.k_samples, 2, 4096));
   o.zero_tolerance = s.number(option::zero_tolerance, d.zero_tolerance, tolerance);

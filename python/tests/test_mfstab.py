@@ -150,7 +150,7 @@ def test_a_bad_value_is_a_value_error_with_the_cli_message():
     with pytest.raises(ValueError) as e:
         mfstab.map(support=20.0, lambda1="1:2:3", lambda2="1:2:3")
     assert "--" + str(e.value) == cli_error("map", "--support", 20, "--output", "never.csv")
-    assert str(e.value) == "support = 20: allowed (1, 10]"
+    assert str(e.value) == "support = 20: allowed (1, 10] (R0 <= h leaves a particle without neighbours)"
     with pytest.raises(ValueError) as e:
         mfstab.point(k_samples=1)
     assert "--" + str(e.value).replace("k_samples", "k-samples") == cli_error("point", "--k-samples", 1)

@@ -68,8 +68,10 @@ inline constexpr OptionName lame_lambda{"lame_lambda", "material.lame_lambda",
 
 /// The allowed ranges (in the units the user writes).
 namespace allowed {
-inline const Interval support = Interval::left_open(1.0, 10.0); // R0 <= h: no neighbours
-inline const Interval stabilisation = Interval::closed(0.0, 10.0);
+inline const Interval support =
+    Interval::left_open(1.0, 10.0, "R0 <= h leaves a particle without neighbours");
+inline const Interval stabilisation =
+    Interval::closed(0.0, 10.0, "0 = off; the non-affine stiffness alpha G / R0^2");
 inline const Interval spacing = Interval::closed(1e-12, 1e3);    // m
 inline const Interval density = Interval::closed(1e-6, 1e8);     // kg/m^3
 inline const Interval mu = Interval::closed(1e-9, 1e9);          // MPa: 1 mPa to 1 PPa

@@ -8,12 +8,12 @@
 namespace mfstab {
 
 Interval Interval::positive() {
-  return {0.0, std::numeric_limits<double>::infinity(), true, true};
+  return {0.0, std::numeric_limits<double>::infinity(), true, true, {}};
 }
 
 Interval Interval::any() {
   const double inf = std::numeric_limits<double>::infinity();
-  return {-inf, inf, true, true};
+  return {-inf, inf, true, true, {}};
 }
 
 bool Interval::contains(double v) const {
@@ -44,7 +44,8 @@ double OptionSource::number(const OptionName& o, double fallback, const Interval
   if (!std::isfinite(v))
     throw InvalidInput(spelling(o) + " = " + num(v) + ": must be a finite number");
   if (!allowed.contains(v))
-    throw InvalidInput(spelling(o) + " = " + num(v) + ": allowed " + allowed.text());
+    throw InvalidInput(spelling(o) + " = " + num(v) + ": allowed " + allowed.text() +
+                       (allowed.why.empty() ? "" : " (" + std::string(allowed.why) + ")"));
   return v;
 }
 

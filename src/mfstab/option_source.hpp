@@ -34,18 +34,23 @@ struct OptionName {
   bool json_optional = false;
 };
 
-/// The allowed values of a number: lo to hi, each end closed or open.
+/// The allowed values of a number: lo to hi, each end closed or open, and why (for the message).
 struct Interval {
   double lo, hi;
   bool lo_open = false, hi_open = false;
-  static Interval closed(double lo, double hi) { return {lo, hi, false, false}; }
-  static Interval left_open(double lo, double hi) { return {lo, hi, true, false}; }
+  std::string_view why = {}; // "R0 <= h leaves a particle without neighbours"
+  static Interval closed(double lo, double hi, std::string_view why = {}) {
+    return {lo, hi, false, false, why};
+  }
+  static Interval left_open(double lo, double hi, std::string_view why = {}) {
+    return {lo, hi, true, false, why};
+  }
   static Interval positive(); // (0, inf)
   static Interval any();      // every finite number
   bool contains(double v) const;
   /// "0 to 10" (closed), "(1, 10]", "> 0" (open, unbounded above).
   std::string text() const;
-  Interval scaled(double factor) const { return {lo * factor, hi * factor, lo_open, hi_open}; }
+  Interval scaled(double factor) const { return {lo * factor, hi * factor, lo_open, hi_open, why}; }
 };
 
 /// What a reader asked of a source: for the command line's registration and the Python
