@@ -1,7 +1,7 @@
-// mfstab paper-table: the paper's numbers beside ours, one table collected from the
-// paper_numbers.json every figure command writes (figures/<application>/paper_numbers.json:
-// {"source": ..., "rows": [{"quantity", "unit", "paper", "ours", "note"}]}); the last step of the
-// main job.
+// mfstab paper-table: the paper's numbers beside ours, collected from the paper_numbers.json every
+// figure command writes (figures/<application>/paper_numbers.json: {"source": ..., "rows":
+// [{"quantity", "unit", "paper", "ours", "note"}]}) into one Markdown file with a section per
+// source, which names the source once; the last step of the main job.
 #include "command.hpp"
 
 #include "mfstab/atomic_file.hpp"
@@ -19,11 +19,14 @@ namespace mfstab::cli {
 
 namespace {
 
+// A Markdown table cell: a bar inside the text (|d - d_full|) is escaped.
 std::string cell(const nlohmann::json& v) {
   if (v.is_null()) return "-";
   if (v.is_number()) return num(v.get<double>());
-  if (v.is_string()) return v.get<std::string>();
-  return v.dump();
+  std::string text = v.is_string() ? v.get<std::string>() : v.dump(), escaped;
+  for (char c : text)
+    escaped += c == '|' ? std::string("\\|") : std::string(1, c);
+  return escaped;
 }
 
 class PaperTableCommand : public Command {
@@ -52,20 +55,21 @@ public:
                          "' holds no <application>/paper_numbers.json: run the figure commands "
                          "first");
     std::ostringstream md;
-    md << "| source | quantity | unit | paper | ours | note |\n|---|---|---|---|---|---|\n";
+    md << "# The paper's numbers beside ours\n\nCollected by `mfstab paper-table` from " << input_
+       << "/*/paper_numbers.json, one section per source.\n";
     nlohmann::json all = nlohmann::json::array();
     for (const fs::path& f : files) {
       nlohmann::json j;
       try {
         std::ifstream in(f);
         in >> j;
-        for (const auto& r : j.at("rows")) {
-          md << "| " << j.at("source").get<std::string>() << " | "
-             << r.at("quantity").get<std::string>() << " | " << cell(r.value("unit", "")) << " | "
+        md << "\n## " << j.at("source").get<std::string>() << "\n\nFrom `" << f.generic_string()
+           << "`.\n\n| quantity | unit | paper | ours | note |\n|---|---|---|---|---|\n";
+        for (const auto& r : j.at("rows"))
+          md << "| " << cell(r.at("quantity")) << " | " << cell(r.value("unit", "")) << " | "
              << cell(r.value("paper", nlohmann::json())) << " | "
              << cell(r.value("ours", nlohmann::json())) << " | " << cell(r.value("note", ""))
              << " |\n";
-        }
       } catch (const nlohmann::json::exception& e) {
         throw InvalidInput(f.string() + ": not a paper_numbers record (" + e.what() + ")");
       }
