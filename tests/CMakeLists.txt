@@ -60,6 +60,7 @@ add_test(NAME readme_commands
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_readme.sh ${PROJECT_SOURCE_DIR}/README.md
                  $<TARGET_FILE_DIR:mfstab>)
 set_tests_properties(readme_commands PROPERTIES TIMEOUT 300)
+add_test(NAME doc_numbers COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_doc_numbers.py ${PROJECT_SOURCE_DIR} --mfstab $<TARGET_FILE:mfstab>)
 # Pictures of any map (map --plot, compare --plot) and figure1's refusals.
 add_test(NAME cli_pictures COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_pictures.sh $<TARGET_FILE:mfstab>)
 set_tests_properties(cli_pictures PROPERTIES TIMEOUT 120)
