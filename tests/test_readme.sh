@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
-# Every shell command in README.md works as written.
+# Every shell command in README.md and docs/**/*.md works as written, and prints what they show.
 #
 #   bash tests/test_readme.sh README.md build/cli      (ctest runs it as readme_commands)
+#
+# The Markdown files: the README given, then every docs/**/*.md beside it, in name order.
 #
 # What is a command: each logical line (a trailing backslash joins lines; blank lines and lines that
 # are only a comment are not commands) of every fenced block opened with ```sh, ```bash or ```shell.
@@ -12,8 +14,15 @@
 #   <!-- readme-test: skip (reason) -->
 #
 # on a line of its own. The reason is required (it says why the block cannot run here, e.g. it
-# installs packages or builds the project); a line starting with `<!-- readme-test` that is not
-# exactly this, or a marker not directly followed by a fence, fails the test.
+# installs packages or builds the project).
+#
+# Printed output: a plain ``` block whose line before its fence is
+#
+#   <!-- readme-test: output -->
+#
+# must be what the last command of the shell block before it printed on stdout: the same words, and
+# numbers equal to 1e-6 relative (1e-9 absolute for round-off noise near zero). Any other line
+# starting with `<!-- readme-test`, or a marker not directly followed by a fence, fails the test.
 #
 # How a command runs: `bash -e -o pipefail -c "<command>"` in a fresh temporary folder holding a
 # copy of solver/scenes/ and analysis/meshes/, so relative paths in the README resolve and nothing is
@@ -42,11 +51,13 @@ work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
 fail=0
 
-# --- extract the commands: one file per command, and its README line number -----------------------
-mkdir -p "$work/commands"
-awk -v out="$work/commands" '
-  function bad(msg) { printf "FAILED: README.md:%d: %s\n", NR, msg; status = 1 }
-  BEGIN { inside = 0; shell = 0; skip = ""; pending = ""; pending_line = 0; n = 0; status = 0 }
+# --- extract the commands: one file per command (its Markdown file and line, then the command) ---
+mkdir -p "$work/commands" "$work/expected"
+extract() { # markdown file, its name in messages, the number of commands before it
+  awk -v out="$work/commands" -v expected="$work/expected" -v name="$2" -v n="$3" '
+  function bad(msg) { printf "FAILED: %s:%d: %s\n", name, NR, msg; status = 1 }
+  BEGIN { inside = 0; shell = 0; skip = ""; pending = ""; pending_line = 0; status = 0
+          output = 0; want = 0; writing = 0; last = 0 }
   {
     line = $0
     if (!inside) {
@@ -54,34 +65,50 @@ awk -v out="$work/commands" '
         inside = 1
         shell = (line ~ /^[ \t]*```(sh|bash|shell)[ \t]*$/)
         skip = pending; pending = ""
-        if (skip != "") printf "skipped block at README.md:%d: %s\n", NR, skip
+        want = output; output = 0
+        if (want && (shell || line !~ /^[ \t]*```[ \t]*$/)) bad("an output marker must precede a plain ``` block")
+        if (want && last <= 0) bad("an output block must follow a shell block that runs")
+        writing = (want && last > 0)
+        if (writing) { f = sprintf("%s/%03d", expected, last); printf "" > f }
+        if (shell) last = (skip == "") ? -1 : 0
+        else last = 0
+        if (skip != "") printf "skipped block at %s:%d: %s\n", name, NR, skip
         next
       }
-      if (pending != "") bad("readme-test marker at line " pending_line " is not directly before a fence")
-      pending = ""
+      if (pending != "" || output) bad("readme-test marker at line " pending_line " is not directly before a fence")
+      pending = ""; output = 0
       if (line ~ /^[ \t]*<!--[ \t]*readme-test/) {
-        if (match(line, /^<!-- readme-test: skip \(.+\) -->$/)) {
-          pending = substr(line, 25, length(line) - 29); pending_line = NR
-        } else bad("malformed marker, expected <!-- readme-test: skip (reason) -->")
+        pending_line = NR
+        if (match(line, /^<!-- readme-test: skip \(.+\) -->$/)) pending = substr(line, 25, length(line) - 29)
+        else if (line == "<!-- readme-test: output -->") output = 1
+        else bad("malformed marker, expected <!-- readme-test: skip (reason) --> or <!-- readme-test: output -->")
       }
       next
     }
     if (line ~ /^[ \t]*```[ \t]*$/) {
       if (cont != "") bad("command ends with a backslash at the end of its block")
-      inside = 0; cont = ""; next
+      if (writing) close(f)
+      inside = 0; cont = ""; want = 0; writing = 0; next
     }
+    if (want) { if (writing) print line > f; next }
     if (!shell || skip != "") next
     if (cont == "" && (line ~ /^[ \t]*$/ || line ~ /^[ \t]*#/)) next
     if (cont == "") start = NR
     if (line ~ /\\$/) { cont = cont substr(line, 1, length(line) - 1) " "; next }
     cmd = cont line; cont = ""
-    n++
-    f = sprintf("%s/%03d", out, n)
-    printf "%d\n%s\n", start, cmd > f
-    close(f)
+    n++; last = n
+    c = sprintf("%s/%03d", out, n)
+    printf "%s:%d\n%s\n", name, start, cmd > c
+    close(c)
   }
-  END { if (pending != "") bad("readme-test marker at the end of the file"); exit status }
-' "$readme" || fail=1
+  END { if (pending != "" || output) bad("readme-test marker at the end of the file"); exit status }
+  ' "$1"
+}
+docs=()
+[ -d "$src/docs" ] && mapfile -t docs < <(cd "$src" && find docs -name '*.md' | sort)
+for md in "$(basename "$readme")" "${docs[@]}"; do
+  extract "$src/$md" "$md" "$(ls "$work/commands" | wc -l)" || fail=1
+done
 count="$(ls "$work/commands" | wc -l)"
 [ "$count" -gt 0 ] || { echo "FAILED: no shell commands found in $readme"; exit 1; }
 
@@ -170,12 +197,33 @@ expect_outputs() { # program, cwd, arguments...
   esac
 }
 
+# --- printed output against an output block: the same words, numbers to 1e-6 ------------------
+same_output() { # expected, printed
+  /usr/bin/python3 - "$1" "$2" <<'PY'
+import re, sys
+number = re.compile(r"[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?")
+want, got = (open(f).read().split("\n") for f in sys.argv[1:3])
+want, got = [l.rstrip() for l in want if l.strip()], [l.rstrip() for l in got if l.strip()]
+ok = len(want) == len(got)
+for w, g in zip(want, got):
+    same = number.sub("#", w) == number.sub("#", g) and all(
+        abs(float(a) - float(b)) <= 1e-6 * max(abs(float(a)), abs(float(b))) + 1e-9
+        for a, b in zip(number.findall(w), number.findall(g)))
+    if not same:
+        print(f"    shown:   {w}\n    printed: {g}")
+        ok = False
+if len(want) != len(got):
+    print(f"    shown {len(want)} lines, printed {len(got)}")
+sys.exit(0 if ok else 1)
+PY
+}
+
 # --- run them ------------------------------------------------------------------------------------
 (cd "$src" && cp -r --parents solver/scenes analysis/meshes "$work/run") || exit 1
 used=()
 t_all=$SECONDS
 for f in "$work"/commands/*; do
-  line="$(sed -n 1p "$f")"
+  line="$(sed -n 1p "$f")" # file:line
   cmd="$(sed -n 2p "$f")"
   run="$cmd"
   for i in "${!substitutions[@]}"; do
@@ -188,7 +236,7 @@ for f in "$work"/commands/*; do
   done
   rm -f "$work"/log/call.*
   t0=$SECONDS
-  (cd "$work/run" && bash -e -o pipefail -c "$run") > "$work/out.txt" 2>&1
+  (cd "$work/run" && bash -e -o pipefail -c "$run") > "$work/out.txt" 2> "$work/err.txt"
   rc=$?
   missing=()
   calls=0
@@ -198,11 +246,15 @@ for f in "$work"/commands/*; do
     mapfile -d '' args < "$c"
     expect_outputs "${args[@]}"
   done
-  what="README.md:$line: $cmd"
+  what="$line: $cmd"
   [ "$run" = "$cmd" ] || what="$what  (run as: $run)"
+  expected="$work/expected/$(basename "$f")"
   if [ "$rc" -ne 0 ]; then
     echo "FAILED (exit $rc): $what"
-    tail -n 20 "$work/out.txt" | sed 's/^/    /'
+    cat "$work/out.txt" "$work/err.txt" | tail -n 20 | sed 's/^/    /'
+    fail=1
+  elif [ -e "$expected" ] && ! same_output "$expected" "$work/out.txt"; then
+    echo "FAILED (printed other than the output block after it shows): $what"
     fail=1
   elif [ ${#missing[@]} -gt 0 ]; then
     echo "FAILED (not written: ${missing[*]}): $what"
@@ -214,5 +266,5 @@ done
 for i in "${!substitutions[@]}"; do
   [ -n "${used[$i]:-}" ] || { echo "FAILED: substitution '${substitutions[$i]}' matches no README command"; fail=1; }
 done
-echo "$count README commands in $((SECONDS - t_all)) s"
+echo "$count commands of README.md and docs/ in $((SECONDS - t_all)) s"
 exit $fail
