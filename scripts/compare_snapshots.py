@@ -8,7 +8,7 @@ keys, columns, lines or files it leaves out:
   - JSON files: compared as parsed values after removing the PROVENANCE_KEYS and TIMING_KEYS (by
     key name, at any depth). Numbers are compared exactly.
   - CSV files matched by TIMING_COLUMNS: those columns are removed, the rest compared as text.
-  - Text files (the commands' .stdout/.stderr, logs): the TIMING_LINES patterns replace the timing
+  - Text files (the commands' .stdout/.stderr, logs): the MASKED_LINES patterns replace the timing
     they match by <T>, then lines are compared.
   - The snapshot's own folder (an absolute path some outputs embed) is replaced by <SNAPSHOT> in
     every text file and JSON string.
@@ -19,6 +19,7 @@ keys, columns, lines or files it leaves out:
 Prints every difference (file and key, column or line) and the files present in one folder only.
 Exit code: 0 no difference, 1 differences, 2 bad input.
 """
+import collections
 import csv
 import fnmatch
 import io
@@ -33,20 +34,111 @@ import sys
 PROVENANCE_KEYS = {
     "version",  # program version: every sidecar (cli/output.cpp provenance), summary.json
     "git_revision",  # the build's git revision: every sidecar, summary.json
-    "created_utc",  # when the file was written: every sidecar, summary.json
+    "created_utc",  # when the file was written: every sidecar, summary.json, the report's data
 }
-TIMING_KEYS = set()
+TIMING_KEYS = {
+    # seconds of one computation
+    "seconds",  # map/exact/point sidecars (a number); modes.json (an object: total, assembly,
+    # factorisation, eigensolver); nanoplate.json meshfree[]
+    "seconds_total",  # lattice-map three_domains.json
+    "seconds_method", "seconds_exact",  # figure1 summary panels
+    "probe_seconds",  # nanoplate.json meshfree[]
+    "lammps_seconds",  # nanoplate.json, nanoplate-mm mm.json
+    "integration_seconds",  # summary.json of chain scenes (result)
+    "analysis_s", "cost_measurement_s",  # advice.json
+    "wall_s",  # charts: pareto_boundary.json references
+    "cpu_s",  # charts: pareto_*.json cheapest_reaching_target
+    # summary.json "timing" and audit.json "timing" objects (and taylor-bar runs.json)
+    "wall_s_this_session", "integration_s", "output_s", "particle_steps_per_s", "run_wall_s",
+    "read_s", "cache_s", "write_s", "total_s",
+    # ratios of timings
+    "speed_up",  # nanoplate.json meshfree[]: LAMMPS seconds over meshfree seconds
+    "full_over_bridging", "full_over_handshake",  # bridging data/speed.json
+    # chosen by measured CPU time (the cheapest configuration reaching a target error)
+    "cheapest_reaching_target",  # charts: pareto_*.json
+}
+
+# Rows of paper_numbers.json (and paper_table.md.json) whose "ours" is a timing: their "quantity"
+# starts with one of these. The row is kept, its "ours" removed.
+TIMING_QUANTITIES = [
+    "molecular mechanics time, side by side",  # nanoplate: LAMMPS seconds
+    "meshfree time, ",  # nanoplate: meshfree seconds per particle count
+    "speed-up MM / meshfree, ",  # nanoplate: their ratio
+    "Taylor bar particle-steps per second",  # taylor-bar
+]
 
 # CSV columns removed before comparing: {file name pattern (fnmatch on the path relative to the
-# snapshot): [column names]}.
-TIMING_COLUMNS = {}
+# snapshot, or on the file name): [column names]}.
+TIMING_COLUMNS = {
+    "pareto_boundary.csv": ["wall_s", "cpu_s"],  # charts: every configuration
+    "pareto_solver.csv": ["wall_s", "cpu_s"],
+    "speed_accuracy.csv": ["wall_s", "particle_steps_per_s"],  # taylor-bar
+    "convergence.csv": ["seconds"],  # nanoplate: meshfree seconds per particle count
+}
 
-# Text lines: (file name pattern, regular expression, what it stands for); each match is replaced by
-# <T> before the lines are compared.
-TIMING_LINES = []
+# Text lines: (file name pattern, regular expression, what it is). The groups of each match (the
+# timings, or the version) are replaced by <T> before the lines are compared.
+N = r"([-+0-9.eE]+|nan|inf)"  # one printed number
+MASKED_LINES = [
+    ("help/*.stdout", r"^mfstab ([0-9][^ ]*) \(([0-9a-f]+|unknown)\)$",
+     "provenance: mfstab --version (version, git revision)"),
+    ("*.stdout", rf"^map: \d+ states in {N} s: ", "map"),
+    ("*.stdout", rf"^map tile \d+/\d+: lambda2 rows \d+ to \d+, \d+ states in {N} s; ", "map --tile"),
+    ("*.stdout", rf"^analysed in {N} s \(\d+ wave vectors sampled\)$", "point --dimension 3"),
+    ("*.stdout", rf"^run: \d+ steps to t = \S+ s; {N} particle-steps/s; wall {N} s "
+                 rf"\(integration {N} s, output {N} s\)", "run"),
+    ("*.stdout", rf"^chain \(\w+\): \d+ steps in {N} s; ", "run of a chain scene"),
+    ("*.stdout", rf"^nanoplate: \d+ particles, \d+ stress points, quasi-static in {N} s; ",
+     "run of the nanoplate scene"),
+    ("*.stdout", rf"^time: analysis {N} s, total {N} s \(the run took {N} s\)$", "audit"),
+    ("*.stdout", rf"^modes: \d+ free unknowns, \d+ modes in {N} s \(assembly {N} s, "
+                 rf"factorisation {N} s, eigensolver {N} s\)$", "modes"),
+    ("*.stdout", rf"^figure1\([ab]\) \w+: \d+ x \d+ states in {N} s \(exact {N} s\); ", "figure1"),
+    ("*.stdout", rf"^wrote figures/figure1a\.png, .* in {N} s$", "figure1"),
+    ("*.stdout", rf"^(?:meshfree \w+|phonons): .* in {N} s; ", "lattice-map"),
+    ("*.stdout", rf"^wrote nanoscale/three_domains\.png, \.svg, \.json in {N} s$", "lattice-map"),
+    ("*.stdout", rf"^states analysed: .* in {N} s; costs: \d+ measured, \d+ from this machine's "
+                 rf"cache, {N} s ", "advise"),
+    ("*.stdout", rf"^\d+ steps of dt = \S+ tau: full MD \(\d+ atoms\) {N} s, bridging \(.*\) "
+                 rf"{N} s, handshake {N} s; full / bridging = {N}, full / handshake = {N}$",
+     "bridging speed"),
+    ("*.stdout", r"^pareto_\w+: \d+ configurations; cheapest reaching \S+: (.*)$",
+     "charts: the cheapest configuration by measured CPU time"),
+    ("nanoplate/*.stdout", rf"(?:: LAMMPS|, diffraction|, visibility) {N} s(?: \(x{N}\))?",
+     "nanoplate: LAMMPS and meshfree seconds, their ratio"),
+    ("*.stdout", rf"^nanoplate-mm: .*: LAMMPS {N} s; ", "nanoplate-mm"),
+    ("*.stderr", rf"^mfstab: \w+: (?:finished|fault|\w+), .*, {N} s$", "taylor-bar, per run"),
+    ("*.stdout", r"^\| [^|]* \| (?:" + "|".join(re.escape(q) for q in TIMING_QUANTITIES) +
+     r")[^|]* \| [^|]* \| [^|]* \| ([^|]*) \|", "paper-table: the ours cell of a timing row"),
+    ("*.md", r"^\| [^|]* \| (?:" + "|".join(re.escape(q) for q in TIMING_QUANTITIES) +
+     r")[^|]* \| [^|]* \| [^|]* \| ([^|]*) \|", "paper-table: the ours cell of a timing row"),
+    # LAMMPS' own log (nanoplate, nanoplate-mm work folders)
+    ("log.lammps", rf"^\s*read_data CPU = {N} seconds$", "LAMMPS"),
+    ("log.lammps", rf"^Loop time of {N} on \d+ procs", "LAMMPS"),
+    ("log.lammps", rf"^{N}% CPU use with ", "LAMMPS"),
+    ("log.lammps", r"^(?:Pair|Bond|Kspace|Neigh|Comm|Output|Modify|Other)\s*\|(.*)$",
+     "LAMMPS timing breakdown"),
+    ("log.lammps", r"^Total wall time: (\S+)$", "LAMMPS"),
+    ("log.lammps", r"^Performance: (.*)$", "LAMMPS"),
+]
+
+# HTML files embedding a JSON document (<script type="application/json" ...>): the document is
+# compared as JSON (the keys above removed), the rest of the page as text.
+EMBEDDED_JSON = re.compile(r'(<script type="application/json"[^>]*>)(.*?)(</script>)', re.S)
 
 # Files compared for presence only: (pattern, why).
-TIMING_FILES = []
+TIMING_FILES = [
+    ("*/pareto_boundary.png", "charts: boundary error against measured CPU time"),
+    ("*/pareto_boundary.svg", "charts: boundary error against measured CPU time"),
+    ("*/pareto_solver.png", "charts: solver error against measured CPU time"),
+    ("*/pareto_solver.svg", "charts: solver error against measured CPU time"),
+    ("*/pareto_boundary_front.csv", "charts: the Pareto front in measured CPU time"),
+    ("*/pareto_solver_front.csv", "charts: the Pareto front in measured CPU time"),
+    ("*/speed_accuracy.png", "taylor-bar: error against measured wall time"),
+    ("*/speed_accuracy.svg", "taylor-bar: error against measured wall time"),
+    ("advise_costs/01_measure.stdout", "advise: ranked by costs measured in this run"),
+    ("advise_costs/measured/*", "advise: ranked by costs measured in this run"),
+]
 
 # The snapshot's own provenance files (never compared).
 PROVENANCE_FILES = [
@@ -54,13 +146,14 @@ PROVENANCE_FILES = [
     ("case_times.txt", "wall seconds of every step"),
 ]
 
-MAX_REPORTED = 20  # differences printed per file (the count of the rest is printed)
+MAX_REPORTED = int(os.environ.get("COMPARE_LIMIT", "20"))  # differences printed per file (0: all)
 
 
 def files_of(root):
     """Relative paths of every file and link under root (folders are implied by them)."""
     out = {}
     for folder, dirs, names in os.walk(root, followlinks=False):
+        empty = not dirs and not names
         for d in list(dirs):
             p = os.path.join(folder, d)
             if os.path.islink(p):
@@ -69,7 +162,7 @@ def files_of(root):
         for n in names:
             p = os.path.join(folder, n)
             out[os.path.relpath(p, root)] = p
-        if not names and not dirs and folder != root:
+        if empty and folder != root:
             out[os.path.relpath(folder, root) + "/"] = folder  # an empty folder
     return out
 
@@ -94,18 +187,24 @@ class Report:
             return
         self.differences += 1
         print(f"DIFF {rel}")
-        for line in lines[:MAX_REPORTED]:
+        shown = lines if MAX_REPORTED <= 0 else lines[:MAX_REPORTED]
+        for line in shown:
             print(f"    {line}")
-        if len(lines) > MAX_REPORTED:
+        if len(lines) > len(shown):
             print(f"    ... and {len(lines) - MAX_REPORTED} more")
 
 
 # --- JSON ------------------------------------------------------------------------------------------
 
+def timing_row(d):
+    q = d.get("quantity")
+    return isinstance(q, str) and "ours" in d and any(q.startswith(t) for t in TIMING_QUANTITIES)
+
+
 def strip_json(v, roots):
     if isinstance(v, dict):
-        return {k: strip_json(x, roots) for k, x in v.items()
-                if k not in PROVENANCE_KEYS and k not in TIMING_KEYS}
+        drop = PROVENANCE_KEYS | TIMING_KEYS | ({"ours"} if timing_row(v) else set())
+        return {k: strip_json(x, roots) for k, x in v.items() if k not in drop}
     if isinstance(v, list):
         return [strip_json(x, roots) for x in v]
     if isinstance(v, str):
@@ -170,15 +269,21 @@ def replace_roots(text, roots):
     return text
 
 
-def normalise_lines(rel, text):
-    rules = [(re.compile(rx), what) for pattern, rx, what in TIMING_LINES if matches(rel, pattern)]
+masked_lines = collections.Counter()  # lines of A whose timing was masked, by rule
+
+
+def normalise_lines(rel, text, count=False):
+    rules = [(re.compile(rx), what) for pattern, rx, what in MASKED_LINES if matches(rel, pattern)]
     lines = text.split("\n")
     if not rules:
         return lines
     out = []
     for line in lines:
-        for rx, _ in rules:
-            line = rx.sub(lambda m: mask(m), line)
+        for rx, what in rules:
+            new = rx.sub(mask, line)
+            if new != line and count:
+                masked_lines[what] += 1
+            line = new
         out.append(line)
     return out
 
@@ -214,7 +319,7 @@ def line_diff(a_lines, b_lines):
 def compare_text(rel, a_bytes, b_bytes, roots):
     a = replace_roots(a_bytes.decode("utf-8", "surrogateescape"), roots[0])
     b = replace_roots(b_bytes.decode("utf-8", "surrogateescape"), roots[1])
-    return line_diff(normalise_lines(rel, a), normalise_lines(rel, b))
+    return line_diff(normalise_lines(rel, a, count=True), normalise_lines(rel, b))
 
 
 def compare_csv(rel, columns, a_bytes, b_bytes, roots):
@@ -231,6 +336,25 @@ def compare_csv(rel, columns, a_bytes, b_bytes, roots):
         if (name in ha) != (name in hb):
             out.append(f"timing column {name!r} in {'A' if name in ha else 'B'} only")
     return out + line_diff(a, b)
+
+
+def compare_html(rel, a_bytes, b_bytes, roots):
+    """The embedded JSON documents as JSON, the page around them as text."""
+    def split(data):
+        text = data.decode("utf-8", "surrogateescape")
+        docs = [m.group(2) for m in EMBEDDED_JSON.finditer(text)]
+        page = EMBEDDED_JSON.sub(lambda m: m.group(1) + "<JSON>" + m.group(3), text)
+        return page, docs
+    pa, da = split(a_bytes)
+    pb, db = split(b_bytes)
+    out = compare_text(rel, pa.encode("utf-8", "surrogateescape"),
+                       pb.encode("utf-8", "surrogateescape"), roots)
+    if len(da) != len(db):
+        out.append(f"{len(da)} embedded JSON documents != {len(db)}")
+    for i, (x, y) in enumerate(zip(da, db)):
+        out += [f"embedded JSON {i}: {d}" for d in
+                compare_json(rel, x.encode(), y.encode(), roots)]
+    return out
 
 
 def is_text(data):
@@ -272,6 +396,9 @@ def compare(a_root, b_root):
         if rel.endswith(".json"):
             report.file(rel, compare_json(rel, a, b, roots))
             continue
+        if rel.endswith(".html"):
+            report.file(rel, compare_html(rel, a, b, roots))
+            continue
         columns = rule_for(rel, list(TIMING_COLUMNS.items()))
         if columns is not None and rel.endswith(".csv"):
             report.file(rel, compare_csv(rel, columns[0], a, b, roots))
@@ -287,7 +414,13 @@ def compare(a_root, b_root):
         for rel, why in presence_only:
             print(f"    {rel}: {why}")
     print("provenance keys removed from JSON:", ", ".join(sorted(PROVENANCE_KEYS)))
-    print("timing keys removed from JSON:", ", ".join(sorted(TIMING_KEYS)) or "none")
+    print("timing keys removed from JSON:", ", ".join(sorted(TIMING_KEYS)))
+    print("paper_numbers rows whose 'ours' is a timing:", "; ".join(TIMING_QUANTITIES))
+    print("timing columns removed from CSV:",
+          "; ".join(f"{k}: {', '.join(v)}" for k, v in TIMING_COLUMNS.items()))
+    if masked_lines:
+        print(f"text lines with timings masked: {sum(masked_lines.values())} "
+              f"({', '.join(f'{k} {v}' for k, v in sorted(masked_lines.items()))})")
     if report.differences:
         print(f"{report.differences} files differ")
         return 1

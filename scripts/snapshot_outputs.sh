@@ -41,7 +41,7 @@ PYDIR="${PYTHON_DIR:-$BIN/../python}"
 ONLY="${CASES:-.}"
 
 # the same environment for every command: the programs by name, one BLAS thread (as the main job
-# and the tests), no progress bar, C locale, a private HOME (the advisor's cost cache)
+# and the tests), no progress bar, C locale (HOME: see the advisor's cost cache below)
 export PATH="$BIN:$PATH"
 export OPENBLAS_NUM_THREADS=1 MFSTAB_NO_PROGRESS=1 LC_ALL=C TZ=UTC
 export PYTHONPATH="$PYDIR" PYTHONHASHSEED=0 MPLBACKEND=Agg
@@ -134,6 +134,51 @@ mpi() { mpirun --allow-run-as-root -np 2 "$@"; }
 pycall() { /usr/bin/python3 "$@"; }
 T0=$SECONDS
 
+# --- the command line itself: help of every command, version, usage errors -------------------------
+case_begin help
+step top mfstab --help
+step version mfstab --version
+step no_command mfstab
+step unknown_command mfstab mapp
+for c in map merge charts exact point figure1 chain run modes audit advise paper-table lattice-map \
+         nanoplate-mm nanoplate bridging compare report taylor-bar; do
+  step "$c" mfstab "$c" --help
+done
+step mpi_top mfstab-mpi --help
+step mpi_map mfstab-mpi map --help
+case_end
+
+# --- the advisor's cost cache ----------------------------------------------------------------------
+# mfstab advise ranks candidates by a cost it times on this machine and caches in
+# $HOME/.cache/mfstab/advisor_costs.json. A timing cannot be snapshotted, and a ranking by it is not
+# reproducible, so: the costs of every candidate are measured once here into a private HOME (this
+# step's outputs are timings: compared for presence only), then replaced by fixed numbers, a hash of
+# each candidate's label; every later advise step runs with HOME at this folder and reads them.
+case_begin advise_costs
+step measure env HOME=home mfstab advise --lambda1 1:1:1 --lambda2 1:1:1 --output-dir measured
+on && cat > seed_costs.py <<'EOF_SEED'
+"""Replace every cost in the advisor's cache by a fixed number from the candidate's label."""
+import hashlib
+import json
+import sys
+
+path = sys.argv[1]
+with open(path) as f:
+    cache = json.load(f)
+n = 0
+for machine, costs in cache.items():
+    for label in costs:
+        h = int(hashlib.sha256(label.encode()).hexdigest()[:12], 16) / 16.0**12
+        costs[label] = float(f"{1e-7 * (1.0 + 9.0 * h):.6e}")  # 1e-7 to 1e-6 s per particle-step
+        n += 1
+with open(path, "w") as f:
+    json.dump(cache, f, indent=1, sort_keys=True)
+    f.write("\n")
+print(f"seeded {n} costs")
+EOF_SEED
+step seed pycall seed_costs.py home/.cache/mfstab/advisor_costs.json
+case_end
+
 # --- run: every shipped scene ---------------------------------------------------------------------
 case_begin run_periodic_patch stage
 step lagrangian_unstable mfstab run solver/scenes/periodic_patch.toml --output out/lagrangian
@@ -168,7 +213,7 @@ step preflight mfstab run solver/scenes/plate_pull.toml --preflight \
 step audit_eulerian mfstab audit out/plate_eulerian --plot audit/plate_eulerian
 step audit_lagrangian mfstab audit out/plate_lagrangian --plot audit/plate_lagrangian --fail-on unstable
 step audit_cached mfstab audit out/plate_lagrangian --no-plot
-step advise_from_run mfstab advise --run out/plate_lagrangian --kernels lagrangian \
+step advise_from_run env HOME=../advise_costs/home mfstab advise --run out/plate_lagrangian --kernels lagrangian \
   --integrations stress-points --arrangements triangles --weights quartic,cubic --supports 2 \
   --output-dir advice_run
 case_end
@@ -323,13 +368,13 @@ step small mfstab nanoplate-mm --nx 30 --ny 36 --steps 4 --output-dir nanoplate_
 case_end
 
 case_begin advise
-step box mfstab advise --material neo-hookean --mu 1 --lame-lambda 0.2 --lambda1 0.9:1.3:5 \
+step box env HOME=../advise_costs/home mfstab advise --material neo-hookean --mu 1 --lame-lambda 0.2 --lambda1 0.9:1.3:5 \
   --lambda2 0.95:1.05:3 --kernels lagrangian,eulerian --integrations stress-points \
   --arrangements triangles --weights quartic --supports 2 --output-dir advice
-step states mfstab advise --states "1.1,0,0,0.95;1.2,0.05,0,1" --kernels lagrangian \
+step states env HOME=../advise_costs/home mfstab advise --states "1.1,0,0,0.95;1.2,0.05,0,1" --kernels lagrangian \
   --gradients corrected,shepard --integrations nodal,stress-points --arrangements centre \
   --weights quartic --supports 1.5:2.5:3 --output-dir advice_states
-step empty mfstab advise --lambda1 0.9:1.1:3 --lambda2 1:1:1 --kernels eulerian --gradients sph \
+step empty env HOME=../advise_costs/home mfstab advise --lambda1 0.9:1.1:3 --lambda2 1:1:1 --kernels eulerian --gradients sph \
   --output-dir advice_empty
 case_end
 
