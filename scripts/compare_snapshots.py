@@ -8,15 +8,18 @@ keys, columns, lines or files it leaves out:
   - JSON files: compared as parsed values after removing the PROVENANCE_KEYS and TIMING_KEYS (by
     key name, at any depth). Numbers are compared exactly.
   - CSV files matched by TIMING_COLUMNS: those columns are removed, the rest compared as text.
-  - Text files (the commands' .stdout/.stderr, logs): the MASKED_LINES patterns replace the timing
-    they match by <T>, then lines are compared.
+  - paper_numbers rows (TIMING_QUANTITIES) whose "ours" is a timing: that value is removed.
+  - Text files (the commands' .stdout/.stderr, logs, Markdown): the MASKED_LINES patterns replace
+    the timings (or the version) they match by <T>, then lines are compared.
+  - HTML files: the embedded JSON documents are compared as JSON, the rest of the page as text.
   - The snapshot's own folder (an absolute path some outputs embed) is replaced by <SNAPSHOT> in
     every text file and JSON string.
   - TIMING_FILES: files whose whole content is a timing or depends on one (a chart of CPU time): only
     their presence is compared; they are listed at the end.
   - PROVENANCE_FILES: the snapshot's own records of where and when (never compared).
   - Symbolic links: their targets are compared.
-Prints every difference (file and key, column or line) and the files present in one folder only.
+Prints every difference (file and key, column or line; at most COMPARE_LIMIT per file, default 20,
+0 for all) and the files present in one folder only.
 Exit code: 0 no difference, 1 differences, 2 bad input.
 """
 import collections
