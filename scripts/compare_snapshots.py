@@ -147,6 +147,7 @@ TIMING_FILES = [
 PROVENANCE_FILES = [
     ("snapshot_meta.txt", "the snapshot's BIN_DIR, SRC_DIR, host, date"),
     ("case_times.txt", "wall seconds of every step"),
+    ("DONE", "the marker of a finished baseline: the git revision it snapshotted"),
 ]
 
 MAX_REPORTED = int(os.environ.get("COMPARE_LIMIT", "20"))  # differences printed per file (0: all)
@@ -372,9 +373,11 @@ def compare(a_root, b_root):
     roots = ([a_root, os.path.realpath(a_root)], [b_root, os.path.realpath(b_root)])
     presence_only = []
     for rel in sorted(set(fa) - set(fb)):
-        report.file(rel, ["only in A"])
+        if rule_for(rel, PROVENANCE_FILES) is None:
+            report.file(rel, ["only in A"])
     for rel in sorted(set(fb) - set(fa)):
-        report.file(rel, ["only in B"])
+        if rule_for(rel, PROVENANCE_FILES) is None:
+            report.file(rel, ["only in B"])
     for rel in sorted(set(fa) & set(fb)):
         pa, pb = fa[rel], fb[rel]
         if rel.endswith("/"):

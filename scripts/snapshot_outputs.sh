@@ -22,6 +22,7 @@
 #   case_times.txt          wall seconds per step (timing: not compared)
 # A failing command is recorded (exit code and stderr), never skipped; the script itself exits 0
 # when every step ran (whatever their exit codes), 2 on bad arguments.
+# Measured: 137 commands in 291 s (2 cores, load average 7-10 from other jobs), 49 MB.
 set -u
 usage() { echo "usage: bash scripts/snapshot_outputs.sh BIN_DIR OUT_DIR" >&2; exit 2; }
 [ $# -eq 2 ] || usage
@@ -57,7 +58,8 @@ unset OMP_NUM_THREADS
   echo "nproc $(nproc)"
   echo "cases $ONLY"
 } > "$OUT/snapshot_meta.txt"
-: > "$OUT/commands.txt"
+echo "# each line: <case>/<step>: the command, run in OUT_DIR/<case> with BIN_DIR first on PATH" \
+  > "$OUT/commands.txt"
 : > "$OUT/case_times.txt"
 
 # --- the shipped inputs, by file name (the tree's layout may change; the names stay) -------------
@@ -73,12 +75,16 @@ find_shipped() { # relative path in today's tree -> the file in SRC (or nothing)
 INPUTS=()
 for s in "${SCENES[@]}"; do INPUTS+=("solver/scenes/$s.toml"); done
 INPUTS+=(solver/meshes/taylor_bar.geo analysis/meshes/plate_with_hole.msh)
+EXAMPLES=(python/examples/plot_map.py python/examples/plot_dispersion.py)
 missing=0
-for f in "${INPUTS[@]}"; do
+for f in "${INPUTS[@]}" "${EXAMPLES[@]}"; do
   [ -n "$(find_shipped "$f")" ] || { echo "snapshot: shipped input $f not found in $SRC" >&2; missing=1; }
 done
 [ $missing = 0 ] || exit 2
+compgen -G "$PYDIR/mfstab*.so" > /dev/null ||
+  echo "snapshot: warning: no Python module mfstab in $PYDIR (the python case will record the failure)" >&2
 # a scene shipped now that this fixed list does not know is named (it would need a case)
+shopt -s nullglob
 for f in "$SRC"/solver/scenes/*.toml; do
   n="$(basename "$f" .toml)"
   printf '%s\n' "${SCENES[@]}" | grep -qx "$n" ||
@@ -130,8 +136,6 @@ step() { # LABEL COMMAND ARGS...: run in the case folder, recording its line, ou
   [ $rc = 0 ] || echo "   $name exited $rc" >&2
 }
 on() { [ $CASE_ON = 1 ]; }
-mpi() { mpirun --allow-run-as-root -np 2 "$@"; }
-pycall() { /usr/bin/python3 "$@"; }
 T0=$SECONDS
 
 # --- the command line itself: help of every command, version, usage errors -------------------------
@@ -176,7 +180,7 @@ with open(path, "w") as f:
     f.write("\n")
 print(f"seeded {n} costs")
 EOF_SEED
-step seed pycall seed_costs.py home/.cache/mfstab/advisor_costs.json
+step seed /usr/bin/python3 seed_costs.py home/.cache/mfstab/advisor_costs.json
 case_end
 
 # --- run: every shipped scene ---------------------------------------------------------------------
@@ -314,8 +318,8 @@ step merge_missing mfstab merge t0.csv t1.csv t3.csv --output bad.csv
 case_end
 
 case_begin mpi
-step map_2ranks mpi mfstab-mpi map --lambda1 0.5:3:21 --lambda2 0.5:3:21 --output mpi.csv
-step eulerian_2ranks mpi mfstab-mpi map --kernel eulerian --lambda1 0.5:3:11 --lambda2 0.5:3:11 \
+step map_2ranks mpirun --allow-run-as-root -np 2 mfstab-mpi map --lambda1 0.5:3:21 --lambda2 0.5:3:21 --output mpi.csv
+step eulerian_2ranks mpirun --allow-run-as-root -np 2 mfstab-mpi map --kernel eulerian --lambda1 0.5:3:11 --lambda2 0.5:3:11 \
   --output mpi_eulerian.csv
 case_end
 
@@ -474,10 +478,10 @@ elif which == "run":
     record("run_degenerate", lambda: mfstab.run("solver/scenes/periodic_patch.toml",
                                                 {"discretisation.kernel": "eulerian"}, dry_run=True))
 EOF
-for what in point map dispersion modes run; do step "$what" pycall calls.py "$what"; done
+for what in point map dispersion modes run; do step "$what" /usr/bin/python3 calls.py "$what"; done
 for ex in plot_map plot_dispersion; do
   on && cp "$(find_shipped "python/examples/$ex.py")" "$ex.py"
-  step "$ex" pycall "$ex.py" "$ex.png"
+  step "$ex" /usr/bin/python3 "$ex.py" "$ex.png"
   on && rm -f "$ex.py"
 done
 case_end
