@@ -3,8 +3,8 @@
 
     /usr/bin/python3 scripts/compare_snapshots.py A B
 
-Every file is compared byte for byte, except where a rule below says how, and every rule names the
-keys, columns, lines or files it leaves out:
+Every file is compared byte for byte, except where a rule below says how; the tables of what each
+rule leaves out (keys, columns, lines, files, by name) are in scripts/snapshot_rules.py:
   - JSON files: compared as parsed values after removing the PROVENANCE_KEYS and TIMING_KEYS (by
     key name, at any depth). Numbers are compared exactly.
   - CSV files matched by TIMING_COLUMNS: those columns are removed, the rest compared as text.
@@ -14,8 +14,8 @@ keys, columns, lines or files it leaves out:
   - HTML files: the embedded JSON documents are compared as JSON, the rest of the page as text.
   - The snapshot's own folder (an absolute path some outputs embed) is replaced by <SNAPSHOT> in
     every text file and JSON string.
-  - TIMING_FILES: files whose whole content is a timing or depends on one (a chart of CPU time): only
-    their presence is compared; they are listed at the end.
+  - TIMING_FILES: files whose whole content is a timing or depends on one (a chart of CPU time):
+    only their presence is compared; they are listed at the end.
   - PROVENANCE_FILES: the snapshot's own records of where and when (never compared).
   - Symbolic links: their targets are compared.
 Prints every difference (file and key, column or line; at most COMPARE_LIMIT per file, default 20,
@@ -31,124 +31,12 @@ import os
 import re
 import sys
 
-# --- what is provenance or timing, by name ---------------------------------------------------------
-
-# JSON keys removed before comparing (at any depth), with where they occur.
-PROVENANCE_KEYS = {
-    "version",  # program version: every sidecar (cli/output.cpp provenance), summary.json
-    "git_revision",  # the build's git revision: every sidecar, summary.json
-    "created_utc",  # when the file was written: every sidecar, summary.json, the report's data
-}
-TIMING_KEYS = {
-    # seconds of one computation
-    "seconds",  # map/exact/point sidecars (a number); modes.json (an object: total, assembly,
-    # factorisation, eigensolver); nanoplate.json meshfree[]
-    "seconds_total",  # lattice-map three_domains.json
-    "seconds_method", "seconds_exact",  # figure1 summary panels
-    "probe_seconds",  # nanoplate.json meshfree[]
-    "lammps_seconds",  # nanoplate.json, nanoplate-mm mm.json
-    "integration_seconds",  # summary.json of chain scenes (result)
-    "analysis_s", "cost_measurement_s",  # advice.json
-    "wall_s",  # charts: pareto_boundary.json references
-    "cpu_s",  # charts: pareto_*.json cheapest_reaching_target
-    # summary.json "timing" and audit.json "timing" objects (and taylor-bar runs.json)
-    "wall_s_this_session", "integration_s", "output_s", "particle_steps_per_s", "run_wall_s",
-    "read_s", "cache_s", "write_s", "total_s",
-    # ratios of timings
-    "speed_up",  # nanoplate.json meshfree[]: LAMMPS seconds over meshfree seconds
-    "full_over_bridging", "full_over_handshake",  # bridging data/speed.json
-    # chosen by measured CPU time (the cheapest configuration reaching a target error)
-    "cheapest_reaching_target",  # charts: pareto_*.json
-}
-
-# Rows of paper_numbers.json (and paper_table.md.json) whose "ours" is a timing: their "quantity"
-# starts with one of these. The row is kept, its "ours" removed.
-TIMING_QUANTITIES = [
-    "molecular mechanics time, side by side",  # nanoplate: LAMMPS seconds
-    "meshfree time, ",  # nanoplate: meshfree seconds per particle count
-    "speed-up MM / meshfree, ",  # nanoplate: their ratio
-    "Taylor bar particle-steps per second",  # taylor-bar
-]
-
-# CSV columns removed before comparing: {file name pattern (fnmatch on the path relative to the
-# snapshot, or on the file name): [column names]}.
-TIMING_COLUMNS = {
-    "pareto_boundary.csv": ["wall_s", "cpu_s"],  # charts: every configuration
-    "pareto_solver.csv": ["wall_s", "cpu_s"],
-    "speed_accuracy.csv": ["wall_s", "particle_steps_per_s"],  # taylor-bar
-    "convergence.csv": ["seconds"],  # nanoplate: meshfree seconds per particle count
-}
-
-# Text lines: (file name pattern, regular expression, what it is). The groups of each match (the
-# timings, or the version) are replaced by <T> before the lines are compared.
-N = r"([-+0-9.eE]+|nan|inf)"  # one printed number
-MASKED_LINES = [
-    ("help/*.stdout", r"^mfstab ([0-9][^ ]*) \(([0-9a-f]+|unknown)\)$",
-     "provenance: mfstab --version (version, git revision)"),
-    ("*.stdout", rf"^map: \d+ states in {N} s: ", "map"),
-    ("*.stdout", rf"^map tile \d+/\d+: lambda2 rows \d+ to \d+, \d+ states in {N} s; ", "map --tile"),
-    ("*.stdout", rf"^analysed in {N} s \(\d+ wave vectors sampled\)$", "point --dimension 3"),
-    ("*.stdout", rf"^run: \d+ steps to t = \S+ s; {N} particle-steps/s; wall {N} s "
-                 rf"\(integration {N} s, output {N} s\)", "run"),
-    ("*.stdout", rf"^chain \(\w+\): \d+ steps in {N} s; ", "run of a chain scene"),
-    ("*.stdout", rf"^nanoplate: \d+ particles, \d+ stress points, quasi-static in {N} s; ",
-     "run of the nanoplate scene"),
-    ("*.stdout", rf"^time: analysis {N} s, total {N} s \(the run took {N} s\)$", "audit"),
-    ("*.stdout", rf"^modes: \d+ free unknowns, \d+ modes in {N} s \(assembly {N} s, "
-                 rf"factorisation {N} s, eigensolver {N} s\)$", "modes"),
-    ("*.stdout", rf"^figure1\([ab]\) \w+: \d+ x \d+ states in {N} s \(exact {N} s\); ", "figure1"),
-    ("*.stdout", rf"^wrote figures/figure1a\.png, .* in {N} s$", "figure1"),
-    ("*.stdout", rf"^(?:meshfree \w+|phonons): .* in {N} s; ", "lattice-map"),
-    ("*.stdout", rf"^wrote nanoscale/three_domains\.png, \.svg, \.json in {N} s$", "lattice-map"),
-    ("*.stdout", rf"^states analysed: .* in {N} s; costs: \d+ measured, \d+ from this machine's "
-                 rf"cache, {N} s ", "advise"),
-    ("*.stdout", rf"^\d+ steps of dt = \S+ tau: full MD \(\d+ atoms\) {N} s, bridging \(.*\) "
-                 rf"{N} s, handshake {N} s; full / bridging = {N}, full / handshake = {N}$",
-     "bridging speed"),
-    ("*.stdout", r"^pareto_\w+: \d+ configurations; cheapest reaching \S+: (.*)$",
-     "charts: the cheapest configuration by measured CPU time"),
-    ("nanoplate/*.stdout", rf"(?:: LAMMPS|, diffraction|, visibility) {N} s(?: \(x{N}\))?",
-     "nanoplate: LAMMPS and meshfree seconds, their ratio"),
-    ("*.stdout", rf"^nanoplate-mm: .*: LAMMPS {N} s; ", "nanoplate-mm"),
-    ("*.stderr", rf"^mfstab: \w+: (?:finished|fault|\w+), .*, {N} s$", "taylor-bar, per run"),
-    ("*.stdout", r"^\| [^|]* \| (?:" + "|".join(re.escape(q) for q in TIMING_QUANTITIES) +
-     r")[^|]* \| [^|]* \| [^|]* \| ([^|]*) \|", "paper-table: the ours cell of a timing row"),
-    ("*.md", r"^\| [^|]* \| (?:" + "|".join(re.escape(q) for q in TIMING_QUANTITIES) +
-     r")[^|]* \| [^|]* \| [^|]* \| ([^|]*) \|", "paper-table: the ours cell of a timing row"),
-    # LAMMPS' own log (nanoplate, nanoplate-mm work folders)
-    ("log.lammps", rf"^\s*read_data CPU = {N} seconds$", "LAMMPS"),
-    ("log.lammps", rf"^Loop time of {N} on \d+ procs", "LAMMPS"),
-    ("log.lammps", rf"^{N}% CPU use with ", "LAMMPS"),
-    ("log.lammps", r"^(?:Pair|Bond|Kspace|Neigh|Comm|Output|Modify|Other)\s*\|(.*)$",
-     "LAMMPS timing breakdown"),
-    ("log.lammps", r"^Total wall time: (\S+)$", "LAMMPS"),
-    ("log.lammps", r"^Performance: (.*)$", "LAMMPS"),
-]
-
-# HTML files embedding a JSON document (<script type="application/json" ...>): the document is
-# compared as JSON (the keys above removed), the rest of the page as text.
-EMBEDDED_JSON = re.compile(r'(<script type="application/json"[^>]*>)(.*?)(</script>)', re.S)
-
-# Files compared for presence only: (pattern, why).
-TIMING_FILES = [
-    ("*/pareto_boundary.png", "charts: boundary error against measured CPU time"),
-    ("*/pareto_boundary.svg", "charts: boundary error against measured CPU time"),
-    ("*/pareto_solver.png", "charts: solver error against measured CPU time"),
-    ("*/pareto_solver.svg", "charts: solver error against measured CPU time"),
-    ("*/pareto_boundary_front.csv", "charts: the Pareto front in measured CPU time"),
-    ("*/pareto_solver_front.csv", "charts: the Pareto front in measured CPU time"),
-    ("*/speed_accuracy.png", "taylor-bar: error against measured wall time"),
-    ("*/speed_accuracy.svg", "taylor-bar: error against measured wall time"),
-    ("advise_costs/01_measure.stdout", "advise: ranked by costs measured in this run"),
-    ("advise_costs/measured/*", "advise: ranked by costs measured in this run"),
-]
-
-# The snapshot's own provenance files (never compared).
-PROVENANCE_FILES = [
-    ("snapshot_meta.txt", "the snapshot's BIN_DIR, SRC_DIR, host, date"),
-    ("case_times.txt", "wall seconds of every step"),
-    ("DONE", "the marker of a finished baseline: the git revision it snapshotted"),
-]
+# what is provenance or timing, by name: the tables beside this script
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+sys.dont_write_bytecode = True
+from snapshot_rules import (EMBEDDED_JSON, MASKED_LINES, PROVENANCE_FILES,  # noqa: E402
+                            PROVENANCE_KEYS, TIMING_COLUMNS, TIMING_FILES, TIMING_KEYS,
+                            TIMING_QUANTITIES)
 
 MAX_REPORTED = int(os.environ.get("COMPARE_LIMIT", "20"))  # differences printed per file (0: all)
 
@@ -198,7 +86,7 @@ class Report:
             print(f"    ... and {len(lines) - MAX_REPORTED} more")
 
 
-# --- JSON ------------------------------------------------------------------------------------------
+# --- JSON -----------------------------------------------------------------------------------------
 
 def timing_row(d):
     q = d.get("quantity")
@@ -265,7 +153,7 @@ def compare_json(rel, a_bytes, b_bytes, roots):
     return json_diff(strip_json(a, roots[0]), strip_json(b, roots[1]))
 
 
-# --- CSV and text ----------------------------------------------------------------------------------
+# --- CSV and text ---------------------------------------------------------------------------------
 
 def replace_roots(text, roots):
     for r in roots:
@@ -293,7 +181,7 @@ def normalise_lines(rel, text, count=False):
 
 
 def mask(m):
-    """The match with each group (the timing) replaced by <T>; the whole match if it has no group."""
+    """The match with each group (a timing) replaced by <T>; the whole match if it has no group."""
     if m.re.groups == 0:
         return "<T>"
     s, last, base = "", 0, m.start()
@@ -315,7 +203,8 @@ def line_diff(a_lines, b_lines):
             out.append(f"        B {y[:150]!r}")
     if len(a_lines) != len(b_lines):
         longer, which = (a_lines, "A") if len(a_lines) > len(b_lines) else (b_lines, "B")
-        for i in range(min(len(a_lines), len(b_lines)), min(len(longer), min(len(a_lines), len(b_lines)) + 3)):
+        common = min(len(a_lines), len(b_lines))
+        for i in range(common, min(len(longer), common + 3)):
             out.append(f"line {i + 1}: only in {which} {longer[i][:150]!r}")
     return out
 
@@ -365,7 +254,7 @@ def is_text(data):
     return b"\0" not in data[:8192]
 
 
-# --- the comparison --------------------------------------------------------------------------------
+# --- the comparison -------------------------------------------------------------------------------
 
 def compare(a_root, b_root):
     report = Report()
@@ -444,7 +333,8 @@ def main(argv):
             print(f"compare_snapshots: '{d}' is not a folder", file=sys.stderr)
             return 2
         if not os.path.isfile(os.path.join(d, "commands.txt")):
-            print(f"compare_snapshots: '{d}' holds no commands.txt (not a snapshot)", file=sys.stderr)
+            print(f"compare_snapshots: '{d}' holds no commands.txt (not a snapshot)",
+                  file=sys.stderr)
             return 2
     return compare(os.path.abspath(a).rstrip("/"), os.path.abspath(b).rstrip("/"))
 

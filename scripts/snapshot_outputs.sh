@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # A behaviour snapshot of mfstab: a fixed, representative set of commands, each run in its own
-# sub-folder of OUT_DIR with small sizes (about 10 minutes on 2 cores), so that two builds (before
+# sub-folder of OUT_DIR with small sizes (5 minutes on 2 busy cores), so that two builds (before
 # and after a restructuring, issue 27) can be compared with scripts/compare_snapshots.py.
 #
 #   bash scripts/snapshot_outputs.sh BIN_DIR OUT_DIR
@@ -18,11 +18,10 @@
 #   commands.txt            every step's folder, label and exact command line (compared)
 #   <case>/<step>.stdout, <step>.stderr, <step>.exit   what each command printed and its exit code
 #   <case>/...              every file the commands wrote
-#   snapshot_meta.txt       BIN_DIR, SRC_DIR, host, date (provenance: not compared)
-#   case_times.txt          wall seconds per step (timing: not compared)
+#   snapshot_meta.txt, case_times.txt   BIN_DIR, SRC_DIR, host, date; seconds per step (not compared)
 # A failing command is recorded (exit code and stderr), never skipped; the script itself exits 0
-# when every step ran (whatever their exit codes), 2 on bad arguments.
-# Measured: 137 commands in 291 s (2 cores, load average 7-10 from other jobs), 49 MB.
+# when every step ran (whatever their exit codes), 2 on bad arguments. Measured: 137 commands in
+# 243-291 s (2 cores, load average 7-10 from other jobs), 50 MB.
 set -u
 usage() { echo "usage: bash scripts/snapshot_outputs.sh BIN_DIR OUT_DIR" >&2; exit 2; }
 [ $# -eq 2 ] || usage
@@ -40,6 +39,9 @@ SRC="${SRC_DIR:-$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)}"
 SRC="$(cd "$SRC" && pwd)"
 PYDIR="${PYTHON_DIR:-$BIN/../python}"
 ONLY="${CASES:-.}"
+# the Python module's calls and the advisor's fixed costs (staged into case folders)
+HELPER="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)/snapshot_python.py"
+[ -f "$HELPER" ] || { echo "snapshot: $HELPER is missing" >&2; exit 2; }
 
 # the same environment for every command: the programs by name, one BLAS thread (as the main job
 # and the tests), no progress bar, C locale (HOME: see the advisor's cost cache below)
@@ -53,18 +55,16 @@ unset OMP_NUM_THREADS
   echo "src_dir $SRC"
   echo "python_dir $PYDIR"
   echo "src_revision $(git -C "$SRC" rev-parse HEAD 2>/dev/null || echo unknown)"
-  echo "host $(hostname)"
-  echo "date $(date -u +%Y-%m-%dT%H:%M:%SZ)"
-  echo "nproc $(nproc)"
-  echo "cases $ONLY"
+  echo "host $(hostname), $(nproc) cores, load $(cut -d' ' -f1-3 /proc/loadavg)"
+  echo "date $(date -u +%Y-%m-%dT%H:%M:%SZ), cases $ONLY"
 } > "$OUT/snapshot_meta.txt"
 echo "# each line: <case>/<step>: the command, run in OUT_DIR/<case> with BIN_DIR first on PATH" \
   > "$OUT/commands.txt"
 : > "$OUT/case_times.txt"
 
 # --- the shipped inputs, by file name (the tree's layout may change; the names stay) -------------
-# Each case that needs them gets copies at solver/scenes/, solver/meshes/, analysis/meshes/ of its
-# own folder; they are removed after the case (unless a command changed them).
+# Each case that needs them gets copies at solver/scenes/, solver/meshes/, analysis/meshes/,
+# python/examples/ of its own folder; they are removed after the case (unless a command changed them).
 SCENES=(bar_wave block_pull_3d chain_bridging chain_full_md chain_handshake nanoplate
         periodic_patch plate_pull taylor_bar)
 find_shipped() { # relative path in today's tree -> the file in SRC (or nothing)
@@ -91,18 +91,20 @@ for f in "$SRC"/solver/scenes/*.toml; do
     echo "note: shipped scene $n.toml has no case in this snapshot" | tee -a "$OUT/notes.txt" >&2
 done
 
-stage_inputs() { # into the current folder
+stage_inputs() { # into the current folder, with the examples and this script's Python helper
   local f
-  for f in "${INPUTS[@]}"; do
+  for f in "${INPUTS[@]}" "${EXAMPLES[@]}"; do
     mkdir -p "$(dirname "$f")" && cp "$(find_shipped "$f")" "$f"
   done
+  cp "$HELPER" snapshot_python.py
 }
 unstage_inputs() { # remove the copies a case did not change, then the folders left empty
   local f
-  for f in "${INPUTS[@]}"; do
+  for f in "${INPUTS[@]}" "${EXAMPLES[@]}"; do
     if [ -f "$f" ] && cmp -s "$f" "$(find_shipped "$f")"; then rm -f "$f"; fi
   done
-  rmdir -p solver/scenes solver/meshes analysis/meshes 2>/dev/null || true
+  if [ -f snapshot_python.py ] && cmp -s snapshot_python.py "$HELPER"; then rm -f snapshot_python.py; fi
+  rmdir -p solver/scenes solver/meshes analysis/meshes python/examples 2>/dev/null || true
 }
 
 # --- cases and steps ------------------------------------------------------------------------------
@@ -158,29 +160,9 @@ case_end
 # reproducible, so: the costs of every candidate are measured once here into a private HOME (this
 # step's outputs are timings: compared for presence only), then replaced by fixed numbers, a hash of
 # each candidate's label; every later advise step runs with HOME at this folder and reads them.
-case_begin advise_costs
+case_begin advise_costs stage
 step measure env HOME=home mfstab advise --lambda1 1:1:1 --lambda2 1:1:1 --output-dir measured
-on && cat > seed_costs.py <<'EOF_SEED'
-"""Replace every cost in the advisor's cache by a fixed number from the candidate's label."""
-import hashlib
-import json
-import sys
-
-path = sys.argv[1]
-with open(path) as f:
-    cache = json.load(f)
-n = 0
-for machine, costs in cache.items():
-    for label in costs:
-        h = int(hashlib.sha256(label.encode()).hexdigest()[:12], 16) / 16.0**12
-        costs[label] = float(f"{1e-7 * (1.0 + 9.0 * h):.6e}")  # 1e-7 to 1e-6 s per particle-step
-        n += 1
-with open(path, "w") as f:
-    json.dump(cache, f, indent=1, sort_keys=True)
-    f.write("\n")
-print(f"seeded {n} costs")
-EOF_SEED
-step seed /usr/bin/python3 seed_costs.py home/.cache/mfstab/advisor_costs.json
+step seed /usr/bin/python3 snapshot_python.py seed-costs home/.cache/mfstab/advisor_costs.json
 case_end
 
 # --- run: every shipped scene ---------------------------------------------------------------------
@@ -408,82 +390,8 @@ case_end
 
 # --- the Python module ----------------------------------------------------------------------------
 case_begin python stage
-on && cat > calls.py <<'EOF'
-"""The Python module's main calls, each result written as JSON (arrays as nested lists, complex
-numbers as [re, im], floats by repr: exact)."""
-import json
-import sys
-
-import numpy as np
-
-import mfstab
-
-
-def plain(v):
-    if isinstance(v, dict):
-        return {str(k): plain(x) for k, x in v.items()}
-    if isinstance(v, (list, tuple)):
-        return [plain(x) for x in v]
-    if isinstance(v, np.ndarray):
-        return plain(v.tolist())
-    if isinstance(v, (complex, np.complexfloating)):
-        return [float(v.real), float(v.imag)]
-    if isinstance(v, np.generic):
-        return v.item()
-    if isinstance(v, float) and v != v:
-        return "nan"
-    return v
-
-
-def record(name, call):
-    try:
-        out = {"result": plain(call())}
-    except Exception as e:  # the error is behaviour too
-        out = {"error": type(e).__name__, "message": str(e)}
-    with open(name + ".json", "w") as f:
-        json.dump(out, f, indent=1, sort_keys=True)
-        f.write("\n")
-    print(name, "error" if "error" in out else "ok")
-
-
-which = sys.argv[1]
-if which == "point":
-    record("point_eulerian", lambda: mfstab.point(kernel="eulerian", lambda1=1.1, lambda2=1.0))
-    record("point_rotated", lambda: mfstab.point(rotation=30.0))
-    record("point_3d", lambda: mfstab.point(dimension=3, F=np.diag([1.1, 1.0, 1.0]), kernel="eulerian"))
-    record("point_bad", lambda: mfstab.point(kernel="eulerain"))
-    record("point_unknown_option", lambda: mfstab.point(kernl="eulerian"))
-elif which == "map":
-    record("map_eulerian", lambda: mfstab.map(kernel="eulerian", lambda1=(0.6, 2.2, 5),
-                                              lambda2="0.6:2.2:4", k_samples=6))
-    record("exact", lambda: mfstab.exact(lambda1="0.5:3:6", lambda2="0.5:3:6"))
-elif which == "dispersion":
-    F = np.diag([1.1, 1.0])
-    ks = np.array([[1000.0, 0.0], [0.0, 2000.0], [1500.0, 1500.0]])
-    record("dispersion_k", lambda: mfstab.dispersion(F, ks, kernel="eulerian"))
-    record("dispersion_path", lambda: mfstab.dispersion(F, kernel="eulerian", points_per_leg=7))
-elif which == "modes":
-    record("modes_lattice", lambda: mfstab.modes(lattice=4, lambda1=1.1, lambda2=1.0, modes=32,
-                                                 solver="dense"))
-    record("modes_mesh", lambda: mfstab.modes(mesh="analysis/meshes/plate_with_hole.msh", modes=5,
-                                              output="modes_mesh"))
-    record("modes_scene", lambda: mfstab.modes(scene="solver/scenes/plate_pull.toml", modes=6))
-elif which == "run":
-    record("run_patch", lambda: mfstab.run("solver/scenes/periodic_patch.toml",
-                                           {"patch.cells": 4, "state.lambda1": 2.2},
-                                           output="run_patch"))
-    record("run_dry", lambda: mfstab.run("solver/scenes/periodic_patch.toml",
-                                         {"discretisation.kernel": "eulerian", "state.lambda1": 1.1,
-                                          "state.lambda2": 1.0}, dry_run=True))
-    record("run_degenerate", lambda: mfstab.run("solver/scenes/periodic_patch.toml",
-                                                {"discretisation.kernel": "eulerian"}, dry_run=True))
-EOF
-for what in point map dispersion modes run; do step "$what" /usr/bin/python3 calls.py "$what"; done
-for ex in plot_map plot_dispersion; do
-  on && cp "$(find_shipped "python/examples/$ex.py")" "$ex.py"
-  step "$ex" /usr/bin/python3 "$ex.py" "$ex.png"
-  on && rm -f "$ex.py"
-done
+for what in point map dispersion modes run; do step "$what" /usr/bin/python3 snapshot_python.py "$what"; done
+for ex in plot_map plot_dispersion; do step "$ex" /usr/bin/python3 "python/examples/$ex.py" "$ex.png"; done
 case_end
 
 echo "snapshot: $(wc -l < "$OUT/commands.txt") commands in $((SECONDS - T0)) s into $OUT" >&2
