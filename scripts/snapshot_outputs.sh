@@ -21,7 +21,7 @@
 #   snapshot_meta.txt, case_times.txt   BIN_DIR, SRC_DIR, host, date; seconds per step (not compared)
 # A failing command is recorded (exit code and stderr), never skipped; the script itself exits 0
 # when every step ran (whatever their exit codes), 2 on bad arguments. Measured: 137 commands in
-# 243-291 s (2 cores, load average 7-10 from other jobs), 50 MB.
+# 243-427 s (2 cores, load average 7-14 from other jobs), 50 MB.
 set -u
 usage() { echo "usage: bash scripts/snapshot_outputs.sh BIN_DIR OUT_DIR" >&2; exit 2; }
 [ $# -eq 2 ] || usage
