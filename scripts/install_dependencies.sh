@@ -8,6 +8,7 @@ packages=(
   catch2 libcli11-dev nlohmann-json3-dev libtomlplusplus-dev
   libsuitesparse-dev libopenblas0-pthread libopenmpi-dev openmpi-bin
   gmsh lammps chromium pybind11-dev python3-dev python3-pytest python3-numpy python3-matplotlib python3-vtk9
+  python3-pysph cython3 build-essential
 )
 # The report test drives Debian's chromium with playwright-core from npm (tests/report/; the test
 # skips, saying so, without it). Node and npm are the machine's; nothing is fetched at build time.
