@@ -4,8 +4,11 @@ The linear phase ends at the first sample where |A| exceeds the cap (nonlinearit
 the run. Within it:
 - monotone A (fewer than 4 sign changes): fit ln|A| = a + s t over the second half of the phase (the
   decaying root of a displacement or velocity seed has faded there by e^{-(s1 - s2) t/2});
-- oscillating A: fit ln of the peaks of |A| (one per half period) against their times, first peak
-  dropped. The slope is the real part of the root; its standard error comes from the fit residuals.
+- oscillating A (a sign change): fit ln of the peaks of |A| (one per half period) against their
+  times, first peak dropped; with fewer than four such peaks no log fit is made.
+The slope is the real part of the root; its standard error comes from the fit residuals.
+Independently of any window, map_rate() fits the one-step map (A, V)_{n+1} = G (A, V)_n by least
+squares: exact for a single linear mode (its state is (A, V), SCHEME.md), whether it oscillates or not.
 """
 import numpy as np
 
@@ -31,19 +34,35 @@ def half_period_peaks(t, a):
     return peaks
 
 
-def fit_growth(t, a, cap):
+def linear_phase_end(a, cap, floor):
+    """First sample index where |A| leaves [floor, cap] (or the length)."""
+    out = np.flatnonzero((np.abs(a) > cap) | (np.abs(a) < floor))
+    return int(out[0]) if out.size else len(a)
+
+
+def map_rate(t, a, v, end):
+    """Largest ln|mu| / dt over the eigenvalues mu of the least-squares one-step map of (A, V)."""
+    if end < 4:
+        return None
+    Y = np.vstack([a[:end], v[:end]])
+    G = np.linalg.lstsq(Y[:, :-1].T, Y[:, 1:].T, rcond=None)[0].T
+    dt = (t[end - 1] - t[0]) / (end - 1)
+    return float(np.log(np.abs(np.linalg.eigvals(G)).max()) / dt)
+
+
+def fit_growth(t, a, cap, floor):
     """{rate, stderr, window, points, kind} for samples t (s) and amplitudes a (any unit, cap too)."""
     t, a = np.asarray(t, dtype=float), np.asarray(a, dtype=float)
-    over = np.flatnonzero(np.abs(a) > cap)
-    end = int(over[0]) if over.size else len(a)
+    end = linear_phase_end(a, cap, floor)
+    stopped = "cap" if end < len(a) and abs(a[end]) > cap else ("floor" if end < len(a) else "end")
     t, a = t[:end], a[:end]
     result = {"rate": None, "stderr": None, "window": None, "points": 0,
-              "samples_in_linear_phase": int(end), "stopped_by_cap": bool(over.size)}
+              "samples_in_linear_phase": int(end), "linear_phase_ended_by": stopped}
     if end < 8:
         result["kind"] = "too-short"
         return result
     sign_changes = int(np.count_nonzero(np.sign(a[1:]) * np.sign(a[:-1]) < 0))
-    if sign_changes < 4:
+    if sign_changes == 0:
         keep = t >= 0.5 * (t[0] + t[-1])
         keep &= a != 0.0
         rate, stderr = linear_fit(t[keep], np.log(np.abs(a[keep])))
@@ -51,6 +70,9 @@ def fit_growth(t, a, cap):
                       window=[float(t[keep][0]), float(t[keep][-1])], points=int(keep.sum()))
         return result
     peaks = half_period_peaks(t, a)[1:]
+    if len(peaks) < 4:
+        result.update(kind="oscillating-few-periods", half_periods=sign_changes)
+        return result
     times = np.array([p[0] for p in peaks])
     rate, stderr = linear_fit(times, np.log([p[1] for p in peaks]))
     result.update(kind="oscillating", rate=rate, stderr=stderr, points=len(peaks),

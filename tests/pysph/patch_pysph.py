@@ -143,14 +143,14 @@ class PySPHPatch:
         self.solver.integrator.step(0.0, self.dt)
         self.nnps.update()
         self.acceleration_eval.compute(0.0, self.dt)
-        pa = self.particles
+        pa = self.particles  # attribute access (pa.p) sees the real particles only
         n_real = pa.get_number_of_particles(real=True)
-        c0_sq = self.material.c0 ** 2
-        eos = c0_sq * (pa.rho - self.settings.rho0)
-        ghost_error = np.abs(pa.p[n_real:] - eos[n_real:]).max()
-        real_error = np.abs(pa.p[:n_real] - eos[:n_real]).max()
-        signal = np.abs(pa.p[:n_real] - self.state.p).max()
-        return {"ghosts": int(pa.get_number_of_particles() - n_real),
+        p, rho = (pa.get_carray(name).get_npy_array() for name in ("p", "rho"))
+        eos = self.material.c0 ** 2 * (rho - self.settings.rho0)
+        ghost_error = np.abs(p[n_real:] - eos[n_real:]).max()
+        real_error = np.abs(p[:n_real] - eos[:n_real]).max()
+        signal = np.abs(p[:n_real] - self.state.p).max()
+        return {"ghosts": int(p.size - n_real),
                 "max_ghost_p_minus_eos_over_dp": ghost_error / signal,
                 "max_real_p_minus_eos_over_dp": real_error / signal,
                 "pressure_perturbation_Pa": signal}

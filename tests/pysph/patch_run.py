@@ -8,7 +8,7 @@ import time
 
 import numpy as np
 
-from patch_fit import fit_growth
+from patch_fit import fit_growth, linear_phase_end, map_rate
 from patch_linearise import decoupling, growth_for, jacobian, mode_roots, state_scales
 from patch_pysph import RATE_PROPS, PySPHPatch
 from patch_spec import spec_roots
@@ -68,14 +68,16 @@ def integrate_mode(patch, mode, series=False):
     steps = patch.integrate(s.steps, record)
     wall = time.time() - start
     unit = patch.material.c_longitudinal / s.dx
-    fit = fit_growth(times, disp, s.max_amplitude)
-    vfit = fit_growth(times, vel, s.max_amplitude * 1e3)
-    for f in (fit, vfit):
-        for key in ("rate", "stderr"):
-            if f[key] is not None:
-                f[key] /= unit
+    floor = 1e-5 * s.amplitude
+    fit = fit_growth(times, disp, s.max_amplitude, floor)
+    for key in ("rate", "stderr"):
+        if fit[key] is not None:
+            fit[key] /= unit
     end = max(fit["samples_in_linear_phase"] - 1, 0)
-    result = {"fit_displacement": fit, "fit_velocity": vfit, "steps": steps, "wall_s": wall,
+    rate = map_rate(np.array(times), np.array(disp), np.array(vel),
+                    linear_phase_end(np.array(disp), s.max_amplitude, floor))
+    result = {"fit_displacement": fit, "map_rate": rate / unit if rate is not None else None,
+              "steps": steps, "wall_s": wall,
               "amplitude_start_end_dx": [disp[0], disp[end]] if disp else None,
               "leak_at_window_end": leak[end] if leak else None}
     if series:
@@ -113,8 +115,12 @@ def run_case(settings, integrate=True, relative_step=1e-6, series=False, ghost_c
         entry["spec"].pop("epec_rate")
         if integrate:
             entry["integrated"] = integrate_mode(patch, mode, series)
-            entry["integrated_vs_linearised_epec"] = compare(
-                entry["integrated"]["fit_displacement"]["rate"], entry["linearised"]["epec_rate"])
+            integrated = entry["integrated"]
+            log_fit = integrated["fit_displacement"]["rate"]
+            integrated["rate"] = log_fit if log_fit is not None else integrated["map_rate"]
+            integrated["rate_from"] = "log-amplitude fit" if log_fit is not None else "one-step map"
+            entry["integrated_vs_linearised_epec"] = compare(integrated["rate"],
+                                                             entry["linearised"]["epec_rate"])
         modes[mode] = entry
     report["modes"] = modes
     if ghost_check:
