@@ -7,7 +7,9 @@ vector the pattern phi_a = cos(k . X_a) = +-1 is real, so a 9 x 9 real Jacobian 
   J_rc = sum_a phi_a [F_r(y0 + d phi e_c) - F_r(y0 - d phi e_c)]_a / (2 d sum_a phi_a^2)
 
 with every evaluation one pass of PySPH's own AccelerationEval (its compiled equations, its periodic
-ghosts). Rows and columns are made dimensionless with the scales of state_scales(), so the
+ghosts). The switched viscosity makes F odd but not smooth in the velocity amplitude: its beta term
+gives F(d) = a d + b d|d|, so the central difference is a + b d; the Jacobian is therefore the
+Richardson combination 2 J(d/2) - J(d), exact for that form. Rows and columns are made dimensionless with the scales of state_scales(), so the
 eigenvalues come out in units of c_L / dx (the largest current spacing is not used: dx is the given one).
 """
 import numpy as np
@@ -36,6 +38,13 @@ def polarisation(vector):
     return "x" if x >= y else "y"
 
 
+def responses(patch, name, perturbation):
+    patch.reset(**{name: perturbation})
+    plus = patch.rates()
+    patch.reset(**{name: -perturbation})
+    return plus, patch.rates()
+
+
 def jacobian(patch, pattern, relative_step=1e-6):
     """The dimensionless 9 x 9 Jacobian of PySPH's right-hand side on the pattern, with two checks:
     how far each response is from the pattern itself (translation invariance: ghosts, lattice) and
@@ -49,12 +58,12 @@ def jacobian(patch, pattern, relative_step=1e-6):
     pattern_residual = one_sided_gap = 0.0
     for col, name in enumerate(STATE_PROPS):
         step = relative_step * scales[col]
-        patch.reset(**{name: step * pattern})
-        plus = patch.rates()
-        patch.reset(**{name: -step * pattern})
-        minus = patch.rates()
+        plus, minus = responses(patch, name, step * pattern)
+        half_plus, half_minus = responses(patch, name, 0.5 * step * pattern)
         for row, rate in enumerate(RATE_PROPS):
             central = (plus[rate] - minus[rate]) / (2.0 * step)
+            half = (half_plus[rate] - half_minus[rate]) / step
+            central = 2.0 * half - central
             J[row, col] = pattern @ central / norm
             scale = rate_scales[row] / scales[col]
             pattern_residual = max(pattern_residual,
