@@ -65,9 +65,13 @@ def fit_growth(t, a, cap, floor):
     if sign_changes == 0:
         keep = t >= 0.5 * (t[0] + t[-1])
         keep &= a != 0.0
-        rate, stderr = linear_fit(t[keep], np.log(np.abs(a[keep])))
-        result.update(kind="monotone", rate=rate, stderr=stderr,
-                      window=[float(t[keep][0]), float(t[keep][-1])], points=int(keep.sum()))
+        tw, yw = t[keep], np.log(np.abs(a[keep]))
+        rate, stderr = linear_fit(tw, yw)
+        half = len(tw) // 2
+        early, late = linear_fit(tw[:half], yw[:half])[0], linear_fit(tw[half:], yw[half:])[0]
+        drift = (late - early) / abs(rate) if rate and early is not None and late is not None else None
+        result.update(kind="monotone", rate=rate, stderr=stderr, drift=drift,
+                      window=[float(tw[0]), float(tw[-1])], points=int(keep.sum()))
         return result
     peaks = half_period_peaks(t, a)[1:]
     if len(peaks) < 4:

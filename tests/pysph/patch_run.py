@@ -68,7 +68,7 @@ def integrate_mode(patch, mode, series=False):
     steps = patch.integrate(s.steps, record)
     wall = time.time() - start
     unit = patch.material.c_longitudinal / s.dx
-    floor = 1e-5 * s.amplitude
+    floor = 1e-3 * s.amplitude
     fit = fit_growth(times, disp, s.max_amplitude, floor)
     for key in ("rate", "stderr"):
         if fit[key] is not None:
@@ -84,6 +84,16 @@ def integrate_mode(patch, mode, series=False):
         result["series"] = {"t": times, "A_over_dx": disp, "V_over_cL": vel}
     patch.reset()
     return result
+
+
+def clean_log_fit(fit, drift_limit=0.005):
+    """A peak fit, or a monotone fit whose slope drifts by at most 0.5 % across its window (not a
+    damped oscillation caught between zero crossings, nor a transient still fading)."""
+    if fit["rate"] is None:
+        return False
+    if fit["kind"] == "oscillating":
+        return True
+    return fit["kind"] == "monotone" and fit["drift"] is not None and abs(fit["drift"]) <= drift_limit
 
 
 def compare(integrated, predicted):
@@ -116,9 +126,10 @@ def run_case(settings, integrate=True, relative_step=1e-6, series=False, ghost_c
         if integrate:
             entry["integrated"] = integrate_mode(patch, mode, series)
             integrated = entry["integrated"]
-            log_fit = integrated["fit_displacement"]["rate"]
-            integrated["rate"] = log_fit if log_fit is not None else integrated["map_rate"]
-            integrated["rate_from"] = "log-amplitude fit" if log_fit is not None else "one-step map"
+            clean = clean_log_fit(integrated["fit_displacement"])
+            integrated["rate"] = (integrated["fit_displacement"]["rate"] if clean
+                                  else integrated["map_rate"])
+            integrated["rate_from"] = "log-amplitude fit" if clean else "one-step map"
             entry["integrated_vs_linearised_epec"] = compare(integrated["rate"],
                                                              entry["linearised"]["epec_rate"])
         modes[mode] = entry

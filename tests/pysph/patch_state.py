@@ -57,7 +57,7 @@ class PatchSettings:
     steps: int = 600
     modes: list = field(default_factory=lambda: list(DEFAULT_MODES))
     seed: str = "displacement"
-    amplitude: float = 1.0e-6    # seed amplitude in units of dx (displacement) or dx * c_L / dx
+    amplitude: float = 1.0e-8    # seed amplitude in units of dx (displacement) or of c_L (velocity)
     max_amplitude: float = 1.0e-3  # the fit stops where |A| exceeds this (units of dx)
 
 

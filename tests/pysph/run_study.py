@@ -4,8 +4,8 @@
 Tension (lambda_x = 1.05) and compression (0.95), plane strain with lambda_y = 1, for eps = 0 and 0.3,
 with and without artificial viscosity, at the scheme's other defaults (CubicSpline, hdx = 1.3,
 xsph_eps = 0.5, n = 4, wdeltap = W(dx)); then a few variations (XSPH off, WendlandQuintic, hdx 1.5,
-the stock ghost groups). A monotone mode that changes by less than e^0.5 over its fit window is run
-again for --long-steps. Then issue 25's acceptance claims are judged on PySPH's integrated rates.
+the stock ghost groups). A monotone mode that changes by less than e^0.5 over its fit window, or
+whose fitted slope still drifts by more than 0.5 % across it, is run again for --long-steps. Then issue 25's acceptance claims are judged on PySPH's integrated rates.
 
   /usr/bin/python3 tests/pysph/run_study.py --output tests/pysph/results.json   (about 20 min, 1 core)
 """
@@ -50,19 +50,21 @@ def summary(mode_entry):
     lin = mode_entry["linearised"]
     return {"integrated": integ["rate"], "integrated_stderr": fit["stderr"],
             "integrated_from": integ["rate_from"], "fit_kind": fit["kind"], "fit_window_s": fit["window"],
-            "map_rate": integ["map_rate"], "steps": integ["steps"],
+            "fit_drift": fit.get("drift"), "map_rate": integ["map_rate"], "steps": integ["steps"],
             "linearised": lin["rate"], "linearised_imag": lin["imag"], "linearised_epec": lin["epec_rate"],
             "spec": mode_entry["spec"]["rate"], "spec_imag": mode_entry["spec"]["imag"],
             "agreement": mode_entry["integrated_vs_linearised_epec"],
             "leak_at_window_end": integ["leak_at_window_end"], "wall_s": integ["wall_s"]}
 
 
-def too_little_change(entry):
+def needs_longer_run(entry):
+    """A monotone mode whose fit window saw less than e^0.5, or whose slope still drifts by more
+    than 0.5 % across the window (the seed's decaying root not yet gone)."""
     fit = entry["integrated"]["fit_displacement"]
     if fit["kind"] != "monotone" or fit["rate"] is None:
         return False
-    unit = entry["unit"]
-    return abs(fit["rate"] * unit) * (fit["window"][1] - fit["window"][0]) < 0.5
+    change = abs(fit["rate"] * entry["unit"]) * (fit["window"][1] - fit["window"][0])
+    return change < 0.5 or (fit["drift"] is not None and abs(fit["drift"]) > 0.005)
 
 
 def run_one(settings, long_steps):
@@ -71,7 +73,7 @@ def run_one(settings, long_steps):
     unit = report["derived"]["unit_per_s"]
     for name, entry in report["modes"].items():
         entry["unit"] = unit
-        if too_little_change(entry) and settings.steps < long_steps:
+        if needs_longer_run(entry) and settings.steps < long_steps:
             longer = dataclasses.replace(settings, steps=long_steps, modes=[name])
             entry.update(run_case(longer)["modes"][name])
     return report
