@@ -66,8 +66,8 @@ def main():
     a = p.parse_args()
     with tempfile.TemporaryDirectory() as folder:
         small = ["--n", "8", "--steps", "400"]
-        run, report, _ = harness(["--n", "8", "--steps", "1000", "--eps", "0", "--no-viscosity", "--mode", "pi0-long",
-                                          "--mode", "pi0-trans"], a.cache_dir, folder)
+        run, report, _ = harness(["--n", "8", "--steps", "1000", "--eps", "0", "--no-viscosity",
+                                  "--mode", "pi0-long", "--mode", "pi0-trans"], a.cache_dir, folder)
         expect(run.returncode == 0, "tension, eps 0, no viscosity runs: " + run.stderr[-300:])
         if report:
             check_rates(report, "eps 0")

@@ -9,8 +9,9 @@ vector the pattern phi_a = cos(k . X_a) = +-1 is real, so a 9 x 9 real Jacobian 
 with every evaluation one pass of PySPH's own AccelerationEval (its compiled equations, its periodic
 ghosts). The switched viscosity makes F odd but not smooth in the velocity amplitude: its beta term
 gives F(d) = a d + b d|d|, so the central difference is a + b d; the Jacobian is therefore the
-Richardson combination 2 J(d/2) - J(d), exact for that form. Rows and columns are made dimensionless with the scales of state_scales(), so the
-eigenvalues come out in units of c_L / dx (the largest current spacing is not used: dx is the given one).
+Richardson combination 2 J(d/2) - J(d), exact for that form. Rows and columns are made
+dimensionless with the scales of state_scales(), so the eigenvalues come out in units of c_L / dx
+(dx the given spacing, also with --lattice reference).
 """
 import numpy as np
 

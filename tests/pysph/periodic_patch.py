@@ -66,7 +66,7 @@ def parser():
     g.add_argument("--max-amplitude", type=float, default=d.max_amplitude,
                    help="the linear phase ends at this |A|/dx")
     g.add_argument("--steps", type=int, default=d.steps)
-    g.add_argument("--dt", type=float, default=0.0, help="time step, s (default: dt-factor)")
+    g.add_argument("--dt", type=float, default=0.0, help="time step, s (0: dt = dt-factor * dx / c_L)")
     g.add_argument("--dt-factor", type=float, default=d.dt_factor, help="dt = factor dx / c_L")
     g.add_argument("--fd-step", type=float, default=1e-6,
                    help="relative finite-difference step of the linearisation")
@@ -86,7 +86,7 @@ def check(p, ok, message):
 
 
 def settings_from(p, a):
-    finite = all(math.isfinite(v) for v in (a.dx, a.E, a.nu, a.rho0, a.stretch, a.stretch_y, a.hdx,
+    finite = all(math.isfinite(v) for v in (a.dx, a.E, a.nu, a.rho0, a.stretch, a.stretch_y, a.hdx, a.deltap,
                                             a.eps, a.alpha, a.beta, a.xsph_eps, a.dt, a.dt_factor))
     check(p, finite, "every number must be finite")
     check(p, a.n >= 6 and a.n % 2 == 0, "--n {} must be even and >= 6".format(a.n))

@@ -5,7 +5,8 @@ Tension (lambda_x = 1.05) and compression (0.95), plane strain with lambda_y = 1
 with and without artificial viscosity, at the scheme's other defaults (CubicSpline, hdx = 1.3,
 xsph_eps = 0.5, n = 4, wdeltap = W(dx)); then a few variations (XSPH off, WendlandQuintic, hdx 1.5,
 the stock ghost groups). A monotone mode that changes by less than e^0.5 over its fit window, or
-whose fitted slope still drifts by more than 0.5 % across it, is run again for --long-steps. Then issue 25's acceptance claims are judged on PySPH's integrated rates.
+whose fitted slope still drifts by more than 0.5 % across it, is run again for --long-steps.
+Then issue 25's acceptance claims are judged on PySPH's integrated rates.
 
   /usr/bin/python3 tests/pysph/run_study.py --output tests/pysph/results.json   (about 20 min, 1 core)
 """
