@@ -35,9 +35,13 @@ def half_period_peaks(t, a):
 
 
 def linear_phase_end(a, cap, floor):
-    """First sample index where |A| leaves [floor, cap] (or the length)."""
-    out = np.flatnonzero((np.abs(a) > cap) | (np.abs(a) < floor))
-    return int(out[0]) if out.size else len(a)
+    """The first sample where |A| exceeds the cap, or from which |A| stays below the floor for good
+    (a zero crossing of an oscillation does not end it); the length if neither."""
+    magnitude = np.abs(a)
+    over = np.flatnonzero(magnitude > cap)
+    below_for_good = np.flatnonzero(np.maximum.accumulate(magnitude[::-1])[::-1] < floor)
+    return min(int(over[0]) if over.size else len(a),
+               int(below_for_good[0]) if below_for_good.size else len(a))
 
 
 def map_rate(t, a, v, end):

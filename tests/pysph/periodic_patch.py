@@ -139,6 +139,9 @@ def write_json(report, path):
     fd, temporary = tempfile.mkstemp(dir=folder, prefix=".periodic_patch.", suffix=".json")
     with os.fdopen(fd, "w") as f:
         f.write(text)
+    umask = os.umask(0)
+    os.umask(umask)
+    os.chmod(temporary, 0o666 & ~umask)  # mkstemp makes 0600; give the usual permissions
     os.replace(temporary, path)
 
 

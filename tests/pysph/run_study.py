@@ -49,7 +49,8 @@ def summary(mode_entry):
     integ = mode_entry["integrated"]
     fit = integ["fit_displacement"]
     lin = mode_entry["linearised"]
-    return {"integrated": integ["rate"], "integrated_stderr": fit["stderr"],
+    from_log_fit = integ["rate_from"] == "log-amplitude fit"
+    return {"integrated": integ["rate"], "integrated_stderr": fit["stderr"] if from_log_fit else None,
             "integrated_from": integ["rate_from"], "fit_kind": fit["kind"], "fit_window_s": fit["window"],
             "fit_drift": fit.get("drift"), "map_rate": integ["map_rate"], "steps": integ["steps"],
             "linearised": lin["rate"], "linearised_imag": lin["imag"], "linearised_epec": lin["epec_rate"],

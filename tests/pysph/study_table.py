@@ -107,6 +107,7 @@ def main():
     fd, temporary = tempfile.mkstemp(dir=os.path.dirname(os.path.abspath(target)), prefix=".table.")
     with os.fdopen(fd, "w") as f:
         f.write(new)
+    os.chmod(temporary, os.stat(target).st_mode & 0o777)
     os.replace(temporary, target)
     return 0
 
