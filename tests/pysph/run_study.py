@@ -8,7 +8,7 @@ the stock ghost groups). A monotone mode that changes by less than e^0.5 over it
 whose fitted slope still drifts by more than 0.5 % across it, is run again for --long-steps.
 Then issue 25's acceptance claims are judged on PySPH's integrated rates.
 
-  /usr/bin/python3 tests/pysph/run_study.py --output tests/pysph/results.json   (about 20 min, 1 core)
+  /usr/bin/python3 tests/pysph/run_study.py --output tests/pysph/results.json   (15 min at load 7, 1 core)
 """
 import argparse
 import dataclasses

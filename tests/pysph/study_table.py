@@ -61,10 +61,17 @@ def claim_rows(results):
 def tables(results):
     first = results["cases"][0]
     d = first["derived"]
+    states = {}
+    for case in results["cases"]:
+        states.setdefault(case["state"], (case["settings"]["stretch_x"], case["derived"]["sigma_over_E"]))
+    state_text = "; ".join("{} lambda_x = {:g}: sigma/E = ({:+.4f}, {:+.4f}, {:+.4f}) (xx, yy, zz)".format(
+        name, stretch, *sigma) for name, (stretch, sigma) in states.items())
     text = ["Rates in units of c_L/dx (c_L = {:.4g} m/s, dx = {:g} m: 1 c_L/dx = {:.4g} 1/s); "
-            "dt = {:.3g} dx/c_L; made by `run_study.py` ({}, PySPH {}), table by `study_table.py`."
+            "dt = {:.3g} dx/c_L; {}. Made by `run_study.py` ({}, PySPH {}) in {:.0f} s at load "
+            "{:.0f}; table by `study_table.py`."
             .format(d["c_longitudinal"], first["settings"]["dx"], d["unit_per_s"],
-                    d["dt_cL_over_dx"], results["git_revision"], results["pysph_version"]), ""]
+                    d["dt_cL_over_dx"], state_text, results["git_revision"], results["pysph_version"],
+                    results["wall_s"], results["load_average_at_end"][1]), ""]
     return "\n".join(text + rows(results) + [""] + claim_rows(results))
 
 
