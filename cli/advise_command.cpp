@@ -7,8 +7,8 @@
 #include "plots.hpp"
 
 #include "mfstab/advisor.hpp"
-#include "mfstab/atomic_file.hpp"
 #include "mfstab/audit.hpp"
+#include "mfstab/io/atomic_file.hpp"
 #include "mfstab/stability_map.hpp"
 
 #include <cstdlib>

@@ -5,8 +5,8 @@
 #include "map_job.hpp"
 #include "plots.hpp"
 
-#include "mfstab/atomic_file.hpp"
 #include "mfstab/audit.hpp"
+#include "mfstab/io/atomic_file.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -6,7 +6,7 @@
 
 #include "mfstab/finite_body.hpp"
 #include "mfstab/finite_body_problem.hpp"
-#include "mfstab/gmsh_reader.hpp"
+#include "mfstab/io/gmsh_reader.hpp"
 #include "mfstab/mode_output.hpp"
 #include "mfstab/run.hpp"
 #include "mfstab/timing.hpp"

@@ -13,7 +13,7 @@
 #include "output.hpp"
 #include "shipped_files.hpp"
 
-#include "mfstab/atomic_file.hpp"
+#include "mfstab/io/atomic_file.hpp"
 #include "mfstab/nanoplate_comparison.hpp"
 #include "nanoplate_plots.hpp"
 

@@ -10,7 +10,7 @@
 #include "command.hpp"
 #include "output.hpp"
 
-#include "mfstab/atomic_file.hpp"
+#include "mfstab/io/atomic_file.hpp"
 #include "mfstab/lammps_driver.hpp"
 
 #include <filesystem>

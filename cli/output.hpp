@@ -1,7 +1,7 @@
 // Writing results: atomic files, CSV tables of map states, JSON sidecars with every parameter.
 #pragma once
 
-#include "mfstab/atomic_file.hpp"
+#include "mfstab/io/atomic_file.hpp"
 #include "mfstab/stability_map.hpp"
 
 #include <nlohmann/json.hpp>

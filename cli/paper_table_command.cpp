@@ -4,7 +4,7 @@
 // main job.
 #include "command.hpp"
 
-#include "mfstab/atomic_file.hpp"
+#include "mfstab/io/atomic_file.hpp"
 #include "mfstab/types.hpp"
 
 #include <nlohmann/json.hpp>

@@ -10,7 +10,7 @@
 #include "plots.hpp"
 #include "shipped_files.hpp"
 
-#include "mfstab/atomic_file.hpp"
+#include "mfstab/io/atomic_file.hpp"
 #include "mfstab/run.hpp"
 
 #include <algorithm>

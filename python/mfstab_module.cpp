@@ -12,16 +12,16 @@
 // DegenerateDiscretisation is mfstab.DegenerateDiscretisation (a RuntimeError).
 #include "version.hpp" // the program's (cli/version.hpp.in): version and git revision
 
-#include "mfstab/atomic_file.hpp"
 #include "mfstab/band_path.hpp"
 #include "mfstab/dispersion.hpp"
 #include "mfstab/eigenvalues.hpp"
 #include "mfstab/finite_body.hpp"
 #include "mfstab/finite_body_problem.hpp"
 #include "mfstab/finite_element_mapping.hpp"
-#include "mfstab/gmsh_reader.hpp"
 #include "mfstab/growth_rate.hpp"
 #include "mfstab/input_checks.hpp"
+#include "mfstab/io/atomic_file.hpp"
+#include "mfstab/io/gmsh_reader.hpp"
 #include "mfstab/mode_output.hpp"
 #include "mfstab/run.hpp"
 #include "mfstab/stability.hpp"

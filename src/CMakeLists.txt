@@ -1,8 +1,11 @@
 # Core library: weights, kernels, materials, arrangements, finite-element mapping, internal force.
 add_library(mfstab_core
-  mfstab/atomic_file.cpp
+  mfstab/io/atomic_file.cpp
+  mfstab/io/gmsh_reader.cpp
+  mfstab/io/process.cpp
+  mfstab/io/vtk_reader.cpp
+  mfstab/io/vtk_writer.cpp
   mfstab/input_checks.cpp
-  mfstab/vtk_writer.cpp
   mfstab/weight_function.cpp
   mfstab/material.cpp
   mfstab/cauchy_born.cpp
@@ -11,13 +14,11 @@ add_library(mfstab_core
   mfstab/neighbour_search.cpp
   mfstab/finite_element_mapping.cpp
   mfstab/mesh_unfolding.cpp
-  mfstab/gmsh_reader.cpp
   mfstab/arrangement.cpp
   mfstab/discretisation.cpp
   mfstab/internal_force.cpp
   mfstab/sparse_tangent.cpp
   mfstab/atoms.cpp
-  mfstab/vtk_reader.cpp
   mfstab/atomic_plate.cpp
   mfstab/lammps_driver.cpp
   mfstab/j2_plasticity.cpp

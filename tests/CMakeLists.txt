@@ -28,7 +28,8 @@ add_executable(mfstab_tests
   test_nanoplate.cpp
   test_crack_rules.cpp
   test_stabilisation.cpp
-  test_mirror_planes.cpp)
+  test_mirror_planes.cpp
+  core/test_process.cpp)
 target_link_libraries(mfstab_tests PRIVATE mfstab::analysis mfstab::solver mfstab::twin mfstab_cli Catch2::Catch2
                       mfstab_warnings)
 target_compile_definitions(mfstab_tests PRIVATE MFSTAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -79,6 +80,11 @@ set_tests_properties(report_in_chromium PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 1
 # The run's and the audit's frames read by VTK itself (python3-vtk9); skipped (77) without it.
 add_test(NAME vtk_files COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_vtk_files.sh $<TARGET_FILE:mfstab>)
 set_tests_properties(vtk_files PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
+# Programs started without a shell (LAMMPS, Gmsh): the injection case of issue 31, odd folder
+# names, a missing, failing or killed program. Skipped (77) without lmp or gmsh.
+add_test(NAME cli_processes
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_processes.sh $<TARGET_FILE:mfstab>)
+set_tests_properties(cli_processes PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 180)
 add_subdirectory(bench)
 add_test(NAME clang_format COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_format.sh ${PROJECT_SOURCE_DIR})
 add_test(NAME architecture COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_architecture.sh ${PROJECT_SOURCE_DIR})

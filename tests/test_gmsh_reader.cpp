@@ -1,6 +1,6 @@
 // Gmsh input: the same two-triangle square in formats 2.2 and 4.1, boundary detection, and errors
 // naming the file and line.
-#include "mfstab/gmsh_reader.hpp"
+#include "mfstab/io/gmsh_reader.hpp"
 
 #include <catch2/catch.hpp>
 

@@ -2,8 +2,8 @@
 // wrapped), map ranges naming the end at fault, the model-size budget, Gmsh and checkpoint readers
 // refusing absurd announced counts, and a run folder holding another run.
 #include "mfstab/checkpoint.hpp"
-#include "mfstab/gmsh_reader.hpp"
 #include "mfstab/input_checks.hpp"
+#include "mfstab/io/gmsh_reader.hpp"
 #include "mfstab/stability_map.hpp"
 #include "mfstab/twin_check.hpp"
 

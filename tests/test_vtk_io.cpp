@@ -1,9 +1,9 @@
 // The VTK XML frames round trip: what write_vtu writes (ASCII and appended raw binary; Float64,
 // Float32, UInt8), read_vtu reads back, and it also reads the inline base64 layout VTK itself
 // writes (the byte count and the values as two base64 blocks).
+#include "mfstab/io/vtk_reader.hpp"
+#include "mfstab/io/vtk_writer.hpp"
 #include "mfstab/types.hpp"
-#include "mfstab/vtk_reader.hpp"
-#include "mfstab/vtk_writer.hpp"
 
 #include "test_helpers.hpp"
 

@@ -1,7 +1,7 @@
 #include "mfstab/mode_output.hpp"
 
-#include "mfstab/atomic_file.hpp"
-#include "mfstab/vtk_writer.hpp"
+#include "mfstab/io/atomic_file.hpp"
+#include "mfstab/io/vtk_writer.hpp"
 
 #include <cstdio>
 #include <filesystem>

@@ -6,7 +6,7 @@
 #pragma once
 
 #include "mfstab/finite_body.hpp"
-#include "mfstab/vtk_writer.hpp"
+#include "mfstab/io/vtk_writer.hpp"
 
 #include <string>
 

@@ -1,6 +1,6 @@
 #include "mfstab/checkpoint.hpp"
 
-#include "mfstab/atomic_file.hpp"
+#include "mfstab/io/atomic_file.hpp"
 
 #include "mfstab/types.hpp"
 

@@ -1,8 +1,8 @@
 #include "mfstab/nanoplate_scene.hpp"
 
 #include "mfstab/arrangement.hpp"
-#include "mfstab/atomic_file.hpp"
 #include "mfstab/input_checks.hpp"
+#include "mfstab/io/atomic_file.hpp"
 #include "mfstab/scene_settings.hpp"
 #include "mfstab/timing.hpp"
 

@@ -1,6 +1,6 @@
 #include "mfstab/run_loop.hpp"
 
-#include "mfstab/atomic_file.hpp"
+#include "mfstab/io/atomic_file.hpp"
 #include "mfstab/timing.hpp"
 
 #include <algorithm>

@@ -1,6 +1,6 @@
 #include "mfstab/run_output.hpp"
 
-#include "mfstab/vtk_writer.hpp"
+#include "mfstab/io/vtk_writer.hpp"
 
 #include <algorithm>
 #include <cstdio>

@@ -1,15 +1,15 @@
 #include "mfstab/taylor_bar_scene.hpp"
 
-#include "mfstab/gmsh_reader.hpp"
 #include "mfstab/history_material.hpp"
 #include "mfstab/input_checks.hpp"
+#include "mfstab/io/gmsh_reader.hpp"
+#include "mfstab/io/process.hpp"
 #include "mfstab/mesh_unfolding.hpp"
 #include "mfstab/time_step_choice.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <filesystem>
 #include <memory>
 
@@ -38,15 +38,13 @@ std::string resolve(const Scene& s, const std::string& path) {
 
 // `gmsh -3` of the .geo at element size h into the cache folder, unless the file is there;
 // written under a temporary name and renamed, so that an interrupted generation leaves nothing.
+// Gmsh runs without a shell (io/process.hpp), its output in <mesh>.log.
 std::string generate_mesh(const std::string& gmsh, const std::string& geo, double h, bool quarter,
                           const std::string& cache) {
   if (!fs::exists(geo))
     throw InvalidInput("mesh.geo = '" + geo +
                        "': no such file (the shipped one is "
                        "solver/meshes/taylor_bar.geo)");
-  for (const std::string* p : {&gmsh, &geo, &cache})
-    if (p->find('\'') != std::string::npos)
-      throw InvalidInput("path '" + *p + "' holds a quote: not allowed");
   char name[96];
   std::snprintf(name, sizeof name, "taylor_bar_%s_h%.0fum.msh", quarter ? "quarter" : "full",
                 h * 1e6);
@@ -56,14 +54,20 @@ std::string generate_mesh(const std::string& gmsh, const std::string& geo, doubl
   const std::string part = target + ".part" + std::to_string(::getpid()) + ".msh";
   char size[32];
   std::snprintf(size, sizeof size, "%.9g", h);
-  const std::string cmd = "'" + gmsh + "' -3 -setnumber h " + size + " -setnumber quarter " +
-                          (quarter ? "1" : "0") + " '" + geo + "' -o '" + part + "' -v 2 > '" +
-                          target + ".log' 2>&1";
-  const int rc = std::system(cmd.c_str());
-  if (rc != 0 || !fs::exists(part)) {
+  ProcessRequest r;
+  r.argv = {gmsh, "-3", "-setnumber", "h",  size, "-setnumber", "quarter", quarter ? "1" : "0",
+            geo,  "-o", part,         "-v", "2"};
+  r.log = target + ".log";
+  ProcessResult done;
+  try {
+    done = run_process(r);
+  } catch (const ProcessError& e) {
+    throw InvalidInput("mesh.gmsh = '" + gmsh + "': " + e.what());
+  }
+  if (!done.succeeded() || !fs::exists(part)) {
     fs::remove(part);
-    throw std::runtime_error("mesh generation failed (exit " + std::to_string(rc) + "): " + cmd +
-                             "; see " + target + ".log");
+    require_success(done, r, "mesh generation of " + geo);
+    throw std::runtime_error("mesh generation of " + geo + ": gmsh wrote no mesh; see " + r.log);
   }
   fs::rename(part, target);
   return target;

@@ -1,5 +1,6 @@
 #include "mfstab/lammps_driver.hpp"
 
+#include "mfstab/io/process.hpp"
 #include "mfstab/timing.hpp"
 
 #include <cstdio>
@@ -33,18 +34,6 @@ int type_of(AtomGroup g) {
   default:
     return 5;
   }
-}
-
-std::string tail_of(const std::string& path, int lines) {
-  std::ifstream in(path);
-  std::vector<std::string> all;
-  for (std::string l; std::getline(in, l);)
-    all.push_back(l);
-  std::string out;
-  for (std::size_t i = all.size() > std::size_t(lines) ? all.size() - lines : 0; i < all.size();
-       ++i)
-    out += all[i] + "\n";
-  return out;
 }
 
 void read_frame(const std::string& path, std::size_t n, LammpsFrame& f) {
@@ -149,16 +138,20 @@ LammpsRun run_lammps_plate(const std::string& lmp, const std::string& work_dir,
     std::ofstream in(work_dir + "/in.plate");
     in << s.str();
   }
+  // no shell: the work folder and the program's path reach LAMMPS as they are
+  ProcessRequest lammps;
+  lammps.argv = {lmp, "-in", "in.plate", "-log", "log.lammps", "-screen", "none"};
+  lammps.working_dir = work_dir;
+  lammps.log = work_dir + "/lmp_stdout.txt";
   const auto t0 = Clock::now();
-  const std::string cmd = "cd '" + work_dir + "' && '" + lmp +
-                          "' -in in.plate -log log.lammps -screen none > lmp_stdout.txt 2>&1";
-  const int rc = std::system(cmd.c_str());
+  const ProcessResult rc = run_process(lammps);
   LammpsRun run;
   run.seconds = seconds_since(t0);
-  if (rc != 0)
-    throw std::runtime_error("LAMMPS failed (exit " + std::to_string(rc) + ") in '" + work_dir +
-                             "'; last lines of log.lammps:\n" +
-                             tail_of(work_dir + "/log.lammps", 15));
+  if (!rc.succeeded())
+    throw std::runtime_error("LAMMPS failed in '" + work_dir + "': '" + lmp + "' " + rc.status() +
+                             "; last lines of log.lammps:\n" +
+                             file_tail(work_dir + "/log.lammps", 15) + "last lines of " +
+                             lammps.log + ":\n" + file_tail(lammps.log, 5));
   std::ifstream log(work_dir + "/log.lammps");
   std::vector<double> energies(steps + 1, std::nan(""));
   std::vector<int> iterations(steps + 1, 0);

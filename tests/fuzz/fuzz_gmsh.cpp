@@ -1,7 +1,7 @@
 // libFuzzer target: a Gmsh .msh file through the reader (both dimensions). Bad input must end in
 // InvalidInput; anything else is a finding. The reader takes a path: the input is written to a
 // file of this process first.
-#include "mfstab/gmsh_reader.hpp"
+#include "mfstab/io/gmsh_reader.hpp"
 #include "mfstab/types.hpp"
 
 #include <cstdint>

@@ -1,7 +1,7 @@
 #include "mfstab/advisor.hpp"
 
-#include "mfstab/atomic_file.hpp"
 #include "mfstab/discretisation.hpp"
+#include "mfstab/io/atomic_file.hpp"
 #include "mfstab/stability_map.hpp"
 #include "mfstab/timing.hpp"
 

@@ -1,12 +1,12 @@
 #include "mfstab/audit.hpp"
 
-#include "mfstab/atomic_file.hpp"
+#include "mfstab/io/atomic_file.hpp"
+#include "mfstab/io/vtk_reader.hpp"
+#include "mfstab/io/vtk_writer.hpp"
 #include "mfstab/run.hpp"
 #include "mfstab/scene_settings.hpp"
 #include "mfstab/stability_map.hpp"
 #include "mfstab/timing.hpp"
-#include "mfstab/vtk_reader.hpp"
-#include "mfstab/vtk_writer.hpp"
 
 #include <Eigen/Eigenvalues>
 

@@ -1,6 +1,6 @@
 #include "mfstab/finite_body_problem.hpp"
 
-#include "mfstab/gmsh_reader.hpp"
+#include "mfstab/io/gmsh_reader.hpp"
 #include "mfstab/nanoplate_scene.hpp"
 #include "mfstab/run.hpp"
 #include "mfstab/stability.hpp"

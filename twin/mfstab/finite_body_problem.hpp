@@ -6,8 +6,8 @@
 
 #include "mfstab/discretisation.hpp"
 #include "mfstab/internal_force.hpp"
+#include "mfstab/io/vtk_writer.hpp"
 #include "mfstab/particle_system.hpp"
-#include "mfstab/vtk_writer.hpp"
 
 #include <memory>
 #include <optional>

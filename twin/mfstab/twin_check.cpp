@@ -5,7 +5,7 @@
 #include <algorithm>
 #include <thread>
 
-#include "mfstab/atomic_file.hpp"
+#include "mfstab/io/atomic_file.hpp"
 
 #include <cmath>
 

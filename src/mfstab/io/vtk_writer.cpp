@@ -1,6 +1,6 @@
-#include "mfstab/vtk_writer.hpp"
+#include "mfstab/io/vtk_writer.hpp"
 
-#include "mfstab/atomic_file.hpp"
+#include "mfstab/io/atomic_file.hpp"
 
 #include <charconv>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "mfstab/atomic_file.hpp"
+#include "mfstab/io/atomic_file.hpp"
 
 #include <cerrno>
 #include <cstdio>

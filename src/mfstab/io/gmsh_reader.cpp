@@ -1,4 +1,4 @@
-#include "mfstab/gmsh_reader.hpp"
+#include "mfstab/io/gmsh_reader.hpp"
 
 #include <algorithm>
 #include <fstream>

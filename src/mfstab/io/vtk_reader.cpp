@@ -1,4 +1,4 @@
-#include "mfstab/vtk_reader.hpp"
+#include "mfstab/io/vtk_reader.hpp"
 
 #include "mfstab/types.hpp"
 
