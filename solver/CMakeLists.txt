@@ -1,6 +1,7 @@
-# Explicit dynamics on the same internal-force routine: integrator, right-hand side, scenes, output.
+# Explicit dynamics on the same internal-force routine: integrator, right-hand side, scenes, output,
+# and the scene kinds' registry with the solver's own kinds (periodic_patch, bar, plate).
 # Depends on src/ only (never on analysis/): what a scene takes from the dispersion analysis comes
-# in as plain data (PatchSeed), composed above both in twin/.
+# in as plain data (PatchSeed, PatchTwin), composed above both in diagnostics/.
 pkg_check_modules(TOMLPP REQUIRED IMPORTED_TARGET tomlplusplus)
 add_library(mfstab_solver
   mfstab/leapfrog.cpp
@@ -10,21 +11,16 @@ add_library(mfstab_solver
   mfstab/checkpoint.cpp
   mfstab/scene.cpp
   mfstab/scene_settings.cpp
+  mfstab/scene_kind.cpp
   mfstab/observers.cpp
   mfstab/run_output.cpp
   mfstab/run_loop.cpp
+  mfstab/loop_scene.cpp
   mfstab/patch_scene.cpp
   mfstab/bar_scene.cpp
   mfstab/plate_scene.cpp
-  mfstab/atom_system.cpp
-  mfstab/coupled_system.cpp
-  mfstab/fe_chain.cpp
-  mfstab/chain_coupling.cpp
-  mfstab/chain_scene.cpp
-  mfstab/taylor_bar_scene.cpp
+  mfstab/solver_scene_kinds.cpp
   mfstab/quasi_static.cpp
-  mfstab/nanoplate_scene.cpp
-  mfstab/nanoplate_comparison.cpp
   mfstab/run.cpp)
 add_library(mfstab::solver ALIAS mfstab_solver)
 set_target_properties(mfstab_solver PROPERTIES EXPORT_NAME solver) # mfstab::solver when installed

@@ -11,8 +11,23 @@
 
 namespace mfstab {
 
-/// Reads the bar's keys, builds it and chooses dt and the end time (0.6 L / c); records the bar
-/// and the time step in info.
-SceneSetup<1> setup_bar(const Scene& s, const RunSettings& rs, nlohmann::json& info);
+/// The keys of a bar scene beyond [run].
+struct BarSettings {
+  DiscretisationSpec spec;
+  Material material;
+  long cells = 400;
+  double velocity = 1e-3; // m/s, the pulse's peak
+  double width = 0.0;     // m (pulse.width in h)
+  double centre = 0.2;    // fraction of the length
+};
+
+/// Reads and checks the bar's keys (InvalidInput naming the key and the allowed range).
+BarSettings read_bar_settings(const Scene& s);
+
+/// The bar's system, its observer and the pulse's initial state (no time step yet).
+SceneSetup<1> build_bar(const BarSettings& b);
+
+/// build_bar, dt and the end time (0.6 L / c); records the bar and the time step in info.
+SceneSetup<1> setup_bar(const BarSettings& b, const RunSettings& rs, nlohmann::json& info);
 
 } // namespace mfstab

@@ -102,7 +102,7 @@ void BarObserver::load(const Checkpoint& c) {
   peak = c.series.at(1);
 }
 
-nlohmann::json BarObserver::summary() const {
+std::pair<double, int> BarObserver::measured_speed() const {
   // straight-line fit of the peak position while it is well inside the bar
   double st = 0, sx = 0, stt = 0, stx = 0;
   int n = 0;
@@ -110,12 +110,24 @@ nlohmann::json BarObserver::summary() const {
     if (peak[i] > x_source + 3 * width && peak[i] < length - 3 * width) {
       st += t[i], sx += peak[i], stt += t[i] * t[i], stx += t[i] * peak[i], ++n;
     }
-  const double speed = n >= 3 ? (n * stx - st * sx) / (n * stt - st * st) : 0.0;
+  return {n >= 3 ? (n * stx - st * sx) / (n * stt - st * st) : 0.0, n};
+}
+
+nlohmann::json BarObserver::summary() const {
+  const auto [speed, n] = measured_speed();
   return {{"measured_wave_speed_m_per_s", speed},
           {"continuum_wave_speed_m_per_s", continuum_speed},
           {"relative_error",
            continuum_speed > 0 ? std::abs(speed - continuum_speed) / continuum_speed : 0.0},
           {"fit_samples", n}};
+}
+
+std::string BarObserver::report() const {
+  const double speed = measured_speed().first;
+  const double error =
+      continuum_speed > 0 ? std::abs(speed - continuum_speed) / continuum_speed : 0.0;
+  return "wave speed: measured " + fmt(speed) + " m/s, continuum " + fmt(continuum_speed) +
+         " m/s (relative error " + fmt(error) + ")\n";
 }
 
 // ---- plate ------------------------------------------------------------------------------------

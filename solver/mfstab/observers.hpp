@@ -1,6 +1,7 @@
 // Observers: what a scene measures while it runs. The run loop calls record() after every step,
 // asks done() whether the measurement is complete, appends csv_row() to the time series, keeps the
-// recorded series in checkpoints (save/load) and merges summary() into summary.json.
+// recorded series in checkpoints (save/load), merges summary() into summary.json and report()
+// into what a front end prints.
 //
 //   PatchObserver  RMS perturbation |x - F X - mean| and the exponential fit of its growth;
 //   BarObserver    position of the right-going velocity pulse and the measured wave speed;
@@ -38,6 +39,8 @@ struct Observer {
   virtual void save(Checkpoint&) const {}
   virtual void load(const Checkpoint&) {}
   virtual nlohmann::json summary() const { return nlohmann::json::object(); }
+  /// The line a front end prints of the measurement ("" for none), ending in a newline.
+  virtual std::string report() const { return ""; }
   virtual std::optional<PerturbationGrowth> growth() const { return std::nullopt; }
   /// Files the measurement adds to the run's folder at the end: (name, contents).
   virtual std::vector<std::pair<std::string, std::string>> files() const { return {}; }
@@ -82,6 +85,10 @@ struct BarObserver : Observer<1> {
   void save(Checkpoint& c) const override { c.series = {t, peak}; }
   void load(const Checkpoint& c) override;
   nlohmann::json summary() const override;
+  std::string report() const override; // the wave speed against the continuum's
+  /// The speed of the pulse fitted to its peak positions well inside the bar (m/s, 0 with fewer
+  /// than 3), and the number of positions fitted.
+  std::pair<double, int> measured_speed() const;
 };
 
 template <int dim>

@@ -1,7 +1,7 @@
 // Scene kind periodic_patch: a few cells of a periodic lattice under the homogeneous stretch
 // F = diag(lambda1, lambda2), with a seeded Bloch mode or noise, at rest. The dynamic twin of
 // `mfstab point`; the dispersion prediction it is compared with is computed above the solver
-// (twin/) and handed in as plain data, a PatchSeed.
+// (diagnostics/twin_check.hpp) and handed in as plain data, a PatchSeed and a check (PatchTwin).
 //
 // Keys: [state] lambda1, lambda2; [patch] cells; [perturbation] kind (bloch | noise), mode
 // (fastest | index, with m1, m2: k = 2 pi m / (cells h)), amplitude (in h), seed (noise);
@@ -14,6 +14,8 @@
 #include <nlohmann/json.hpp>
 
 #include <complex>
+#include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -46,6 +48,25 @@ struct PatchSeed {
   double omega_max = 0.0;              // rad/s: time-step hint, the zone's largest |omega|
   double growth_rate = 0.0;            // 1/s: predicted growth if unstable, else 0
 };
+
+/// The twin check's verdict on a patch run (plain data, computed above the solver: diagnostics/).
+struct TwinVerdict {
+  nlohmann::json prediction; // summary.json's "prediction"
+  bool agree = false;
+  /// |measured - predicted| / predicted, when the analysis predicted an instability
+  std::optional<double> relative_error_growth_rate;
+  std::string predicted_verdict; // "unstable", "stable", ...
+  double predicted_growth = 0.0; // 1/s
+};
+
+/// What the dispersion analysis hands a patch run (the twin check): the seed, and the check of the
+/// growth the run measured (empty: none).
+struct PatchTwin {
+  PatchSeed seed;
+  std::function<TwinVerdict(const PerturbationGrowth&)> check;
+};
+template <int dim>
+using PatchTwinMaker = std::function<PatchTwin(const PatchSettings<dim>&)>;
 
 /// The patch's particle system at its homogeneous state (no perturbation yet).
 template <int dim>

@@ -127,7 +127,7 @@ void RunLoop<dim>::accumulate_work() {
 }
 
 template <int dim>
-RunResult RunLoop<dim>::run(nlohmann::json summary) {
+void RunLoop<dim>::run(LoopResult& result) {
   if (options_.resume && std::filesystem::exists(checkpoint_path_))
     resume();
   else
@@ -146,7 +146,6 @@ RunResult RunLoop<dim>::run(nlohmann::json summary) {
   auto at_end = [&] {
     return s_.step >= last_step || (settings_.adaptive_dt && s_.t >= setup_.end_time);
   };
-  RunResult result;
   LeapfrogState good = s_;
   while (!at_end() && !obs_.done(s_)) {
     if (settings_.adaptive_dt) // from the F_q of the last evaluation, at x_n
@@ -157,12 +156,9 @@ RunResult RunLoop<dim>::run(nlohmann::json summary) {
       result.status = RunResult::Status::interrupted;
       result.message = "interrupted at step " + std::to_string(s_.step) + ", t = " + num(s_.t) +
                        " s; checkpoint written to " + checkpoint_path_ + ": run again to resume";
-      summary["status"] = "interrupted";
-      summary["steps"] = s_.step;
-      summary["final_time_s"] = s_.t;
-      write_file_atomically(dir_ + "/summary.json", summary.dump(2) + "\n");
-      result.summary = summary;
-      return result;
+      result.steps = s_.step;
+      result.final_time = s_.t;
+      return;
     }
     const auto t0 = Clock::now();
     good.step = s_.step, good.t = s_.t, good.x = s_.x, good.v = s_.v, good.a = s_.a;
@@ -176,8 +172,6 @@ RunResult RunLoop<dim>::run(nlohmann::json summary) {
       sys_.acceleration(s_.t, s_.x, s_.a);
       write_output();
       save_checkpoint();
-      summary["status"] = "fault";
-      summary["fault"] = result.message;
       break;
     }
     sys_.accept_step(); // the step is good: commit the quadrature points' history
@@ -195,38 +189,31 @@ RunResult RunLoop<dim>::run(nlohmann::json summary) {
                                               : double(s_.step) / double(last_step));
   }
   if (options_.progress) options_.progress(1.0);
-  summarise(result, summary, s_.step - steps_at_start, seconds_since(t_start), t_step, t_out);
-  return result;
+  summarise(result, s_.step - steps_at_start, seconds_since(t_start), t_step, t_out);
 }
 
 template <int dim>
-void RunLoop<dim>::summarise(RunResult& result, nlohmann::json& summary, long steps, double wall,
-                             double t_step, double t_out) const {
+void RunLoop<dim>::summarise(LoopResult& result, long steps, double wall, double t_step,
+                             double t_out) const {
   const double n_particles = double(sys_.force().model().num_particles());
   if (result.status != RunResult::Status::fault) {
     result.status = RunResult::Status::finished;
-    summary["status"] = "finished";
     std::filesystem::remove(checkpoint_path_);
   }
-  summary["steps"] = s_.step;
-  summary["final_time_s"] = s_.t;
-  summary["energy"] = {
-      {"initial_J", energy0_},
-      {"largest_term_J", energy_scale_},
-      {"max_abs_balance_error_J", max_energy_error_},
-      {"relative_balance_error", energy_scale_ > 0.0 ? max_energy_error_ / energy_scale_ : 0.0}};
-  nlohmann::json measured = obs_.summary();
-  for (auto it = measured.begin(); it != measured.end(); ++it)
-    summary[it.key()] = it.value();
-  summary["timing"] = {{"wall_s_this_session", wall},
-                       {"integration_s", t_step},
-                       {"output_s", t_out},
-                       {"steps_this_session", steps},
-                       {"particle_steps_per_s", wall > 0 ? n_particles * steps / wall : 0.0}};
+  result.steps = s_.step;
+  result.final_time = s_.t;
+  result.energy0 = energy0_;
+  result.energy_scale = energy_scale_;
+  result.max_energy_error = max_energy_error_;
+  result.measured = obs_.summary();
+  result.measured_report = obs_.report();
+  result.wall = wall;
+  result.integration = t_step;
+  result.output = t_out;
+  result.session_steps = steps;
+  result.particle_steps_per_s = wall > 0 ? n_particles * steps / wall : 0.0;
   for (const auto& [name, text] : obs_.files())
     write_file_atomically(dir_ + "/" + name, text);
-  write_file_atomically(dir_ + "/summary.json", summary.dump(2) + "\n");
-  result.summary = summary;
   result.growth = obs_.growth();
 }
 

@@ -5,51 +5,22 @@
 //                       step; a non-finite state or a degenerate discretisation is a fault: roll
 //                       back to the last good state, write it, checkpoint and return `fault`;
 //                       accumulate the external work; record; output and checkpoint on schedule;
-//   summarise           status, energy balance, the observer's measurement, timings, summary.json.
+//   summarise           status, energy balance, the observer's measurement and timings into the
+//                       LoopResult (run_scene writes summary.json from it), the observer's files.
 // Energy balance: E_kin + E_stored - W_ext = E0 with W_ext the trapezoidal integral of
 // (f_ext + R) . v dt; its largest deviation is reported against the largest energy term.
 #pragma once
 
 #include "mfstab/leapfrog.hpp"
+#include "mfstab/loop_scene.hpp"
 #include "mfstab/observers.hpp"
 #include "mfstab/run_output.hpp"
 #include "mfstab/scene_settings.hpp"
 #include "mfstab/scene_setup.hpp"
 
-#include <nlohmann/json.hpp>
-
-#include <atomic>
-#include <functional>
-#include <optional>
 #include <string>
-#include <vector>
 
 namespace mfstab {
-
-struct RunOptions {
-  std::string output_dir; // overrides run.output when not empty
-  bool dry_run = false;   // parse and set up, print, do not integrate
-  bool resume = true;     // continue from output_dir/checkpoint.bin if present
-  bool overwrite = false; // replace the files of another run in output_dir (else refused)
-  const std::atomic<bool>* stop = nullptr; // set asynchronously to request a checkpoint and stop
-  std::function<void(double)> progress;    // fraction of the run done
-  std::function<void(const std::string&)> log; // one line of information
-  /// The --set overrides applied to the scene file, recorded in summary.json (scene.overrides) so
-  /// that the run can be rebuilt from its file (mfstab audit).
-  std::vector<std::string> overrides;
-  /// Called at every output frame (frame index, time s) with the deformation gradient of every
-  /// quadrature point (embedded in 3D) and its reference volume (m^dim): the in-run audit.
-  std::function<void(long, double, const std::vector<Mat3>&, const std::vector<double>&)>
-      frame_hook;
-};
-
-struct RunResult {
-  enum class Status { finished, interrupted, fault, dry_run } status = Status::finished;
-  nlohmann::json summary;
-  std::string message; // fault description
-  /// The periodic patch's fit of its perturbation's growth (finished or fault runs of a patch).
-  std::optional<PerturbationGrowth> growth;
-};
 
 template <int dim>
 class RunLoop {
@@ -57,8 +28,8 @@ public:
   /// dir exists; fingerprint identifies the scene and settings a checkpoint must belong to.
   RunLoop(SceneSetup<dim>& setup, const RunSettings& settings, std::string dir,
           std::string fingerprint, const RunOptions& options);
-  /// Integrates to the end time (or the observer's end); `summary` holds the set-up so far.
-  RunResult run(nlohmann::json summary);
+  /// Integrates to the end time (or the observer's end) and fills `result`.
+  void run(LoopResult& result);
 
 private:
   SceneSetup<dim>& setup_;
@@ -83,8 +54,7 @@ private:
   void write_output();
   std::string advance(); // one step; a fault description, or empty
   void accumulate_work();
-  void summarise(RunResult& result, nlohmann::json& summary, long steps, double wall, double t_step,
-                 double t_out) const;
+  void summarise(LoopResult& result, long steps, double wall, double t_step, double t_out) const;
 };
 
 } // namespace mfstab
