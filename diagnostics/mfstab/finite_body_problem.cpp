@@ -1,15 +1,14 @@
 #include "mfstab/finite_body_problem.hpp"
 
 #include "mfstab/io/gmsh_reader.hpp"
-#include "mfstab/nanoplate_scene.hpp"
 #include "mfstab/run.hpp"
-#include "mfstab/stability.hpp"
+#include "mfstab/stability.hpp" // plane_stretch
 
 #include <algorithm>
 
 namespace mfstab {
 
-FiniteBody make_finite_body(const FiniteBodyRequest& r) {
+FiniteBody make_finite_body(const FiniteBodyRequest& r, const SceneKinds& kinds) {
   if (int(!r.mesh.empty()) + int(r.lattice != 0) + int(!r.scene.empty()) != 1)
     throw InvalidInput("give one of a mesh file, a lattice size and a scene file");
   if (r.fix != "none" && r.fix != "boundary")
@@ -47,31 +46,15 @@ FiniteBody make_finite_body(const FiniteBodyRequest& r) {
     Scene scene = Scene::from_file(r.scene);
     for (const std::string& a : r.sets)
       scene.set(a);
-    if (scene.text("scene.kind", "") == "nanoplate") {
-      // the cracked Cauchy-Born plate at the end of its load path, in equilibrium (Newton on the
-      // exact tangent), its bottom and top rows held; mass one atom per lattice area V0
-      // (reduced units: the modes' omega in 1/tau)
-      if (scene.integer("scene.dimension", 2, 1, 3) != 2)
-        throw InvalidInput("scene.dimension: the nanoplate is 2D");
-      const NanoplateSettings p = read_nanoplate_settings(scene);
-      scene.reject_unused();
-      NanoplateModel m = build_nanoplate(p, p.particles);
-      const NanoplateRun run = run_nanoplate(m, p, load_path(p));
-      b.owned = std::make_unique<InternalForce<2>>(std::move(*m.force));
-      b.configuration.x = run.steps.back().x;
-      b.fixed = m.fixed;
-      b.density = 1.0 / p.material.reference_volume();
-      b.spec.kernel = p.kernel;
-      b.loaded_strain = p.strain;
-      b.omega2_unit = "1/tau^2";
-      if (std::find(b.fixed.begin(), b.fixed.end(), 1) == b.fixed.end()) b.fixed.clear();
-      return b;
-    }
-    SceneSystem2D ss = scene_system_2d(std::move(scene));
-    b.system = std::move(ss.system);
-    b.configuration = b.system->configuration(ss.x);
-    b.fixed = b.system->prescribed();
-    b.density = ss.density;
+    SceneBody2D body = scene_modes_body(std::move(scene), kinds);
+    b.system = std::move(body.system);
+    b.owned = std::move(body.force);
+    b.configuration = std::move(body.configuration);
+    b.fixed = std::move(body.fixed);
+    b.density = body.density;
+    if (body.kernel) b.spec.kernel = *body.kernel;
+    b.loaded_strain = body.loaded_strain;
+    b.omega2_unit = body.omega2_unit;
   } else {
     b.owned = std::make_unique<InternalForce<2>>(std::move(model), b.spec.kernel, r.material);
     b.configuration =

@@ -1,13 +1,17 @@
 // The finite body whose lowest modes `mfstab modes` and the Python module's modes() compute: a Gmsh
-// mesh of triangles (particles at the nodes), a periodic lattice under a plane stretch, a 2D
-// scene's own system, or the cracked nanoplate in equilibrium at the end of its load path; with its
-// held unknowns, its density and the mesh's triangles for the mode files. One set-up for both front ends, which only name their options differently.
+// mesh of triangles (particles at the nodes), a periodic lattice under a plane stretch, or a 2D
+// scene's body as its kind gives it (scene_kind.hpp: a dynamic scene's system at its initial
+// state, the cracked nanoplate in equilibrium at the end of its load path); with its held
+// unknowns, its density and the mesh's triangles for the mode files. One set-up for both front
+// ends, which only name their options differently. It builds solver systems, so it lives above
+// the solver and the analysis (the modes themselves: analysis/finite_body.hpp).
 #pragma once
 
 #include "mfstab/discretisation.hpp"
 #include "mfstab/internal_force.hpp"
 #include "mfstab/io/vtk_writer.hpp"
 #include "mfstab/particle_system.hpp"
+#include "mfstab/scene_kind.hpp"
 
 #include <memory>
 #include <optional>
@@ -45,7 +49,7 @@ struct FiniteBody {
 
 /// Builds the body; throws InvalidInput naming the value for a lattice outside 3 to 2000 cells,
 /// an unknown `fix`, non-positive stretches, a stretched mesh that is free (not in equilibrium)
-/// and none or more than one of mesh, lattice and scene.
-FiniteBody make_finite_body(const FiniteBodyRequest& request);
+/// and none or more than one of mesh, lattice and scene. A scene is read by its kind in `kinds`.
+FiniteBody make_finite_body(const FiniteBodyRequest& request, const SceneKinds& kinds);
 
 } // namespace mfstab

@@ -1,12 +1,5 @@
 #include "mfstab/twin_check.hpp"
 
-#include "mfstab/audit.hpp"
-
-#include <algorithm>
-#include <thread>
-
-#include "mfstab/io/atomic_file.hpp"
-
 #include <cmath>
 
 namespace mfstab {
@@ -39,71 +32,51 @@ PatchSeed patch_seed(const PatchPrediction<dim>& p) {
   return s;
 }
 
-std::string twin_check(bool predicted_unstable, double predicted_growth,
-                       const PerturbationGrowth& measured, nlohmann::json& summary) {
-  bool agree;
+TwinVerdict twin_check(bool predicted_unstable, double predicted_growth,
+                       const PerturbationGrowth& measured) {
+  TwinVerdict v;
   if (predicted_unstable) {
     const double rel = std::abs(measured.fit_slope - predicted_growth) / predicted_growth;
-    summary["measured"]["relative_error_growth_rate"] = rel;
-    agree = measured.grew && measured.fit_samples >= 3 && rel <= 0.05;
+    v.relative_error_growth_rate = rel;
+    v.agree = measured.grew && measured.fit_samples >= 3 && rel <= 0.05;
   } else {
-    agree = !measured.grew;
+    v.agree = !measured.grew;
   }
-  return agree ? "agree" : "disagree";
+  return v;
 }
 
 namespace {
 
+// The prediction for the patch's state and size, the seed it gives the run, and the check of
+// what the run measured against it.
 template <int dim>
-RunResult run_patch(Scene scene, const RunOptions& options) {
-  const PatchSettings<dim> s = read_patch_settings<dim>(scene);
+PatchTwin predicted_twin(const PatchSettings<dim>& s) {
   PatchSeedChoice choice;
   choice.noise = s.kind == "noise";
   choice.by_index = s.mode == "index";
   choice.m1 = s.m1, choice.m2 = s.m2;
   const PatchPrediction<dim> p = predict_patch<dim>(s.spec, s.material, s.F, s.cells, choice);
-  RunResult r = run_scene(std::move(scene), options, patch_seed<dim>(p));
-  if (!r.growth) return r; // dry run or interrupted: nothing measured yet
-  r.summary["prediction"] = to_json<dim>(p);
-  r.summary["twin_check"] = twin_check(p.unstable, p.growth_rate, *r.growth, r.summary);
-  write_file_atomically(r.summary["output_dir"].get<std::string>() + "/summary.json",
-                        r.summary.dump(2) + "\n");
-  return r;
+  PatchTwin twin;
+  twin.seed = patch_seed<dim>(p);
+  const nlohmann::json prediction = to_json<dim>(p);
+  twin.check = [p, prediction](const PerturbationGrowth& measured) {
+    TwinVerdict v = twin_check(p.unstable, p.growth_rate, measured);
+    v.prediction = prediction;
+    v.predicted_verdict = prediction["verdict"].get<std::string>();
+    v.predicted_growth = p.growth_rate;
+    return v;
+  };
+  return twin;
 }
 
 } // namespace
 
-namespace {
-
-RunResult dispatch(Scene scene, const RunOptions& options) {
-  if (scene.text("scene.kind", "") == "periodic_patch") {
-    const long dim = scene.integer("scene.dimension", 2, 1, 3);
-    if (dim == 1) return run_patch<1>(std::move(scene), options);
-    if (dim == 2) return run_patch<2>(std::move(scene), options);
-  }
-  return run_scene(std::move(scene), options);
+PatchTwinMakers patch_twin_check() {
+  return {predicted_twin<1>, predicted_twin<2>};
 }
 
-} // namespace
-
-RunResult run_scene_with_twin_check(Scene scene, const RunOptions& options) {
-  // [audit] every = N: the in-run audit on the threads the solver leaves free
-  AuditOptions audit_options;
-  const long solver_threads = scene.integer("run.threads", 1, 1, 1024);
-  audit_options.threads =
-      int(std::max<long>(1, long(std::thread::hardware_concurrency()) - solver_threads));
-  auto audit = std::make_shared<InRunAudit>(scene, audit_options, options.log);
-  if (!audit->active()) return dispatch(std::move(scene), options);
-  RunOptions opt = options;
-  opt.frame_hook = [audit](long f, double t, const std::vector<Mat3>& F,
-                           const std::vector<double>& V) { audit->frame(f, t, F, V); };
-  RunResult r = dispatch(std::move(scene), opt);
-  if (r.status != RunResult::Status::dry_run && r.summary.contains("output_dir")) {
-    audit->finish(r.summary);
-    write_file_atomically(r.summary["output_dir"].get<std::string>() + "/summary.json",
-                          r.summary.dump(2) + "\n");
-  }
-  return r;
+SceneKinds checked_solver_kinds() {
+  return solver_scene_kinds(patch_twin_check());
 }
 
 template nlohmann::json to_json<1>(const PatchPrediction<1>&);

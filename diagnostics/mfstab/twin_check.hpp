@@ -8,22 +8,22 @@
 //                        is within 5 % of the predicted Im omega;
 //   otherwise:           the perturbation stayed bounded (below 100 x its seed).
 // The summary gains "prediction", "measured.relative_error_growth_rate" (predicted unstable) and
-// "twin_check" ("agree" | "disagree"), and summary.json is rewritten with them.
+// "twin_check" ("agree" | "disagree").
 //
-//   const RunResult r = run_scene_with_twin_check(Scene::from_file("periodic_patch.toml"), {});
+// The check rides on the periodic_patch kind (solver_scene_kinds.hpp): checked_solver_kinds()
+// are the solver's kinds with the patch seeded and checked so.
+//
+//   const RunResult r = run_scene(Scene::from_file("periodic_patch.toml"), {},
+//                                 checked_solver_kinds());
 //   bool ok = r.summary["twin_check"] == "agree";
 #pragma once
 
 #include "mfstab/patch_prediction.hpp"
-#include "mfstab/run.hpp"
+#include "mfstab/solver_scene_kinds.hpp"
 
 #include <nlohmann/json.hpp>
 
 namespace mfstab {
-
-/// Runs the scene like run_scene; a periodic_patch scene is seeded from the dispersion prediction
-/// and its finished (or faulted) run is checked against it.
-RunResult run_scene_with_twin_check(Scene scene, const RunOptions& options);
 
 /// The prediction as summary.json records it.
 template <int dim>
@@ -33,8 +33,14 @@ nlohmann::json to_json(const PatchPrediction<dim>& p);
 template <int dim>
 PatchSeed patch_seed(const PatchPrediction<dim>& p);
 
-/// "agree" or "disagree"; fills measured.relative_error_growth_rate when predicted unstable.
-std::string twin_check(bool predicted_unstable, double predicted_growth,
-                       const PerturbationGrowth& measured, nlohmann::json& summary);
+/// The verdict on a measured growth; the relative error of the rate when predicted unstable.
+TwinVerdict twin_check(bool predicted_unstable, double predicted_growth,
+                       const PerturbationGrowth& measured);
+
+/// The twin check of a periodic patch of either dimension: prediction, seed and check.
+PatchTwinMakers patch_twin_check();
+
+/// periodic_patch (twin-checked), bar, plate.
+SceneKinds checked_solver_kinds();
 
 } // namespace mfstab
