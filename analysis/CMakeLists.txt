@@ -1,4 +1,5 @@
-# Dispersion and stability analysis: D(k), verdicts, stable-domain maps.
+# Dispersion and stability analysis: D(k), verdicts, stable-domain maps (as jobs, with their files
+# and tiles), finite-body modes, the discretisation advisor.
 add_library(mfstab_analysis
   mfstab/dispersion.cpp
   mfstab/arpack_eigen.cpp
@@ -6,6 +7,10 @@ add_library(mfstab_analysis
   mfstab/eigenvalues.cpp
   mfstab/stability.cpp
   mfstab/stability_map.cpp
+  mfstab/map_csv.cpp
+  mfstab/map_job.cpp
+  mfstab/map_tiles.cpp
+  mfstab/advisor.cpp
   mfstab/swegle.cpp
   mfstab/patch_prediction.cpp
   mfstab/band_path.cpp
@@ -15,5 +20,5 @@ add_library(mfstab::analysis ALIAS mfstab_analysis)
 set_target_properties(mfstab_analysis PROPERTIES EXPORT_NAME analysis) # mfstab::analysis when installed
 target_include_directories(mfstab_analysis PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
                            $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(mfstab_analysis PUBLIC mfstab::core
+target_link_libraries(mfstab_analysis PUBLIC mfstab::core nlohmann_json::nlohmann_json
                       PRIVATE PkgConfig::LAPACKE PkgConfig::ARPACK mfstab_cholmod LAPACK::LAPACK Threads::Threads $<BUILD_INTERFACE:mfstab_warnings>)

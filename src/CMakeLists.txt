@@ -1,4 +1,5 @@
-# Core library: weights, kernels, materials, arrangements, finite-element mapping, internal force.
+# Core library: weights, kernels, materials, arrangements, finite-element mapping, internal force,
+# atoms, and the I/O (io/: Gmsh and VTK files, atomic files, programs started without a shell).
 add_library(mfstab_core
   mfstab/io/atomic_file.cpp
   mfstab/io/gmsh_reader.cpp
@@ -19,8 +20,6 @@ add_library(mfstab_core
   mfstab/internal_force.cpp
   mfstab/sparse_tangent.cpp
   mfstab/atoms.cpp
-  mfstab/atomic_plate.cpp
-  mfstab/lammps_driver.cpp
   mfstab/j2_plasticity.cpp
   mfstab/history_material.cpp)
 add_library(mfstab::core ALIAS mfstab_core)

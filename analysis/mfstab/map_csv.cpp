@@ -1,13 +1,9 @@
-#include "output.hpp"
+#include "mfstab/map_csv.hpp"
 
-#include "version.hpp"
-
-#include <chrono>
 #include <cstdio>
-#include <ctime>
 #include <sstream>
 
-namespace mfstab::cli {
+namespace mfstab {
 
 std::string map_csv_header(const MapRequest& request) {
   return request.axis_name(0) + ',' + request.axis_name(1) +
@@ -160,20 +156,4 @@ std::string boundary_path(const std::string& csv_path) {
   return stem + "_boundary.csv";
 }
 
-nlohmann::json provenance(int argc, char** argv) {
-  nlohmann::json j;
-  j["program"] = "mfstab";
-  j["version"] = MFSTAB_VERSION;
-  j["git_revision"] = MFSTAB_GIT_REVISION;
-  std::string cmd;
-  for (int i = 0; i < argc; ++i)
-    cmd += (i ? " " : "") + std::string(argv[i]);
-  j["command_line"] = cmd;
-  const std::time_t now = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
-  char buf[64];
-  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&now));
-  j["created_utc"] = buf;
-  return j;
-}
-
-} // namespace mfstab::cli
+} // namespace mfstab

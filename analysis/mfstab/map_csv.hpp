@@ -1,16 +1,15 @@
-// Writing results: atomic files, CSV tables of map states, JSON sidecars with every parameter.
+// The files of a stable-domain map: the CSV table of its states (13 columns, the verdict third) with
+// its column schema, the boundary segments, the degenerate states with their reasons, and the map
+// as a VTK image for ParaView.
 #pragma once
 
-#include "mfstab/io/atomic_file.hpp"
 #include "mfstab/stability_map.hpp"
 
 #include <nlohmann/json.hpp>
 
 #include <string>
 
-namespace mfstab::cli {
-
-using mfstab::write_file_atomically;
+namespace mfstab {
 
 /// CSV of a map: header row (map_csv_header unless `header` is given), then one row per state of
 /// its tile (lambda1 fastest).
@@ -37,7 +36,4 @@ std::string boundary_csv(const StabilityMap& map);
 /// "<stem>_boundary.csv" next to "<stem>.csv".
 std::string boundary_path(const std::string& csv_path);
 
-/// The provenance every sidecar records: program, version, git revision, command line, time.
-nlohmann::json provenance(int argc, char** argv);
-
-} // namespace mfstab::cli
+} // namespace mfstab
