@@ -1,4 +1,5 @@
-// Figures through gnuplot (gnuplot-iostream). Plotting lives here, never in the numerical
+// Figures through gnuplot (gnuplot-iostream). Plotting lives here and in the applications' studies
+// (applications/*/mfstab/*_plots.hpp, which draw with render_figure), never in the numerical
 // libraries. Every figure is written with the gnuplot script that draws it, so it can be redrawn
 // from its data.
 #pragma once
@@ -87,23 +88,5 @@ void plot_pareto(const std::string& csv, int x_column, int y_column, int group_c
 /// Draws a gnuplot script body (everything after `set terminal`/`set output`) into <stem>.png and
 /// <stem>.svg, and saves it as <stem>.gp: for figure code outside this file.
 void render_figure(const std::string& output_stem, const std::string& body);
-
-/// The Taylor bar's Figure 6: the equivalent plastic strain on the mid-section at several times,
-/// one panel each, from mid_section_*.csv (columns X, Z, x, z, eps_p in m); `mirror` draws the
-/// quarter model's section on both sides of the axis. Writes <stem>.png, <stem>.svg, <stem>.gp.
-void plot_taylor_sections(const std::vector<std::string>& csvs,
-                          const std::vector<std::string>& titles, bool mirror,
-                          const std::string& output_stem);
-
-/// The Taylor bar's time history (its run's time_series.csv): length and impact-face radius, and
-/// the energies (kinetic, elastic, plastic work, wall, their sum), against time.
-void plot_taylor_history(const std::string& csv, double energy_factor, const std::string& title,
-                         const std::string& output_stem);
-
-/// The Taylor bar's speed against accuracy (speed_accuracy.csv of `mfstab taylor-bar`: tag, status,
-/// particles, quadrature points, steps, wall s, particle-steps/s, length and radius errors against
-/// DYNA3D): |error| in per cent against the run's wall time, log-log, one point per finished run,
-/// labelled by its tag. Writes <stem>.png, <stem>.svg, <stem>.gp.
-void plot_taylor_speed_accuracy(const std::string& csv, const std::string& output_stem);
 
 } // namespace mfstab::figures

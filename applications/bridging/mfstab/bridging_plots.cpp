@@ -1,4 +1,4 @@
-#include "bridging_plots.hpp"
+#include "mfstab/bridging_plots.hpp"
 
 #include "plots.hpp"
 

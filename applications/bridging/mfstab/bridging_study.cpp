@@ -1,22 +1,21 @@
-// mfstab bridging: the molecular chain of the paper's example 4.2 (issue 13), one command per
-// figure, reading the parameters from the chain scenes (solver/scenes/chain_*.toml):
-//   mfstab bridging figure7    the initial wave
-//   mfstab bridging figure8    snapshots, (a) handshake and (b) bridging against the full MD chain
-//   mfstab bridging energy     energy by region against time; writes paper_numbers.json
-//   mfstab bridging spectrum   reflection coefficient R(k) of single-wavenumber packets
-//   mfstab bridging speed      the coupled models against the full MD chain, time and ratio
-#include "bridging_plots.hpp"
-#include "command.hpp"
-#include "output.hpp"
-#include "shipped_files.hpp"
+#include "mfstab/bridging_study.hpp"
 
+#include "mfstab/bridging_plots.hpp"
 #include "mfstab/chain_scene.hpp"
+#include "mfstab/io/atomic_file.hpp"
 
+#include <algorithm>
 #include <filesystem>
-#include <iostream>
 #include <sstream>
 
-namespace mfstab::cli {
+namespace mfstab {
+
+void BridgingStudyOptions::validate() const {
+  const std::vector<std::string> allowed{"figure7", "figure8", "energy", "spectrum", "speed"};
+  if (std::find(allowed.begin(), allowed.end(), what) == allowed.end())
+    throw InvalidInput("bridging '" + what +
+                       "': allowed are figure7, figure8, energy, spectrum, speed");
+}
 
 namespace {
 
@@ -25,38 +24,26 @@ struct LoadedScene {
   ChainRunSettings run;
 };
 
-class BridgingCommand : public Command {
+class BridgingRuns {
 public:
-  BridgingCommand(CLI::App& app, Invocation inv)
-      : Command(app.add_subcommand("bridging",
-                                   "the molecular chain of example 4.2: bridging domain against "
-                                   "the handshake (Figures 7-8), energy, R(k), speed"),
-                inv) {
-    app_->add_option("what", what_, "figure7, figure8, energy, spectrum or speed")->required();
-    app_->add_option("--scenes", scenes_, "folder of chain_full_md/bridging/handshake.toml")
-        ->capture_default_str();
-    app_->add_option("--output-dir", dir_, "folder for figures and data")->capture_default_str();
-  }
+  explicit BridgingRuns(const BridgingStudyOptions& o) : o_(o) {}
 
-  int run() override {
-    if (scenes_ == "solver/scenes") scenes_ = shipped_path(scenes_, "--scenes FOLDER");
-    const std::vector<std::string> allowed{"figure7", "figure8", "energy", "spectrum", "speed"};
-    if (std::find(allowed.begin(), allowed.end(), what_) == allowed.end())
-      throw InvalidInput("bridging '" + what_ +
-                         "': allowed are figure7, figure8, energy, spectrum, speed");
+  std::string run() {
     full_ = load("full_md");
     bridging_ = load("bridging");
     handshake_ = load("handshake");
     std::filesystem::create_directories(dir_ + "/data");
-    if (what_ == "figure7") return figure7();
-    if (what_ == "figure8") return figure8();
-    if (what_ == "energy") return energy();
-    if (what_ == "spectrum") return spectrum();
+    if (o_.what == "figure7") return figure7();
+    if (o_.what == "figure8") return figure8();
+    if (o_.what == "energy") return energy();
+    if (o_.what == "spectrum") return spectrum();
     return speed();
   }
 
 private:
-  std::string what_, scenes_ = "solver/scenes", dir_ = "figures/bridging";
+  const BridgingStudyOptions& o_;
+  const std::string& scenes_ = o_.scenes;
+  const std::string& dir_ = o_.dir;
   LoadedScene full_, bridging_, handshake_;
 
   LoadedScene load(const std::string& name) const {
@@ -98,7 +85,8 @@ private:
     return d;
   }
 
-  int figure7() {
+  std::string figure7() {
+    std::ostringstream out;
     ChainModel model(full_.settings);
     const LeapfrogState s = model.initial_state();
     std::ostringstream o;
@@ -115,8 +103,8 @@ private:
                                  " r0 with a " + num(w.wavelength) +
                                  " r0 modulation (b = " + num(w.modulation) + ")",
                              dir_ + "/figure7");
-    std::cout << "wrote " << dir_ << "/figure7.png, .svg (data " << data("figure7.csv") << ")\n";
-    return 0;
+    out << "wrote " << dir_ << "/figure7.png, .svg (data " << data("figure7.csv") << ")\n";
+    return out.str();
   }
 
   struct Runs {
@@ -138,7 +126,8 @@ private:
     return out;
   }
 
-  int figure8() {
+  std::string figure8() {
+    std::ostringstream out;
     const Runs r = run_all();
     if (r.full.snapshots.empty() || r.bridging.snapshots.empty() || r.handshake.snapshots.empty())
       throw InvalidInput("measure.snapshots is empty in the chain scenes: Figure 8 needs a time");
@@ -154,12 +143,13 @@ private:
          {"Figure 8(b): bridging domain, t = " + num(t) + " tau", data("figure8_bridging.csv"),
           data("figure8_full_md.csv"), r.X_B, r.X_M}},
         dir_ + "/figure8");
-    std::cout << "wrote " << dir_ << "/figure8.png, .svg; reflected energy fraction: bridging "
-              << fmt(r.bridging.reflected) << ", handshake " << fmt(r.handshake.reflected) << "\n";
-    return 0;
+    out << "wrote " << dir_ << "/figure8.png, .svg; reflected energy fraction: bridging "
+        << fmt(r.bridging.reflected) << ", handshake " << fmt(r.handshake.reflected) << "\n";
+    return out.str();
   }
 
-  int energy() {
+  std::string energy() {
+    std::ostringstream out;
     const Runs r = run_all();
     write_file_atomically(data("energy_full_md.csv"), energy_csv(r.full));
     write_file_atomically(data("energy_bridging.csv"), energy_csv(r.bridging));
@@ -216,21 +206,22 @@ private:
     nlohmann::json j = {{"source", "Xiao & Yang 2006, example 4.2 (Figures 7-8); ours: mfstab "
                                    "bridging energy on solver/scenes/chain_*.toml"},
                         {"rows", rows}};
-    j["provenance"] = provenance(invocation_.argc, invocation_.argv);
+    j["provenance"] = o_.provenance;
     write_file_atomically(dir_ + "/paper_numbers.json", j.dump(2) + "\n");
-    std::cout << "reflected fraction: bridging " << fmt(r.bridging.reflected) << ", handshake "
-              << fmt(r.handshake.reflected) << " (ratio " << fmt(ratio) << "), full MD "
-              << fmt(r.full.reflected) << at << "\ninto the continuum: bridging "
-              << fmt(r.bridging.transmitted) << ", handshake " << fmt(r.handshake.transmitted)
-              << " (low-frequency share of E0 " << fmt(low_share)
-              << "); absorbed by the overlap (bridging) " << fmt(r.bridging.absorbed)
-              << "\nmax deviation from full MD in the molecular region until t_m: bridging "
-              << fmt(dev_b) << " A, handshake " << fmt(dev_h) << " A\nwrote " << dir_
-              << "/energy.png, .svg and " << dir_ << "/paper_numbers.json\n";
-    return 0;
+    out << "reflected fraction: bridging " << fmt(r.bridging.reflected) << ", handshake "
+        << fmt(r.handshake.reflected) << " (ratio " << fmt(ratio) << "), full MD "
+        << fmt(r.full.reflected) << at << "\ninto the continuum: bridging "
+        << fmt(r.bridging.transmitted) << ", handshake " << fmt(r.handshake.transmitted)
+        << " (low-frequency share of E0 " << fmt(low_share)
+        << "); absorbed by the overlap (bridging) " << fmt(r.bridging.absorbed)
+        << "\nmax deviation from full MD in the molecular region until t_m: bridging " << fmt(dev_b)
+        << " A, handshake " << fmt(dev_h) << " A\nwrote " << dir_ << "/energy.png, .svg and "
+        << dir_ << "/paper_numbers.json\n";
+    return out.str();
   }
 
-  int spectrum() {
+  std::string spectrum() {
+    std::ostringstream out;
     struct Series {
       std::string name;
       ChainSettings settings;
@@ -293,7 +284,7 @@ private:
         {"what", "reflection spectrum R(k) of single-wavenumber packets"},
         {"continuum_cutoff_k_r0", 3.14159265358979323846 / bridging_.settings.spacing},
         {"series", js}};
-    j["provenance"] = provenance(invocation_.argc, invocation_.argv);
+    j["provenance"] = o_.provenance;
     write_file_atomically(data("spectrum.json"), j.dump(2) + "\n");
     std::vector<std::string> names;
     for (const Series& s : series)
@@ -301,11 +292,12 @@ private:
     figures::plot_reflection_spectrum(
         data("spectrum.csv"), names, 3.14159265358979323846 / bridging_.settings.spacing,
         "Reflection spectrum R(k) at the molecular-continuum coupling", dir_ + "/spectrum");
-    std::cout << "wrote " << dir_ << "/spectrum.png, .svg (data " << data("spectrum.csv") << ")\n";
-    return 0;
+    out << "wrote " << dir_ << "/spectrum.png, .svg (data " << data("spectrum.csv") << ")\n";
+    return out.str();
   }
 
-  int speed() {
+  std::string speed() {
+    std::ostringstream out;
     ChainRunSettings rs = bridging_.run;
     rs.snapshots.clear();
     rs.sample_every = 100000000;
@@ -334,24 +326,24 @@ private:
         {"handshake", {{"unknowns", handshake.num_unknowns()}, {"seconds", h.seconds}}},
         {"full_over_bridging", f.seconds / b.seconds},
         {"full_over_handshake", f.seconds / h.seconds}};
-    j["provenance"] = provenance(invocation_.argc, invocation_.argv);
+    j["provenance"] = o_.provenance;
     write_file_atomically(data("speed.json"), j.dump(2) + "\n");
-    std::cout << f.steps << " steps of dt = " << rs.dt << " tau: full MD (" << full.num_unknowns()
-              << " atoms) " << fmt(f.seconds) << " s, bridging (" << bridging_.settings.atoms
-              << " atoms + " << bridging_.settings.particles << " particles, "
-              << bridging.num_constraints() << " constraints) " << fmt(b.seconds)
-              << " s, handshake " << fmt(h.seconds)
-              << " s; full / bridging = " << fmt(f.seconds / b.seconds)
-              << ", full / handshake = " << fmt(f.seconds / h.seconds) << "\nwrote "
-              << data("speed.json") << "\n";
-    return 0;
+    out << f.steps << " steps of dt = " << rs.dt << " tau: full MD (" << full.num_unknowns()
+        << " atoms) " << fmt(f.seconds) << " s, bridging (" << bridging_.settings.atoms
+        << " atoms + " << bridging_.settings.particles << " particles, "
+        << bridging.num_constraints() << " constraints) " << fmt(b.seconds) << " s, handshake "
+        << fmt(h.seconds) << " s; full / bridging = " << fmt(f.seconds / b.seconds)
+        << ", full / handshake = " << fmt(f.seconds / h.seconds) << "\nwrote " << data("speed.json")
+        << "\n";
+    return out.str();
   }
 };
 
 } // namespace
 
-std::unique_ptr<Command> add_bridging_command(CLI::App& app, Invocation inv) {
-  return std::make_unique<BridgingCommand>(app, inv);
+BridgingStudy run_bridging_study(const BridgingStudyOptions& options) {
+  options.validate();
+  return BridgingStudy{BridgingRuns(options).run()};
 }
 
-} // namespace mfstab::cli
+} // namespace mfstab

@@ -181,11 +181,7 @@ nlohmann::json ChainRunRecord::summary() const {
   return j;
 }
 
-} // namespace mfstab
-
-namespace mfstab {
-
-void write_chain_outputs(const ChainRunRecord& r, const std::string& dir, nlohmann::json info) {
+void write_chain_outputs(const ChainRunRecord& r, const std::string& dir) {
   std::ostringstream ts;
   ts << "t_tau,molecular,overlap,continuum,total,constraint_residual_sigma,"
         "deviation_from_full_md_sigma\n";
@@ -203,8 +199,6 @@ void write_chain_outputs(const ChainRunRecord& r, const std::string& dir, nlohma
       sn << fmt(s.t) << ",continuum," << fmt(p[0]) << ',' << fmt(p[1]) << '\n';
   }
   write_file_atomically(dir + "/snapshots.csv", sn.str());
-  info["result"] = r.summary();
-  write_file_atomically(dir + "/summary.json", info.dump(2) + "\n");
 }
 
 } // namespace mfstab

@@ -1,6 +1,6 @@
 // The chain scenes of the paper's example 4.2 (solver/scenes/chain_full_md.toml,
 // chain_bridging.toml, chain_handshake.toml): reading a ChainSettings from a scene, integrating a
-// ChainModel with the leapfrog, and the measurements of issue 13:
+// ChainModel with the leapfrog (as a scene kind: chain_kind.hpp), and the measurements of issue 13:
 //   energy history   E_M (X < X_B), E_B (the overlap or band), E_C (X > X_M) and their sum,
 //                    normalised by E0 (the initial energy, all in the molecular region);
 //   at t_m           (the measurement time, after the pulse has left the molecular region):
@@ -65,8 +65,8 @@ struct ChainRunRecord {
 ChainRunRecord run_chain(ChainModel& model, const ChainRunSettings& settings,
                          ChainModel* reference = nullptr);
 
-/// Writes dir/time_series.csv (t, E_M, E_B, E_C, total over E0, |g|, deviation), dir/snapshots.csv
-/// (t, part, X, u) and dir/summary.json (info + the record's summary), each all-or-nothing.
-void write_chain_outputs(const ChainRunRecord& record, const std::string& dir, nlohmann::json info);
+/// Writes dir/time_series.csv (t, E_M, E_B, E_C, total over E0, |g|, deviation) and
+/// dir/snapshots.csv (t, part, X, u), each all-or-nothing.
+void write_chain_outputs(const ChainRunRecord& record, const std::string& dir);
 
 } // namespace mfstab

@@ -1,4 +1,4 @@
-#include "nanoplate_plots.hpp"
+#include "mfstab/nanoplate_plots.hpp"
 
 #include "plots.hpp"
 

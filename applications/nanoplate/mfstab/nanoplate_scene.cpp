@@ -2,12 +2,8 @@
 
 #include "mfstab/arrangement.hpp"
 #include "mfstab/input_checks.hpp"
-#include "mfstab/io/atomic_file.hpp"
 #include "mfstab/scene_settings.hpp"
 #include "mfstab/timing.hpp"
-
-#include <filesystem>
-#include <sstream>
 
 namespace mfstab {
 
@@ -234,39 +230,6 @@ double relative_l2_error(const std::vector<Vec<2>>& reference, const std::vector
   for (std::size_t i = 0; i < u.size(); ++i)
     e += (reference[i] - u[i]).squaredNorm(), r += reference[i].squaredNorm();
   return r > 0.0 ? std::sqrt(e / r) : std::sqrt(e);
-}
-
-nlohmann::json run_nanoplate_scene(const NanoplateSettings& p, const std::string& output_dir) {
-  const NanoplateModel m = build_nanoplate(p, p.particles);
-  const NanoplateRun r = run_nanoplate(m, p, load_path(p));
-  std::ostringstream csv;
-  csv << "step,top_displacement_sigma,strain,strain_energy_epsilon,newton_iterations,"
-         "final_residual\n";
-  for (std::size_t k = 0; k < r.steps.size(); ++k) {
-    const NanoplateStep& s = r.steps[k];
-    csv << k << "," << fmt(s.top_displacement) << "," << fmt(s.top_displacement / p.height()) << ","
-        << fmt(s.energy - r.steps.front().energy) << "," << s.newton.iterations << ","
-        << fmt(s.newton.residuals.empty() ? 0.0 : s.newton.residuals.back()) << "\n";
-  }
-  std::filesystem::create_directories(output_dir);
-  write_file_atomically(output_dir + "/energy.csv", csv.str());
-  nlohmann::json j;
-  j["particles"] = r.particles;
-  j["stress_points"] = r.stress_points;
-  j["width_sigma"] = p.width(), j["height_sigma"] = p.height();
-  j["crack_length_sigma"] = p.crack_length();
-  j["crack_rule"] = to_string(p.crack_rule);
-  if (p.crack_rule == CrackRule::diffraction) j["diffraction_exponent"] = p.diffraction_exponent;
-  j["seconds"] = r.seconds;
-  j["unloaded_energy_epsilon"] = r.steps.front().energy;
-  j["final_strain_energy_epsilon"] = r.steps.back().energy - r.steps.front().energy;
-  bool all = true;
-  for (const NanoplateStep& s : r.steps)
-    all = all && (s.newton.converged || s.newton.residuals.size() <= 1);
-  j["newton_converged_every_step"] = all;
-  j["output_dir"] = output_dir;
-  write_file_atomically(output_dir + "/summary.json", j.dump(2) + "\n");
-  return j;
 }
 
 } // namespace mfstab

@@ -18,6 +18,7 @@
 //   NanoplateSettings p = read_nanoplate_settings(s);
 //   NanoplateModel m = build_nanoplate(p, 30);
 //   NanoplateRun r = run_nanoplate(m, p, load_path(p));
+// As a scene kind (mfstab run, mfstab modes --scene): nanoplate_kind.hpp.
 #pragma once
 
 #include "mfstab/atomic_plate.hpp"
@@ -108,8 +109,5 @@ private:
 
 /// Eq. 20-21 over points of equal weight: |u_ref - u| / |u_ref| (l2 norms of the point sets).
 double relative_l2_error(const std::vector<Vec<2>>& reference, const std::vector<Vec<2>>& u);
-
-/// Runs the scene (mfstab run): writes <output>/energy.csv and summary.json; returns the summary.
-nlohmann::json run_nanoplate_scene(const NanoplateSettings& p, const std::string& output_dir);
 
 } // namespace mfstab
