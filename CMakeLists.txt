@@ -53,16 +53,19 @@ add_library(mfstab_warnings INTERFACE)
 target_compile_options(mfstab_warnings INTERFACE -Wall -Wextra -Wpedantic
                                                  $<$<BOOL:${MFSTAB_WERROR}>:-Werror>)
 
+# the rooms, each using only those above it here (tests/check_architecture.sh keeps it so)
 add_subdirectory(src)
 add_subdirectory(analysis)
 add_subdirectory(solver)
-add_subdirectory(twin)
+add_subdirectory(diagnostics)
 add_subdirectory(figures)
+add_subdirectory(applications)
 add_subdirectory(cli)
 # `cmake --install build [--prefix P]` puts both programs into P/bin (default /usr/local/bin, on
 # PATH), the shipped scenes into P/share/mfstab, the libraries into P/lib, their headers into
 # P/include/mfstab/, and two ways to link them:
-# the CMake package (find_package(mfstab) -> mfstab::core, ::analysis, ::solver, ::twin) and
+# the CMake package (find_package(mfstab) -> mfstab::core, ::analysis, ::solver, ::diagnostics,
+# ::applications) and
 # pkg-config's mfstab.pc. tests/consumer/ builds a program outside this tree against both.
 install(TARGETS mfstab mfstab-mpi RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 # the shipped scenes and the meshes they name, as in the source tree (a scene names its mesh
@@ -70,14 +73,19 @@ install(TARGETS mfstab mfstab-mpi RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY solver/scenes solver/meshes DESTINATION ${CMAKE_INSTALL_DATADIR}/mfstab/solver)
 # mfstab_cholmod rides along: the static analysis library needs it at the consumer's link.
 set_target_properties(mfstab_cholmod PROPERTIES EXPORT_NAME cholmod)
-install(TARGETS mfstab_core mfstab_analysis mfstab_solver mfstab_twin mfstab_cholmod
+install(TARGETS mfstab_core mfstab_analysis mfstab_solver mfstab_diagnostics mfstab_applications
+                mfstab_cholmod
         EXPORT mfstabTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
         RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-foreach(room src analysis solver twin)
+# one include folder, as in the source tree's rooms (src/mfstab/io/ keeps its io/); the
+# applications' studies (tables and figures of the paper, drawn with gnuplot) are the program's,
+# not installed
+foreach(room src analysis solver diagnostics applications applications/taylor_bar
+        applications/nanoplate applications/bridging)
   install(DIRECTORY ${room}/mfstab DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
-          FILES_MATCHING PATTERN "*.hpp")
+          FILES_MATCHING PATTERN "*.hpp" PATTERN "*_study*.hpp" EXCLUDE PATTERN "*_plots.hpp" EXCLUDE)
 endforeach()
 set(mfstab_cmake_dir ${CMAKE_INSTALL_LIBDIR}/cmake/mfstab)
 install(EXPORT mfstabTargets NAMESPACE mfstab:: DESTINATION ${mfstab_cmake_dir})

@@ -1,4 +1,5 @@
-# The command-line program: parses, validates, calls one library function, writes results.
+# The command-line program: parses, validates, calls one library function, writes results. On
+# top of every room (the applications and their studies, the diagnostics, analysis, solver, core).
 add_custom_target(mfstab_version
   COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
           -DINPUT=${CMAKE_CURRENT_SOURCE_DIR}/version.hpp.in
@@ -8,7 +9,7 @@ add_custom_target(mfstab_version
   BYPRODUCTS ${CMAKE_CURRENT_BINARY_DIR}/version.hpp
   COMMENT "Recording the git revision")
 
-add_library(mfstab_cli STATIC options.cpp output.cpp map_job.cpp charts.cpp commands.cpp
+add_library(mfstab_cli STATIC options.cpp output.cpp map_runs.cpp charts.cpp commands.cpp
   did_you_mean.cpp usage_error.cpp
   map_command.cpp merge_command.cpp charts_command.cpp exact_command.cpp point_command.cpp
   figure1_command.cpp chain_command.cpp run_command.cpp modes_command.cpp audit_command.cpp
@@ -22,7 +23,7 @@ file(RELATIVE_PATH mfstab_bin_to_data /${CMAKE_INSTALL_BINDIR} /${CMAKE_INSTALL_
 target_compile_definitions(mfstab_cli PRIVATE MFSTAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                               MFSTAB_BIN_TO_DATA="${mfstab_bin_to_data}")
 target_include_directories(mfstab_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
-target_link_libraries(mfstab_cli PUBLIC mfstab::analysis mfstab::solver mfstab::twin mfstab::figures CLI11::CLI11
+target_link_libraries(mfstab_cli PUBLIC mfstab::applications mfstab_studies mfstab::figures CLI11::CLI11
                       nlohmann_json::nlohmann_json PRIVATE mfstab_warnings)
 
 add_executable(mfstab mfstab_main.cpp)

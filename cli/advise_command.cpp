@@ -1,12 +1,13 @@
 // mfstab advise: the cheapest discretisation that stays stable over a deformation range (a box of
 // stretches, a list of F, or the states of a finished run), ranked on stable coverage against
-// the cost per particle-step (twin/mfstab/advisor.hpp).
+// the cost per particle-step (analysis/mfstab/advisor.hpp).
 #include "command.hpp"
 #include "options.hpp"
 #include "output.hpp"
 #include "plots.hpp"
 
 #include "mfstab/advisor.hpp"
+#include "mfstab/all_scene_kinds.hpp"
 #include "mfstab/audit.hpp"
 #include "mfstab/io/atomic_file.hpp"
 #include "mfstab/stability_map.hpp"
@@ -150,7 +151,7 @@ private:
       AuditOptions o;
       o.threads = threads_;
       o.stability.k_samples = k_samples_;
-      const RunAudit audit = audit_run(run_, o);
+      const RunAudit audit = audit_run(run_, all_scene_kinds(), o);
       if (audit.dim != 2)
         throw InvalidInput("--run '" + run_ + "': a " + std::to_string(audit.dim) +
                            "D run; the advisor takes plane (2D) runs");

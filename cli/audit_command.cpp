@@ -1,10 +1,12 @@
 // mfstab audit: the stability of a run's own states, every quadrature point of every frame,
-// through the run's own discretisation (twin/mfstab/audit.hpp); a picture of the states over the
+// through the run's own discretisation (diagnostics/mfstab/audit.hpp); a picture of the states over the
 // stable-domain map (2D) or of the growth rate against time (1D, 3D).
 #include "command.hpp"
-#include "map_job.hpp"
+#include "map_runs.hpp"
+#include "output.hpp"
 #include "plots.hpp"
 
+#include "mfstab/all_scene_kinds.hpp"
 #include "mfstab/audit.hpp"
 #include "mfstab/io/atomic_file.hpp"
 
@@ -55,7 +57,7 @@ public:
     const FailOn gate = fail_on_from_string(fail_on_);
     options_.cache = !no_cache_;
     if (::isatty(2)) options_.progress = progress;
-    const RunAudit a = audit_run(folder_, options_);
+    const RunAudit a = audit_run(folder_, all_scene_kinds(), options_);
     print(a.report);
     if (!no_plot_) draw(a);
     if (a.failed(gate)) {
@@ -173,7 +175,7 @@ private:
     request.lambda1 = {std::max(0.05, lo1 - margin), hi1 + margin, 41};
     request.lambda2 = {std::max(0.05, lo2 - margin), hi2 + margin, 41};
     request.threads = options_.threads;
-    const MapRun m = run_method_map(a.spec, a.material, options_.stability, request);
+    const MapRun m = run_map_with_progress(a.spec, a.material, options_.stability, request);
     nlohmann::json side;
     side["what"] = "stable-domain map behind the audit picture";
     write_map(stem + "_map.csv", m.map, side);

@@ -14,6 +14,7 @@
 #include "plots.hpp"
 
 #include "mfstab/run.hpp"
+#include "mfstab/solver_scene_kinds.hpp"
 #include "mfstab/stability_map.hpp"
 #include "mfstab/timing.hpp"
 
@@ -185,7 +186,7 @@ void solver_chart(const std::string& dir, bool quick, nlohmann::json base) {
         o.resume = false;
         o.overwrite = true; // one scratch folder for every bar of the chart
         const Timer t;
-        const RunResult r = run_scene(s, o);
+        const RunResult r = run_scene(s, o, solver_scene_kinds());
         Point p;
         p.wall = t.wall_s();
         p.cpu = t.cpu_s();

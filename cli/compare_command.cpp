@@ -2,8 +2,9 @@
 // the exact material domain: a table of their misclassified areas and, with --plot, their
 // boundaries overlaid on the exact domain with a legend.
 #include "command.hpp"
-#include "map_job.hpp"
+#include "map_runs.hpp"
 #include "options.hpp"
+#include "output.hpp"
 #include "plots.hpp"
 
 #include <iostream>
@@ -42,7 +43,7 @@ public:
                          std::to_string(maps_.size()) + " maps");
     std::vector<LoadedMap> maps;
     for (const std::string& m : maps_)
-      maps.push_back(load_map(m, threads_));
+      maps.push_back(load_map(m, sidecar_readers(), threads_));
     const LoadedMap& first = maps.front();
     for (const LoadedMap& m : maps) {
       if (to_json(m.map.request) != to_json(first.map.request))

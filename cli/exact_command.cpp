@@ -1,7 +1,8 @@
 // mfstab exact: the material's own (PDE) stable domain over (lambda1, lambda2).
 #include "command.hpp"
-#include "map_job.hpp"
+#include "map_runs.hpp"
 #include "options.hpp"
+#include "output.hpp"
 #include "progress.hpp"
 
 #include "mfstab/timing.hpp"

@@ -1,8 +1,9 @@
 // mfstab figure1: both panels of the paper's Figure 1, stable domains with stress points for the
 // (a) Lagrangian and (b) Eulerian kernel against the exact material domain.
 #include "command.hpp"
-#include "map_job.hpp"
+#include "map_runs.hpp"
 #include "options.hpp"
+#include "output.hpp"
 #include "plots.hpp"
 
 #include "mfstab/timing.hpp"
@@ -72,7 +73,7 @@ public:
           {"eulerian", KernelFrame::eulerian, eulerian_resolution_}}) {
       DiscretisationSpec s = spec;
       s.kernel.frame = frame;
-      const MapRun r = run_method_map(s, material, options, request(n));
+      const MapRun r = run_map_with_progress(s, material, options, request(n));
       const std::string exact_csv = data + "figure1_exact_" + std::to_string(n) + ".csv";
       const std::string csv = data + "figure1_" + name + ".csv";
       nlohmann::json j = summary;

@@ -5,8 +5,9 @@
 //
 //   mfstab lattice-map --output-dir figures/nanoscale          (101 x 101 states)
 #include "command.hpp"
-#include "map_job.hpp"
+#include "map_runs.hpp"
 #include "options.hpp"
+#include "output.hpp"
 #include "plots.hpp"
 
 #include "mfstab/lattice_phonons.hpp"
@@ -85,7 +86,7 @@ public:
     for (KernelFrame frame : {KernelFrame::lagrangian, KernelFrame::eulerian}) {
       DiscretisationSpec s = spec;
       s.kernel.frame = frame;
-      const MapRun r = run_method_map(s, material, options, request);
+      const MapRun r = run_map_with_progress(s, material, options, request);
       const std::string name = to_string(frame);
       const std::string csv = data + "meshfree_" + name + ".csv";
       nlohmann::json j = summary;

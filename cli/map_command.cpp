@@ -1,8 +1,9 @@
 // mfstab map: the stable-domain map of a discretisation over (lambda1, lambda2) or (lambda1,
 // gamma), 2D or 3D at lambda3, or one tile of it; --plot draws it.
 #include "command.hpp"
-#include "map_job.hpp"
+#include "map_runs.hpp"
 #include "options.hpp"
+#include "output.hpp"
 #include "plots.hpp"
 
 #include <iostream>
@@ -51,7 +52,7 @@ public:
     if (!plot_.empty() && (request.tile_count > 1 || !request.locate_boundary))
       throw InvalidInput("--plot draws a whole map with its boundary: not with --tile or "
                          "--no-boundary");
-    const MapRun r = run_method_map(spec, material, options, request);
+    const MapRun r = run_map_with_progress(spec, material, options, request);
     nlohmann::json j = provenance(invocation_.argc, invocation_.argv);
     if (request.tile_count > 1)
       j["tile"] = {{"index", request.tile_index}, {"count", request.tile_count}};

@@ -1,6 +1,7 @@
 // mfstab merge: the tiles of a map (mfstab map --tile i/n) joined into the untiled map.
 #include "command.hpp"
-#include "map_job.hpp"
+#include "map_runs.hpp"
+#include "output.hpp"
 
 #include <iostream>
 
@@ -23,7 +24,7 @@ public:
   }
 
   int run() override {
-    JoinedTiles t = join_tiles(tiles_, threads_);
+    JoinedTiles t = join_tiles(tiles_, threads_, sidecar_readers());
     nlohmann::json j = t.first_sidecar;
     j.erase("tile");
     const nlohmann::json p = provenance(invocation_.argc, invocation_.argv);

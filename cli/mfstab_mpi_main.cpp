@@ -8,8 +8,9 @@
 // lambda2 rows, as `mfstab map --tile r/n`), on --threads threads; (3) rank 0 gathers the tiles'
 // rows, locates the boundary, compares with the exact domain and writes the same files as the
 // serial command, byte for byte the same CSV and boundary.
-#include "map_job.hpp"
+#include "map_runs.hpp"
 #include "options.hpp"
+#include "output.hpp"
 #include "usage_error.hpp"
 #include "version.hpp"
 
@@ -51,7 +52,7 @@ int run(int argc, char** argv, int rank, int size) {
     request.tile_index = rank;
     request.tile_count = size;
     request.validate();
-    const MapRun r = run_method_map(spec, material, options, request);
+    const MapRun r = run_map_with_progress(spec, material, options, request);
     std::string rows = map_csv(r.map);
     const std::string header = rows.substr(0, rows.find('\n') + 1);
     rows.erase(0, header.size());

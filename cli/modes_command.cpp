@@ -4,11 +4,11 @@
 #include "options.hpp"
 #include "output.hpp"
 
+#include "mfstab/all_scene_kinds.hpp"
 #include "mfstab/finite_body.hpp"
 #include "mfstab/finite_body_problem.hpp"
 #include "mfstab/io/gmsh_reader.hpp"
 #include "mfstab/mode_output.hpp"
-#include "mfstab/run.hpp"
 #include "mfstab/timing.hpp"
 
 #include <algorithm>
@@ -61,7 +61,7 @@ public:
     request.material = material;
     request.mesh = mesh_, request.scene = scene_, request.lattice = lattice_, request.sets = sets_;
     request.fix = fix_, request.lambda1 = l1_, request.lambda2 = l2_;
-    const FiniteBody body = make_finite_body(request);
+    const FiniteBody body = make_finite_body(request, all_scene_kinds());
     const DiscretisationSpec& spec = body.spec;
     const Configuration<2>& c = body.configuration;
     nlohmann::json j = provenance(invocation_.argc, invocation_.argv);

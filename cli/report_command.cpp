@@ -3,8 +3,9 @@
 // G-X-M-Y-G), the method's and the exact material's boundaries. The branches are computed here
 // for a subsample of the states and embedded; the page loads nothing (no network, script inline).
 #include "command.hpp"
-#include "map_job.hpp"
+#include "map_runs.hpp"
 #include "options.hpp"
+#include "output.hpp"
 #include "progress.hpp"
 #include "report_page.hpp"
 
@@ -45,7 +46,7 @@ public:
     if (points_per_leg_ < 2 || points_per_leg_ > 1000)
       throw InvalidInput("--points-per-leg = " + std::to_string(points_per_leg_) +
                          ": allowed 2 to 1000");
-    const LoadedMap m = load_map(map_, threads_);
+    const LoadedMap m = load_map(map_, sidecar_readers(), threads_);
     if (m.spec.dim != 2)
       throw InvalidInput("map '" + map_ +
                          "' is 3D: the report draws the 2D branch path G-X-M-Y-G (2D maps only)");

@@ -3,8 +3,9 @@
 #include "command.hpp"
 #include "output.hpp"
 
+#include "mfstab/all_scene_kinds.hpp"
 #include "mfstab/audit.hpp"
-#include "mfstab/twin_check.hpp"
+#include "mfstab/in_run_audit.hpp"
 
 #include <atomic>
 #include <csignal>
@@ -58,11 +59,12 @@ public:
     opt.overwrite = overwrite_;
     opt.overrides = sets_;
     opt.stop = &stop_requested;
+    opt.provenance = run_provenance(invocation_.argc, invocation_.argv); // into summary.json
     opt.log = [](const std::string& line) { std::cerr << "mfstab: " << line << "\n"; };
     if (::isatty(2)) opt.progress = progress_bar;
     std::signal(SIGINT, request_stop);
     std::signal(SIGTERM, request_stop);
-    RunResult r = run_scene_with_twin_check(std::move(scene), opt);
+    const RunResult r = run_scene_with_audit(std::move(scene), opt, all_scene_kinds());
     std::signal(SIGINT, SIG_DFL);
     std::signal(SIGTERM, SIG_DFL);
     if (r.status == RunResult::Status::dry_run) {
@@ -73,8 +75,7 @@ public:
       std::cerr << "mfstab: " << r.message << "\n";
       return 130;
     }
-    record_provenance(r.summary);
-    print_summary(r.summary);
+    std::cout << r.result->report(r.output_dir); // the kind's typed result
     if (r.status == RunResult::Status::fault) {
       std::cerr << "mfstab: " << r.message << "\n";
       return 3;
@@ -90,7 +91,7 @@ private:
   // The verdicts of the scene's initial states and of its declared [audit] range, one row per
   // distinct state.
   static int run_preflight(Scene& scene) {
-    const RunAudit a = preflight(scene, AuditOptions{});
+    const RunAudit a = preflight(scene, all_scene_kinds(), AuditOptions{});
     const auto& d = a.report["discretisation"];
     std::cout << "preflight: " << d["kernel"].get<std::string>() << " kernel, "
               << d["integration"].get<std::string>() << ", " << d["gradient"].get<std::string>()
@@ -124,71 +125,11 @@ private:
     return 0;
   }
 
-  // summary.json (written by the library) gains the program's version, git revision and command
-  // line, as every sidecar of the program records them.
-  void record_provenance(nlohmann::json& summary) const {
-    const nlohmann::json p = provenance(invocation_.argc, invocation_.argv);
-    for (const char* key : {"program", "version", "git_revision", "command_line", "created_utc"})
-      summary[key] = p[key];
-    if (!summary.contains("output_dir")) return;
-    write_file_atomically(summary["output_dir"].get<std::string>() + "/summary.json",
-                          summary.dump(2) + "\n");
-  }
-
   static void progress_bar(double f) {
     const int width = 40, done = static_cast<int>(f * width + 0.5);
     std::cerr << "\r[" << std::string(done, '#') << std::string(width - done, ' ') << "] "
               << static_cast<int>(100 * f + 0.5) << "%" << std::flush;
     if (f >= 1.0) std::cerr << "\n";
-  }
-
-  static void print_summary(const nlohmann::json& s) {
-    if (s.contains("chain")) { // the molecular chain (chain_scene.hpp)
-      const auto& r = s["result"];
-      std::cout << "chain (" << s["chain"]["model"].get<std::string>()
-                << "): " << r["steps"].get<long>() << " steps in "
-                << fmt(r["integration_seconds"].get<double>())
-                << " s; at t = " << fmt(r["measure_time_tau"].get<double>()) << " tau: reflected "
-                << fmt(r["reflected_fraction"].get<double>()) << ", into the continuum "
-                << fmt(r["transmitted_fraction"].get<double>()) << ", in the overlap "
-                << fmt(r["held_in_overlap_fraction"].get<double>()) << ", absorbed "
-                << fmt(r["absorbed_fraction"].get<double>()) << " of E0; max |g| "
-                << fmt(r["max_constraint_residual_sigma"].get<double>()) << "\nwrote "
-                << s["output_dir"].get<std::string>() << "/summary.json\n";
-      return;
-    }
-    if (s.contains("result") && s["result"].contains("stress_points")) { // the nanoplate
-      const auto& r = s["result"];
-      std::cout << "nanoplate: " << r["particles"].get<long>() << " particles, "
-                << r["stress_points"].get<long>() << " stress points, quasi-static in "
-                << fmt(r["seconds"].get<double>()) << " s; final strain energy "
-                << fmt(r["final_strain_energy_epsilon"].get<double>()) << " epsilon"
-                << (r["newton_converged_every_step"].get<bool>() ? ""
-                                                                 : " (Newton did NOT converge)")
-                << "\nwrote " << s["output_dir"].get<std::string>()
-                << "/energy.csv, summary.json\n";
-      return;
-    }
-    const auto& t = s["timing"];
-    std::cout << "run: " << s["steps"].get<long>()
-              << " steps to t = " << fmt(s["final_time_s"].get<double>()) << " s; "
-              << fmt(t["particle_steps_per_s"].get<double>()) << " particle-steps/s; wall "
-              << fmt(t["wall_s_this_session"].get<double>()) << " s (integration "
-              << fmt(t["integration_s"].get<double>()) << " s, output "
-              << fmt(t["output_s"].get<double>()) << " s)\n";
-    if (s.contains("twin_check"))
-      std::cout << "twin check: " << s["twin_check"].get<std::string>() << " (predicted "
-                << s["prediction"]["verdict"].get<std::string>() << ", growth "
-                << fmt(s["prediction"]["growth_rate_per_s"].get<double>()) << " 1/s; measured "
-                << s["measured"]["behaviour"].get<std::string>() << ", growth "
-                << fmt(s["measured"]["growth_rate_per_s"].get<double>()) << " 1/s)\n";
-    if (s.contains("measured_wave_speed_m_per_s"))
-      std::cout << "wave speed: measured " << fmt(s["measured_wave_speed_m_per_s"].get<double>())
-                << " m/s, continuum " << fmt(s["continuum_wave_speed_m_per_s"].get<double>())
-                << " m/s (relative error " << fmt(s["relative_error"].get<double>()) << ")\n";
-    std::cout << "energy balance: max |E - E0| / largest energy term = "
-              << fmt(s["energy"]["relative_balance_error"].get<double>()) << "\nwrote "
-              << s["output_dir"].get<std::string>() << "/summary.json\n";
   }
 };
 

@@ -1,7 +1,8 @@
 # The Python module `mfstab` (pybind11, Debian's pybind11-dev, for Debian's /usr/bin/python3): the
-# analysis, the solver and the twin check called from Python, NumPy arrays in and out. It links the
-# libraries, never the CLI. Importable from the build tree (PYTHONPATH=build/python) and installed
-# by `cmake --install` into P/lib/python3.X/dist-packages (Debian's Python; site-packages elsewhere).
+# analysis, the solver, the diagnostics and the applications' scene kinds called from Python, NumPy
+# arrays in and out. It links the libraries, never the CLI. Importable from the build tree
+# (PYTHONPATH=build/python) and installed by `cmake --install` into P/lib/python3.X/dist-packages
+# (Debian's Python; site-packages elsewhere).
 find_package(Python 3 REQUIRED COMPONENTS Interpreter Development.Module)
 find_package(pybind11 CONFIG REQUIRED)
 
@@ -11,7 +12,7 @@ set_target_properties(mfstab_python PROPERTIES OUTPUT_NAME mfstab LIBRARY_OUTPUT
 # the program's version.hpp (version and git revision), recorded in what run writes
 add_dependencies(mfstab_python mfstab_version)
 target_include_directories(mfstab_python PRIVATE ${PROJECT_BINARY_DIR}/cli)
-target_link_libraries(mfstab_python PRIVATE mfstab::analysis mfstab::solver mfstab::twin
+target_link_libraries(mfstab_python PRIVATE mfstab::applications
                       nlohmann_json::nlohmann_json mfstab_warnings)
 
 # The prefix-relative folder this Python searches under an install prefix. Debian's Python (default
@@ -29,7 +30,7 @@ install(TARGETS mfstab_python LIBRARY DESTINATION ${MFSTAB_PYTHON_INSTALL_DIR})
 if(MFSTAB_BUILD_TESTS)
   # pytest from the build tree; the CLI beside it for the cross-checks (the same state, two paths)
   add_test(NAME python_module
-           COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/tests)
+           COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${PROJECT_SOURCE_DIR}/tests/python)
   set_tests_properties(
     python_module
     PROPERTIES ENVIRONMENT
@@ -37,7 +38,7 @@ if(MFSTAB_BUILD_TESTS)
                TIMEOUT 300)
   # the installed module: `cmake --install` into a temporary prefix, imported from its site folder
   add_test(NAME python_installed
-           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_installed.sh ${PROJECT_BINARY_DIR}
+           COMMAND bash ${PROJECT_SOURCE_DIR}/tests/python/test_installed.sh ${PROJECT_BINARY_DIR}
                    ${Python_EXECUTABLE} ${MFSTAB_PYTHON_INSTALL_DIR})
   set_tests_properties(python_installed PROPERTIES ENVIRONMENT "OPENBLAS_NUM_THREADS=1" TIMEOUT 180)
 endif()

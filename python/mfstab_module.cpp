@@ -1,6 +1,7 @@
-// The Python module mfstab: the libraries (analysis, solver, twin) called from Python with the
-// CLI's options as keyword arguments (a dash becomes an underscore: --k-samples is k_samples;
-// moduli in MPa, rotation in degrees, as on the command line), NumPy arrays in and out.
+// The Python module mfstab: the libraries (analysis, solver, diagnostics, applications) called
+// from Python with the CLI's options as keyword arguments (a dash becomes an underscore:
+// --k-samples is k_samples; moduli in MPa, rotation in degrees, as on the command line), NumPy
+// arrays in and out.
 //
 //   import mfstab
 //   mfstab.point(kernel="eulerian", lambda1=1.1, lambda2=1.0)["verdict"]       # 'unstable'
@@ -12,6 +13,7 @@
 // DegenerateDiscretisation is mfstab.DegenerateDiscretisation (a RuntimeError).
 #include "version.hpp" // the program's (cli/version.hpp.in): version and git revision
 
+#include "mfstab/all_scene_kinds.hpp"
 #include "mfstab/band_path.hpp"
 #include "mfstab/dispersion.hpp"
 #include "mfstab/eigenvalues.hpp"
@@ -19,15 +21,14 @@
 #include "mfstab/finite_body_problem.hpp"
 #include "mfstab/finite_element_mapping.hpp"
 #include "mfstab/growth_rate.hpp"
+#include "mfstab/in_run_audit.hpp"
 #include "mfstab/input_checks.hpp"
-#include "mfstab/io/atomic_file.hpp"
 #include "mfstab/io/gmsh_reader.hpp"
+#include "mfstab/map_job.hpp"
 #include "mfstab/mode_output.hpp"
-#include "mfstab/run.hpp"
 #include "mfstab/stability.hpp"
 #include "mfstab/stability_map.hpp"
 #include "mfstab/timing.hpp"
-#include "mfstab/twin_check.hpp"
 
 #include <pybind11/complex.h>
 #include <pybind11/numpy.h>
@@ -518,23 +519,11 @@ py::dict map(const py::kwargs& kw) {
   {
     py::gil_scoped_release free;
     const auto t0 = Clock::now();
-    const double rho0 = spec.density, tol = options.zero_tolerance;
-    StateFunction method, exact;
-    if (dim == 3) {
-      auto an = std::make_shared<const StateAnalyser<3>>(spec, mat, options);
-      method = in_plane([an](const Mat<3>& F) { return an->analyse(F); }, request.lambda3);
-      exact =
-          in_plane([mat, rho0, tol](const Mat<3>& F) { return exact_state<3>(mat, rho0, F, tol); },
-                   request.lambda3);
-    } else {
-      auto an = std::make_shared<const StateAnalyser<2>>(spec, mat, options);
-      method = [an](const Mat<2>& F) { return an->analyse(F); };
-      exact = [mat, rho0, tol](const Mat<2>& F) { return exact_state<2>(mat, rho0, F, tol); };
-    }
-    m = compute_map(request, method);
+    const MapStates states = map_states(spec, mat, options, request.lambda3); // the CLI's
+    m = compute_map(request, states.method);
     seconds = seconds_since(t0);
     if (compare) {
-      ex = compute_map(request, exact);
+      ex = compute_map(request, states.exact);
       area = misclassified_area(m, ex);
     }
   }
@@ -629,7 +618,7 @@ py::dict modes(const py::kwargs& kw) {
   request.material = mat;
   request.mesh = mesh_file, request.scene = scene_file, request.lattice = lattice;
   request.sets = sets, request.fix = fix, request.lambda1 = l1, request.lambda2 = l2;
-  const FiniteBody body = make_finite_body(request);
+  const FiniteBody body = make_finite_body(request, all_scene_kinds());
   const Configuration<2>& c = body.configuration;
   ModesResult<2> r;
   {
@@ -699,24 +688,19 @@ py::object run(const std::string& scene_file, py::object overrides, const py::kw
     else
       log(line);
   };
-  RunResult r = run_scene_with_twin_check(std::move(scene), opt);
+  // summary.json records who ran it, as the CLI's
+  const std::string argv =
+      py::cast<std::string>(py::str(" ").attr("join")(py::module_::import("sys").attr("argv")));
+  opt.provenance = {
+      {"program", "mfstab (Python module)"},
+      {"version", MFSTAB_VERSION},
+      {"git_revision", MFSTAB_GIT_REVISION},
+      {"command_line", "mfstab.run(" + py::cast<std::string>(py::repr(py::str(scene_file))) + ", " +
+                           py::cast<std::string>(py::repr(overrides)) + ") in python " + argv}};
+  const RunResult r = run_scene_with_audit(std::move(scene), opt, all_scene_kinds());
   if (r.status == RunResult::Status::interrupted) {
     PyErr_SetString(PyExc_KeyboardInterrupt, r.message.c_str());
     throw py::error_already_set();
-  }
-  if (r.status != RunResult::Status::dry_run) { // summary.json records who ran it, as the CLI's
-    const std::string argv =
-        py::cast<std::string>(py::str(" ").attr("join")(py::module_::import("sys").attr("argv")));
-    const std::string cmd = "mfstab.run(" + py::cast<std::string>(py::repr(py::str(scene_file))) +
-                            ", " + py::cast<std::string>(py::repr(overrides)) + ") in python " +
-                            argv;
-    r.summary["program"] = "mfstab (Python module)";
-    r.summary["version"] = MFSTAB_VERSION;
-    r.summary["git_revision"] = MFSTAB_GIT_REVISION;
-    r.summary["command_line"] = cmd;
-    if (r.summary.contains("output_dir"))
-      write_file_atomically(r.summary["output_dir"].get<std::string>() + "/summary.json",
-                            r.summary.dump(2) + "\n");
   }
   return from_json(r.summary);
 }
