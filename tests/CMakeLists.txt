@@ -1,36 +1,41 @@
 include(Catch)
+# One test program, its sources in folders mirroring the rooms: core (src/), analysis, solver,
+# diagnostics, applications, cli. Cases tagged [.slow] (hidden: not in the default run, nor in
+# ctest) are the longer studies: `build/tests/mfstab_tests "[.slow]"` runs them.
 add_executable(mfstab_tests
   main.cpp
-  test_weight_function.cpp
-  test_material.cpp
-  test_kernel.cpp
-  test_neighbour_search.cpp
-  test_finite_element_mapping.cpp
-  test_internal_force.cpp
-  test_dispersion.cpp
-  test_option_combinations.cpp
-  test_dispersion_3d.cpp
-  test_solver.cpp
-  test_finite_body.cpp
-  test_gmsh_reader.cpp
-  test_did_you_mean.cpp
-  test_input_checks.cpp
-  test_atoms.cpp
-  test_audit.cpp
-  test_advisor.cpp
-  test_cauchy_born.cpp
-  test_lattice_phonons.cpp
-  test_lammps.cpp
-  test_bridging.cpp
-  test_j2_plasticity.cpp
-  test_taylor_bar.cpp
-  test_vtk_io.cpp
-  test_nanoplate.cpp
-  test_crack_rules.cpp
-  test_stabilisation.cpp
-  test_mirror_planes.cpp
-  core/test_process.cpp)
-target_link_libraries(mfstab_tests PRIVATE mfstab::analysis mfstab::solver mfstab::twin mfstab_cli Catch2::Catch2
+  core/test_weight_function.cpp
+  core/test_material.cpp
+  core/test_kernel.cpp
+  core/test_neighbour_search.cpp
+  core/test_finite_element_mapping.cpp
+  core/test_internal_force.cpp
+  core/test_option_combinations.cpp
+  core/test_gmsh_reader.cpp
+  core/test_atoms.cpp
+  core/test_cauchy_born.cpp
+  core/test_j2_plasticity.cpp
+  core/test_vtk_io.cpp
+  core/test_stabilisation.cpp
+  core/test_mirror_planes.cpp
+  core/test_process.cpp
+  analysis/test_dispersion.cpp
+  analysis/test_dispersion_3d.cpp
+  analysis/test_finite_body.cpp
+  analysis/test_lattice_phonons.cpp
+  analysis/test_advisor.cpp
+  solver/test_solver.cpp
+  solver/test_input_checks.cpp
+  diagnostics/test_twin_check.cpp
+  diagnostics/test_audit.cpp
+  applications/test_lammps.cpp
+  applications/test_bridging.cpp
+  applications/test_taylor_bar.cpp
+  applications/test_nanoplate.cpp
+  applications/test_crack_rules.cpp
+  cli/test_did_you_mean.cpp)
+target_include_directories(mfstab_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(mfstab_tests PRIVATE mfstab::applications mfstab_cli Catch2::Catch2
                       mfstab_warnings)
 target_compile_definitions(mfstab_tests PRIVATE MFSTAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # Debian 12's OpenBLAS 0.3.21 crashes now and then in its AVX-512 zgemv kernel (inside

@@ -1,11 +1,19 @@
 #!/usr/bin/env bash
-# Keeps ARCHITECTURE.md true: (1) every function its equation table names exists in the file named,
-# (2) analysis/ and solver/ depend on src/ only, never on each other (includes and CMake links).
+# Keeps ARCHITECTURE.md true:
+#  (1) every function its equation table names exists in the file named;
+#  (2) the rooms depend only downwards, by their includes and by their CMake links:
+#        src/ (core)   <- analysis/, solver/     (analysis and solver never on each other)
+#        diagnostics/  -> analysis, solver, src
+#        applications/ -> diagnostics, analysis, solver, src (and figures/ for its studies)
+#        cli/, python/ on top; no library includes a header of cli/ or python/;
+#  (3) no header path is shipped by two rooms (an include would be ambiguous);
+#  (4) no shell anywhere: no std::system or popen in the code (io/process.hpp starts programs);
+#  (5) no source file over 400 lines, but those listed below (other work of issue 27 splits them).
 set -euo pipefail
 cd "$1"
 fail=0
 rows=0
-# table rows end in: | `function` | `file` |
+# (1) table rows end in: | `function` | `file` |
 while IFS=$'\t' read -r fn file; do
   rows=$((rows + 1))
   if [ ! -f "$file" ]; then
@@ -18,24 +26,102 @@ done < <(sed -nE 's/^\|.*\| `([A-Za-z_][A-Za-z0-9_:]*)` \| `([^`]+)` \|$/\1\t\2/
 if [ "$rows" -lt 10 ]; then
   echo "ARCHITECTURE.md: expected the equation table, found $rows rows"; fail=1
 fi
-# headers of one room included from the other
-headers() { find "$1" -name '*.hpp' -printf '%f\n'; }
-check_includes() { # room, other room
-  for h in $(headers "$2/mfstab"); do
-    if grep -rlq "#include \"mfstab/$h\"" "$1"; then
-      echo "$1/ includes $2/mfstab/$h: $1 and $2 must not depend on each other"
-      grep -rl "#include \"mfstab/$h\"" "$1"
+
+# (2) rooms, the folders holding their mfstab/ headers, and whom each may use
+declare -A folders=(
+  [src]="src/mfstab"
+  [analysis]="analysis/mfstab"
+  [solver]="solver/mfstab"
+  [diagnostics]="diagnostics/mfstab"
+  [applications]="applications/mfstab applications/taylor_bar/mfstab applications/nanoplate/mfstab applications/bridging/mfstab"
+)
+declare -A allowed=(
+  [src]=""
+  [analysis]="src"
+  [solver]="src"
+  [diagnostics]="src analysis solver"
+  [applications]="src analysis solver diagnostics"
+)
+rooms="src analysis solver diagnostics applications"
+# the include paths a room ships: mfstab/<path below its mfstab/ folder>
+shipped() {
+  for d in ${folders[$1]}; do
+    (cd "$d" && find . -name '*.hpp' | sed 's|^\./|mfstab/|')
+  done | sort
+}
+sources() { for d in ${folders[$1]}; do echo "$d"; done; }
+for room in $rooms; do
+  for other in $rooms; do
+    [ "$other" = "$room" ] && continue
+    case " ${allowed[$room]} " in *" $other "*) continue ;; esac
+    while read -r h; do
+      hits=$(grep -rlF "#include \"$h\"" $(sources "$room") || true)
+      if [ -n "$hits" ]; then
+        echo "$room/ includes $h of $other/: $room may use only: ${allowed[$room]:-nothing}"
+        echo "$hits" | sed 's/^/    /'
+        fail=1
+      fi
+    done < <(shipped "$other")
+  done
+  # the front ends' headers (cli/, python/) and, but in the applications' studies, the figures'
+  libs=$(sources "$room")
+  for h in $(cd cli && ls *.hpp *.hpp.in 2> /dev/null | sed 's/\.in$//'); do
+    hits=$(grep -rlF "#include \"$h\"" $libs || true)
+    [ -n "$hits" ] && { echo "$room/ includes the CLI's $h:"; echo "$hits" | sed 's/^/    /'; fail=1; }
+  done
+  for h in $(cd figures && ls *.hpp); do
+    hits=$(grep -rlF "#include \"$h\"" $libs | grep -vE '_(study|plots|records)[a-z_]*\.(cpp|hpp)$' || true)
+    [ -n "$hits" ] && { echo "$room/ includes the figures' $h outside a study:"; echo "$hits" | sed 's/^/    /'; fail=1; }
+  done
+done
+# CMake links: a room's CMakeLists.txt names only the libraries below it
+declare -A library=([src]=core [analysis]=analysis [solver]=solver [diagnostics]=diagnostics
+                    [applications]=applications)
+for room in $rooms; do
+  for other in $rooms; do
+    [ "$other" = "$room" ] && continue
+    case " ${allowed[$room]} " in *" $other "*) continue ;; esac
+    if grep -Eq "mfstab(::|_)${library[$other]}([^A-Za-z_]|$)" "$room/CMakeLists.txt"; then
+      echo "$room/CMakeLists.txt links mfstab::${library[$other]}: $room may use only: ${allowed[$room]:-nothing}"
       fail=1
     fi
   done
-}
-check_includes solver analysis
-check_includes analysis solver
-if grep -Eq 'mfstab(::|_)analysis' solver/CMakeLists.txt; then
-  echo "solver/CMakeLists.txt links the analysis library"; fail=1
+  if grep -Eq 'mfstab_cli|mfstab_python' "$room/CMakeLists.txt"; then
+    echo "$room/CMakeLists.txt links a front end (mfstab_cli or the Python module)"; fail=1
+  fi
+done
+
+# (3) one owner per include path
+dups=$(for room in $rooms; do shipped "$room"; done | sort | uniq -d)
+if [ -n "$dups" ]; then
+  echo "header paths shipped by two rooms:"; echo "$dups" | sed 's/^/    /'; fail=1
 fi
-if grep -Eq 'mfstab(::|_)solver' analysis/CMakeLists.txt; then
-  echo "analysis/CMakeLists.txt links the solver library"; fail=1
+
+# (4) no shell
+code="src analysis solver diagnostics applications cli python figures"
+if grep -rnE 'std::system *\(|(^|[^A-Za-z_])popen *\(' $code --include='*.cpp' --include='*.hpp' \
+  > /tmp/mfstab_arch_shell.$$; then
+  echo "a shell is started (std::system, popen); use io/process.hpp:"
+  sed 's/^/    /' /tmp/mfstab_arch_shell.$$; fail=1
 fi
-[ "$fail" -eq 0 ] && echo "architecture: $rows equation functions found; analysis and solver apart"
+rm -f /tmp/mfstab_arch_shell.$$
+
+# (5) files over 400 lines (headers included), but these, whose split is other work of issue 27
+long_ok="src/mfstab/internal_force.hpp src/mfstab/internal_force.cpp python/mfstab_module.cpp
+  tests/core/test_option_combinations.cpp cli/options.cpp"
+files=$(git ls-files '*.cpp' '*.hpp' 2> /dev/null || find $code tests -name '*.[ch]pp')
+long=0
+for f in $files; do
+  [ -f "$f" ] || continue
+  n=$(wc -l < "$f")
+  if [ "$n" -gt 400 ]; then
+    case " $(echo $long_ok) " in
+      *" $f "*) ;;
+      *) echo "$f: $n lines (at most 400)"; fail=1; long=$((long + 1)) ;;
+    esac
+  fi
+done
+
+[ "$fail" -eq 0 ] &&
+  echo "architecture: $rows equation functions found; rooms depend only downwards; no shell; files short"
 exit "$fail"

@@ -3,6 +3,7 @@
 
 #include "mfstab/arrangement.hpp"
 #include "mfstab/particle_model.hpp"
+#include "mfstab/run.hpp"
 #include "mfstab/types.hpp"
 
 #include <cmath>
@@ -69,6 +70,29 @@ inline std::string slurp(const std::string& path) {
   std::stringstream s;
   s << in.rdbuf();
   return s.str();
+}
+
+/// A 2D periodic patch of the kernel at the stretch (l1, l2), no VTK output; `extra` adds
+/// [discretisation] keys.
+inline Scene patch(const std::string& kernel, double l1, double l2, const std::string& extra = "") {
+  return Scene::from_string("[scene]\nkind = \"periodic_patch\"\ndimension = 2\n"
+                            "[discretisation]\nkernel = \"" +
+                                kernel + "\"\n" + extra + "[state]\nlambda1 = " +
+                                std::to_string(l1) + "\nlambda2 = " + std::to_string(l2) +
+                                "\n"
+                                "[run]\nvtk = false\noutput_every = 100\n",
+                            "patch");
+}
+
+/// The scene with the overrides `sets`, run by `kinds` into a fresh temporary folder `name`.
+inline RunResult run_fresh(Scene s, const std::string& name, const std::vector<std::string>& sets,
+                           const SceneKinds& kinds) {
+  for (const auto& a : sets)
+    s.set(a);
+  RunOptions o;
+  o.output_dir = temp_dir(name);
+  o.resume = false;
+  return run_scene(std::move(s), o, kinds);
 }
 
 } // namespace mfstab::test

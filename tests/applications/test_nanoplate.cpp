@@ -2,6 +2,7 @@
 // the AD tangent, the patch test of the quasi-static solve (a homogeneous stretch reproduces the
 // Cauchy-Born stress to round-off), Newton's quadratic convergence, and the l2 error against
 // LAMMPS falling from 400 to 900 particles (skipped with a message where lmp is missing).
+#include "mfstab/all_scene_kinds.hpp"
 #include "mfstab/finite_body.hpp"
 #include "mfstab/finite_body_problem.hpp"
 #include "mfstab/nanoplate_comparison.hpp"
@@ -210,7 +211,7 @@ TEST_CASE("Nanoplate: the loaded plate's lowest modes are the dense eigenvalues 
   request.scene = std::string(MFSTAB_SOURCE_DIR) + "/solver/scenes/nanoplate.toml";
   request.sets = {"plate.atoms_x=40", "plate.atoms_y=46", "plate.particles=10",
                   "loading.strain=0.01", "loading.steps=2"};
-  const FiniteBody b = make_finite_body(request);
+  const FiniteBody b = make_finite_body(request, all_scene_kinds());
   CHECK(b.loaded_strain == 0.01);
   CHECK(b.omega2_unit == "1/tau^2");
   ModesOptions o;

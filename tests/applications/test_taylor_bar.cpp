@@ -4,6 +4,8 @@
 #include "mfstab/arrangement.hpp"
 #include "mfstab/leapfrog.hpp"
 #include "mfstab/run.hpp"
+#include "mfstab/surface_points.hpp"
+#include "mfstab/taylor_bar_observer.hpp"
 #include "mfstab/taylor_bar_scene.hpp"
 
 #include "test_helpers.hpp"
@@ -41,7 +43,7 @@ RunResult run(Scene s, const std::string& dir, const std::atomic<bool>* stop = n
   o.output_dir = dir;
   o.stop = stop;
   o.progress = std::move(progress);
-  return run_scene(std::move(s), o);
+  return run_scene(std::move(s), o, SceneKinds({taylor_bar_kind()}));
 }
 
 } // namespace
@@ -195,12 +197,13 @@ TEST_CASE("the quarter bar with mirror particles moves as the whole bar on its u
   // nodes) sit, to round-off. Without the mirror particles they do not.
   const RunSettings rs = read_run(taylor(1.0), "unused");
   nlohmann::json info;
-  SceneSetup<3> quarter = setup_taylor_bar(taylor(1.0), rs, info);
+  SceneSetup<3> quarter = setup_taylor_bar(read_taylor_bar_settings(taylor(1.0)), rs, info);
   RunSettings fixed = rs;
   fixed.dt = quarter.dt;
-  SceneSetup<3> whole = setup_taylor_bar(taylor(1.0, {"taylor.model=\"unfolded\""}), fixed, info);
-  SceneSetup<3> one_sided =
-      setup_taylor_bar(taylor(1.0, {"taylor.mirror_particles=false"}), fixed, info);
+  SceneSetup<3> whole = setup_taylor_bar(
+      read_taylor_bar_settings(taylor(1.0, {"taylor.model=\"unfolded\""})), fixed, info);
+  SceneSetup<3> one_sided = setup_taylor_bar(
+      read_taylor_bar_settings(taylor(1.0, {"taylor.mirror_particles=false"})), fixed, info);
   REQUIRE(whole.dt == quarter.dt);
   const std::size_t n = quarter.system->force().model().num_particles();
   REQUIRE(whole.system->force().model().num_particles() > 2 * n);

@@ -5,6 +5,7 @@
 // absolute times and the ratios audit / run, wall and processor time (the target: under 10 %).
 //   build/tests/bench/mfstab_bench_audit [output folder]
 #include "mfstab/audit.hpp"
+#include "mfstab/in_run_audit.hpp"
 #include "mfstab/twin_check.hpp"
 
 #include <cstdio>
@@ -38,7 +39,7 @@ output_every = 20
   RunOptions o;
   o.output_dir = dir;
   const std::clock_t c0 = std::clock();
-  const RunResult r = run_scene_with_twin_check(std::move(scene), o);
+  const RunResult r = run_scene_with_audit(std::move(scene), o, checked_solver_kinds());
   const double run_cpu = double(std::clock() - c0) / CLOCKS_PER_SEC;
   const double run_s = r.summary["timing"]["wall_s_this_session"].get<double>();
   const long steps = r.summary["steps"].get<long>();
@@ -48,7 +49,7 @@ output_every = 20
               r.summary["threads"].get<long>());
   for (int pass = 0; pass < 4; ++pass) {
     const std::clock_t a0 = std::clock();
-    const RunAudit a = audit_run(dir, AuditOptions{});
+    const RunAudit a = audit_run(dir, checked_solver_kinds(), AuditOptions{});
     const double cpu = double(std::clock() - a0) / CLOCKS_PER_SEC;
     const auto& t = a.report["timing"];
     const auto& c = a.report["clusters"];

@@ -24,7 +24,7 @@ int main(int argc, char** argv) {
   s.set("taylor.resolution=\"" + resolution + "\"");
   const RunSettings rs = read_run(s, "out/bench_taylor");
   nlohmann::json info;
-  SceneSetup<3> st = setup_taylor_bar(s, rs, info);
+  SceneSetup<3> st = setup_taylor_bar(read_taylor_bar_settings(s), rs, info);
   ParticleSystem<3>& sys = *st.system;
   const ParticleModel<3>& m = sys.force().model();
   std::size_t links = 0;

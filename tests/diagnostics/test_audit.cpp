@@ -4,6 +4,7 @@
 // kernel under tension, a compressible material) flags points before the run faults, the in-run
 // audit flags the same first frame, and the same run with the Lagrangian kernel stays stable.
 #include "mfstab/audit.hpp"
+#include "mfstab/in_run_audit.hpp"
 #include "mfstab/twin_check.hpp"
 
 #include "test_helpers.hpp"
@@ -59,7 +60,7 @@ RunResult run_plate(const std::string& kernel, const std::string& dir, bool in_r
   std::filesystem::remove_all(dir);
   RunOptions o;
   o.output_dir = dir;
-  return run_scene_with_twin_check(Scene::from_string(text, "<plate>"), o);
+  return run_scene_with_audit(Scene::from_string(text, "<plate>"), o, checked_solver_kinds());
 }
 
 } // namespace
@@ -156,7 +157,7 @@ TEST_CASE("Audit of a plate pull: the failing run is flagged before it faults", 
   const RunResult bad = run_plate("eulerian", base + "/eulerian", true);
   REQUIRE(bad.status == RunResult::Status::fault); // the Eulerian plate blows up
   const double t_fault = bad.summary["final_time_s"].get<double>();
-  const RunAudit a = audit_run(base + "/eulerian", AuditOptions{});
+  const RunAudit a = audit_run(base + "/eulerian", checked_solver_kinds(), AuditOptions{});
   const auto& first = a.report["first_method_only_instability"];
   REQUIRE_FALSE(first.is_null());
   const double t_flag = first["time_s"].get<double>();
@@ -167,7 +168,7 @@ TEST_CASE("Audit of a plate pull: the failing run is flagged before it faults", 
   // the in-run audit saw the same first frame
   CHECK(bad.summary["audit"]["first_method_only_instability"]["frame"] == first["frame"]);
   // a second audit comes from the cache and agrees
-  const RunAudit again = audit_run(base + "/eulerian", AuditOptions{});
+  const RunAudit again = audit_run(base + "/eulerian", checked_solver_kinds(), AuditOptions{});
   CHECK(again.report["clusters"]["analysed"] == 0);
   CHECK(again.report["first_method_only_instability"] == first);
   CHECK(std::filesystem::exists(base + "/eulerian/audit_000001.vtu"));
@@ -175,7 +176,7 @@ TEST_CASE("Audit of a plate pull: the failing run is flagged before it faults", 
 
   const RunResult good = run_plate("lagrangian", base + "/lagrangian", false);
   REQUIRE(good.status == RunResult::Status::finished);
-  const RunAudit b = audit_run(base + "/lagrangian", AuditOptions{});
+  const RunAudit b = audit_run(base + "/lagrangian", checked_solver_kinds(), AuditOptions{});
   CHECK(b.report["first_left_stable_domain"].is_null());
   CHECK_FALSE(b.failed(FailOn::unstable));
   std::filesystem::remove_all(base);

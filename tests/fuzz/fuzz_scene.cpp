@@ -4,6 +4,7 @@
 #include "mfstab/input_checks.hpp"
 #include "mfstab/run.hpp"
 #include "mfstab/scene_settings.hpp"
+#include "mfstab/solver_scene_kinds.hpp"
 
 #include <cstdint>
 #include <string>
@@ -19,7 +20,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     // parse, read and check every key, build the model (with the model-size budget) and evaluate
     // its internal force once; the dry run's power iteration for the time step is left out, which
     // under the sanitizers took over 10 s for the shipped 3D block
-    scene_initial_states(std::move(scene));
+    scene_initial_states(std::move(scene), solver_scene_kinds());
   } catch (const InvalidInput&) {
   } catch (const DegenerateDiscretisation&) { // a scene whose model breaks: reported, not a bug
   }

@@ -2,7 +2,8 @@
 // The input is the sidecar, a line holding only "%%", then the CSV; both are written to files of
 // this process and joined as a one-tile map. Bad input must end in InvalidInput; anything else is
 // a finding.
-#include "map_job.hpp"
+#include "map_runs.hpp"
+#include "output.hpp"
 
 #include <cstdint>
 #include <fstream>
@@ -19,7 +20,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   std::ofstream(path, std::ios::binary) << csv;
   std::ofstream(path + ".json", std::ios::binary) << sidecar;
   try {
-    cli::join_tiles({path}, 1);
+    join_tiles({path}, 1, cli::sidecar_readers());
   } catch (const InvalidInput&) {
   }
   return 0;

@@ -2,7 +2,7 @@
 # The installed Python module: `cmake --install` of a built tree into a temporary prefix, then
 # `import mfstab` from the prefix's site folder (nothing of the build tree on PYTHONPATH), one
 # point compared with the installed mfstab program's verdict.
-#   bash python/tests/test_installed.sh build /usr/bin/python3 lib/python3.11/site-packages
+#   bash tests/python/test_installed.sh build /usr/bin/python3 lib/python3.11/site-packages
 set -u
 build="$(cd "$1" && pwd)"
 python="$2"

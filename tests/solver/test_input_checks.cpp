@@ -4,8 +4,9 @@
 #include "mfstab/checkpoint.hpp"
 #include "mfstab/input_checks.hpp"
 #include "mfstab/io/gmsh_reader.hpp"
+#include "mfstab/run.hpp"
+#include "mfstab/solver_scene_kinds.hpp"
 #include "mfstab/stability_map.hpp"
-#include "mfstab/twin_check.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -68,12 +69,12 @@ TEST_CASE("a scene beyond the machine's memory is refused before it is built") {
   o.dry_run = true;
   Scene bar = small_bar();
   bar.set("bar.cells=2000000000");
-  CHECK_THROWS_WITH(run_scene_with_twin_check(bar, o),
+  CHECK_THROWS_WITH(run_scene(bar, o, solver_scene_kinds()),
                     Catch::Contains("bar.cells = 2000000000: the model needs about"));
   Scene plate = Scene::from_string("[scene]\nkind = \"plate\"\n[plate]\ncells1 = 100000\n"
                                    "cells2 = 100000\n",
                                    "plate");
-  CHECK_THROWS_WITH(run_scene_with_twin_check(plate, o),
+  CHECK_THROWS_WITH(run_scene(plate, o, solver_scene_kinds()),
                     Catch::Contains("plate.cells1 x cells2 = 100000 x 100000") &&
                         Catch::Contains("GB, more than this machine's memory"));
   CHECK(machine_memory_bytes() > 0);
@@ -138,15 +139,15 @@ TEST_CASE("a run folder holding a finished run is refused unless overwrite") {
   std::filesystem::remove_all(dir);
   RunOptions o;
   o.output_dir = dir;
-  const RunResult first = run_scene_with_twin_check(small_bar(), o);
+  const RunResult first = run_scene(small_bar(), o, solver_scene_kinds());
   REQUIRE(first.status == RunResult::Status::finished);
   const std::string series = slurp(dir + "/time_series.csv");
-  CHECK_THROWS_WITH(run_scene_with_twin_check(small_bar(), o),
+  CHECK_THROWS_WITH(run_scene(small_bar(), o, solver_scene_kinds()),
                     Catch::Contains("holds another run") && Catch::Contains("--overwrite"));
   CHECK(slurp(dir + "/time_series.csv") == series); // untouched
   std::ofstream(dir + "/particles_000099.vtu") << "stale";
   o.overwrite = true;
-  const RunResult again = run_scene_with_twin_check(small_bar(), o);
+  const RunResult again = run_scene(small_bar(), o, solver_scene_kinds());
   CHECK(again.status == RunResult::Status::finished);
   CHECK(slurp(dir + "/time_series.csv") == series); // the same run, bit for bit
   CHECK(!std::filesystem::exists(dir + "/particles_000099.vtu"));
