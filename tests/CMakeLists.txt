@@ -1,7 +1,8 @@
 include(Catch)
 # One test program, its sources in folders mirroring the rooms: core (src/), analysis, solver,
-# diagnostics, applications, cli. Cases tagged [.slow] (hidden: not in the default run, nor in
-# ctest) are the longer studies: `build/tests/mfstab_tests "[.slow]"` runs them.
+# diagnostics, applications, cli. The cases tagged [slow] (4 to 22 s each: the 3D finite-body
+# count, the coarse Taylor bar runs) carry the ctest label `slow`, as do the longer shell tests:
+# `ctest` runs everything (a few minutes), `ctest -LE slow` the rest.
 add_executable(mfstab_tests
   main.cpp
   core/test_weight_function.cpp
@@ -43,7 +44,10 @@ target_compile_definitions(mfstab_tests PRIVATE MFSTAB_SOURCE_DIR="${PROJECT_SOU
 # two concurrent `mfstab modes --lattice 10`, backtrace zgemv_n_SKYLAKEX <- zlatrd <- zhetrd; none
 # in 80 with OPENBLAS_NUM_THREADS=1, which OpenBLAS reads when it loads. Every test runs so.
 set(MFSTAB_TEST_ENVIRONMENT "OPENBLAS_NUM_THREADS=1")
-catch_discover_tests(mfstab_tests PROPERTIES ENVIRONMENT "${MFSTAB_TEST_ENVIRONMENT}")
+catch_discover_tests(mfstab_tests TEST_SPEC "~[slow]" PROPERTIES ENVIRONMENT
+                     "${MFSTAB_TEST_ENVIRONMENT}")
+catch_discover_tests(mfstab_tests TEST_SPEC "[slow]" TEST_LIST mfstab_slow_tests PROPERTIES
+                     ENVIRONMENT "${MFSTAB_TEST_ENVIRONMENT}" LABELS slow)
 
 add_test(NAME cli_behaviour COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli.sh $<TARGET_FILE:mfstab>)
 # Usage errors: exit code 2, the unknown name named, with the nearest known one.
@@ -93,6 +97,9 @@ set_tests_properties(cli_processes PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 180)
 add_subdirectory(bench)
 add_test(NAME clang_format COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_format.sh ${PROJECT_SOURCE_DIR})
 add_test(NAME architecture COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_architecture.sh ${PROJECT_SOURCE_DIR})
+# the longer shell tests (a minute or more each on 2 busy cores)
+set_tests_properties(cli_behaviour cli_bad_inputs readme_commands install_consumer PROPERTIES
+                     LABELS slow)
 # every test of this folder added above (the Catch2 cases carry it through catch_discover_tests)
 get_property(mfstab_folder_tests DIRECTORY PROPERTY TESTS)
 set_tests_properties(${mfstab_folder_tests} PROPERTIES ENVIRONMENT "${MFSTAB_TEST_ENVIRONMENT}")

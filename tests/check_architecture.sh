@@ -50,29 +50,30 @@ shipped() {
   done | sort
 }
 sources() { for d in ${folders[$1]}; do echo "$d"; done; }
+patterns=$(mktemp)
+trap 'rm -f "$patterns"' EXIT
+# the lines of `files` that include one of the headers listed in $patterns ("file:line")
+includes_of() { grep -rnF -f "$patterns" "$@" 2> /dev/null || true; }
 for room in $rooms; do
+  libs=$(sources "$room")
   for other in $rooms; do
     [ "$other" = "$room" ] && continue
     case " ${allowed[$room]} " in *" $other "*) continue ;; esac
-    while read -r h; do
-      hits=$(grep -rlF "#include \"$h\"" $(sources "$room") || true)
-      if [ -n "$hits" ]; then
-        echo "$room/ includes $h of $other/: $room may use only: ${allowed[$room]:-nothing}"
-        echo "$hits" | sed 's/^/    /'
-        fail=1
-      fi
-    done < <(shipped "$other")
+    shipped "$other" | sed 's/.*/#include "&"/' > "$patterns"
+    hits=$(includes_of $libs)
+    if [ -n "$hits" ]; then
+      echo "$room/ includes headers of $other/: $room may use only: ${allowed[$room]:-nothing}"
+      echo "$hits" | sed 's/^/    /'
+      fail=1
+    fi
   done
   # the front ends' headers (cli/, python/) and, but in the applications' studies, the figures'
-  libs=$(sources "$room")
-  for h in $(cd cli && ls *.hpp *.hpp.in 2> /dev/null | sed 's/\.in$//'); do
-    hits=$(grep -rlF "#include \"$h\"" $libs || true)
-    [ -n "$hits" ] && { echo "$room/ includes the CLI's $h:"; echo "$hits" | sed 's/^/    /'; fail=1; }
-  done
-  for h in $(cd figures && ls *.hpp); do
-    hits=$(grep -rlF "#include \"$h\"" $libs | grep -vE '_(study|plots|records)[a-z_]*\.(cpp|hpp)$' || true)
-    [ -n "$hits" ] && { echo "$room/ includes the figures' $h outside a study:"; echo "$hits" | sed 's/^/    /'; fail=1; }
-  done
+  (cd cli && ls *.hpp *.hpp.in 2> /dev/null) | sed 's/\.in$//; s/.*/#include "&"/' > "$patterns"
+  hits=$(includes_of $libs)
+  [ -n "$hits" ] && { echo "$room/ includes headers of the CLI:"; echo "$hits" | sed 's/^/    /'; fail=1; }
+  (cd figures && ls *.hpp) | sed 's/.*/#include "&"/' > "$patterns"
+  hits=$(includes_of $libs | grep -vE '_(study|plots|records)[a-z_]*\.(cpp|hpp):' || true)
+  [ -n "$hits" ] && { echo "$room/ includes the figures' headers outside a study:"; echo "$hits" | sed 's/^/    /'; fail=1; }
 done
 # CMake links: a room's CMakeLists.txt names only the libraries below it
 declare -A library=([src]=core [analysis]=analysis [solver]=solver [diagnostics]=diagnostics
@@ -110,17 +111,14 @@ rm -f /tmp/mfstab_arch_shell.$$
 long_ok="src/mfstab/internal_force.hpp src/mfstab/internal_force.cpp python/mfstab_module.cpp
   tests/core/test_option_combinations.cpp cli/options.cpp"
 files=$(git ls-files '*.cpp' '*.hpp' 2> /dev/null || find $code tests -name '*.[ch]pp')
-long=0
-for f in $files; do
-  [ -f "$f" ] || continue
-  n=$(wc -l < "$f")
-  if [ "$n" -gt 400 ]; then
-    case " $(echo $long_ok) " in
-      *" $f "*) ;;
-      *) echo "$f: $n lines (at most 400)"; fail=1; long=$((long + 1)) ;;
-    esac
-  fi
-done
+while read -r n f; do
+  [ "$f" = total ] && continue
+  [ "$n" -le 400 ] && continue
+  case " $(echo $long_ok) " in
+    *" $f "*) ;;
+    *) echo "$f: $n lines (at most 400)"; fail=1 ;;
+  esac
+done < <(echo "$files" | xargs wc -l 2> /dev/null)
 
 [ "$fail" -eq 0 ] &&
   echo "architecture: $rows equation functions found; rooms depend only downwards; no shell; files short"

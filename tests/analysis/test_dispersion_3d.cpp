@@ -151,7 +151,8 @@ TEST_CASE("3 x 3 eigenvalues equal LAPACK's, Hermitian and general") {
 }
 
 TEST_CASE("3D spurious zero-energy modes: counted over the commensurate k of a periodic patch, "
-          "equal to the finite-body count") {
+          "equal to the finite-body count",
+          "[slow]") {
   // Nodal integration leaves the lattice's zone-boundary modes without energy; body-centre stress
   // points see some of them; the mapped tetrahedra see all.
   const Material mat = NeoHookean{1e6, 1e6};

@@ -156,7 +156,7 @@ TEST_CASE("the surface points' first-order shape functions reproduce every linea
 }
 
 TEST_CASE("the coarse quarter Taylor bar: energy balance, symmetry planes, plastic flow",
-          "[taylor]") {
+          "[taylor][slow]") {
   const std::string dir = temp_dir("short");
   const RunResult r = run(taylor(1.0e-5), dir);
   REQUIRE(r.status == RunResult::Status::finished);
@@ -189,7 +189,7 @@ TEST_CASE("the coarse quarter Taylor bar: energy balance, symmetry planes, plast
 }
 
 TEST_CASE("the quarter bar with mirror particles moves as the whole bar on its unfolded mesh",
-          "[taylor][mirror]") {
+          "[taylor][mirror][slow]") {
   // The whole bar on the quarter's mesh and its three mirror images, against the quarter with
   // mirror particles at its planes: the same step (the whole bar's own estimate is larger, it
   // has the antisymmetric modes too) and the same wall; after the impact and the onset of plastic
@@ -257,7 +257,7 @@ TEST_CASE("the quarter bar with mirror particles moves as the whole bar on its u
 }
 
 TEST_CASE("an interrupted Taylor bar resumes to bit-identical results (history in checkpoints)",
-          "[taylor]") {
+          "[taylor][slow]") {
   const std::string whole = temp_dir("whole"), part = temp_dir("part");
   // the half step of dt_safety 0.3 (wall of the same stiffness): enough steps for the progress
   // callback (every 64 steps) to stop the run halfway
