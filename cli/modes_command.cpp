@@ -4,12 +4,12 @@
 #include "options.hpp"
 #include "output.hpp"
 
+#include "mfstab/all_scene_kinds.hpp"
 #include "mfstab/finite_body.hpp"
 #include "mfstab/finite_body_problem.hpp"
-#include "mfstab/gmsh_reader.hpp"
+#include "mfstab/io/gmsh_reader.hpp"
 #include "mfstab/mode_output.hpp"
 #include "mfstab/modes_options.hpp"
-#include "mfstab/run.hpp"
 #include "mfstab/timing.hpp"
 
 #include <algorithm>
@@ -39,7 +39,7 @@ public:
     const FiniteBodyRequest& request = m.body;
     const ModesOptions& o = m.modes;
     const Material& material = request.material;
-    const FiniteBody body = make_finite_body(request);
+    const FiniteBody body = make_finite_body(request, all_scene_kinds());
     const DiscretisationSpec& spec = body.spec;
     const Configuration<2>& c = body.configuration;
     nlohmann::json j = provenance(invocation_.argc, invocation_.argv);

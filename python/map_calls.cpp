@@ -3,6 +3,7 @@
 #include "calls.hpp"
 
 #include "mfstab/analysis_options.hpp"
+#include "mfstab/map_job.hpp"
 #include "mfstab/method_options.hpp"
 #include "mfstab/stability_map.hpp"
 #include "mfstab/timing.hpp"
@@ -154,23 +155,11 @@ py::dict map(const py::kwargs& kw) {
   {
     py::gil_scoped_release free;
     const auto t0 = Clock::now();
-    const double rho0 = spec.density, tol = options.zero_tolerance;
-    StateFunction method, exact;
-    if (a.dim == 3) {
-      auto an = std::make_shared<const StateAnalyser<3>>(spec, mat, options);
-      method = in_plane([an](const Mat<3>& F) { return an->analyse(F); }, request.lambda3);
-      exact =
-          in_plane([mat, rho0, tol](const Mat<3>& F) { return exact_state<3>(mat, rho0, F, tol); },
-                   request.lambda3);
-    } else {
-      auto an = std::make_shared<const StateAnalyser<2>>(spec, mat, options);
-      method = [an](const Mat<2>& F) { return an->analyse(F); };
-      exact = [mat, rho0, tol](const Mat<2>& F) { return exact_state<2>(mat, rho0, F, tol); };
-    }
-    m = compute_map(request, method);
+    const MapStates states = map_states(spec, mat, options, request.lambda3); // the CLI's
+    m = compute_map(request, states.method);
     seconds = seconds_since(t0);
     if (compare) {
-      ex = compute_map(request, exact);
+      ex = compute_map(request, states.exact);
       area = misclassified_area(m, ex);
     }
   }

@@ -1,8 +1,9 @@
-// The Python module mfstab: the libraries (analysis, solver, twin) called from Python with the
-// CLI's options as keyword arguments (a dash becomes an underscore: --k-samples is k_samples;
-// moduli in MPa, rotation in degrees, as on the command line), NumPy arrays in and out. Each call
-// reads its keywords with the library's one reader of each option set (keyword_options.hpp), and
-// its signature (help(), inspect.signature) is made from the same readers.
+// The Python module mfstab: the libraries (analysis, solver, diagnostics, applications) called
+// from Python with the CLI's options as keyword arguments (a dash becomes an underscore:
+// --k-samples is k_samples; moduli in MPa, rotation in degrees, as on the command line), NumPy
+// arrays in and out. Each call reads its keywords with the library's one reader of each option
+// set (keyword_options.hpp), and its signature (help(), inspect.signature) is made from the same
+// readers.
 //
 //   import mfstab
 //   mfstab.point(kernel="eulerian", lambda1=1.1, lambda2=1.0)["verdict"]       # 'unstable'

@@ -1,6 +1,7 @@
 // modes(): the lowest modes of a finite particle model (mfstab modes).
 #include "calls.hpp"
 
+#include "mfstab/all_scene_kinds.hpp"
 #include "mfstab/finite_body.hpp"
 #include "mfstab/finite_body_problem.hpp"
 #include "mfstab/mode_output.hpp"
@@ -59,7 +60,7 @@ py::dict modes(const py::kwargs& kw) {
   require_one_body(o, request.body);
   request.body.sets = sets;
   const ModesOptions& mo = request.modes;
-  const FiniteBody body = make_finite_body(request.body);
+  const FiniteBody body = make_finite_body(request.body, all_scene_kinds());
   const Configuration<2>& c = body.configuration;
   ModesResult<2> r;
   {

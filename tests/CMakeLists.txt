@@ -1,37 +1,44 @@
 include(Catch)
+# One test program, its sources in folders mirroring the rooms: core (src/), analysis, solver,
+# diagnostics, applications, cli. The cases tagged [slow] (4 to 22 s each: the 3D finite-body
+# count, the coarse Taylor bar runs) carry the ctest label `slow`, as do the longer shell tests:
+# `ctest` runs everything (a few minutes), `ctest -LE slow` the rest.
 add_executable(mfstab_tests
   main.cpp
-  test_weight_function.cpp
-  test_material.cpp
-  test_kernel.cpp
-  test_neighbour_search.cpp
-  test_finite_element_mapping.cpp
-  test_internal_force.cpp
-  test_dispersion.cpp
-  test_option_combinations.cpp
-  test_dispersion_3d.cpp
-  test_solver.cpp
-  test_finite_body.cpp
-  test_gmsh_reader.cpp
-  test_did_you_mean.cpp
-  test_input_checks.cpp
-  test_atoms.cpp
-  test_audit.cpp
-  test_advisor.cpp
-  test_cauchy_born.cpp
-  test_lattice_phonons.cpp
-  test_lammps.cpp
-  test_bridging.cpp
-  test_j2_plasticity.cpp
-  test_taylor_bar.cpp
-  test_vtk_io.cpp
-  test_nanoplate.cpp
-  test_crack_rules.cpp
-  test_stabilisation.cpp
-  test_mirror_planes.cpp
-  test_option_readers.cpp
-  test_line_fit.cpp)
-target_link_libraries(mfstab_tests PRIVATE mfstab::analysis mfstab::solver mfstab::twin mfstab_cli Catch2::Catch2
+  core/test_weight_function.cpp
+  core/test_material.cpp
+  core/test_kernel.cpp
+  core/test_neighbour_search.cpp
+  core/test_finite_element_mapping.cpp
+  core/test_internal_force.cpp
+  core/test_option_combinations.cpp
+  core/test_gmsh_reader.cpp
+  core/test_atoms.cpp
+  core/test_cauchy_born.cpp
+  core/test_j2_plasticity.cpp
+  core/test_vtk_io.cpp
+  core/test_stabilisation.cpp
+  core/test_mirror_planes.cpp
+  core/test_process.cpp
+  core/test_line_fit.cpp
+  analysis/test_dispersion.cpp
+  analysis/test_dispersion_3d.cpp
+  analysis/test_finite_body.cpp
+  analysis/test_lattice_phonons.cpp
+  analysis/test_advisor.cpp
+  solver/test_solver.cpp
+  solver/test_input_checks.cpp
+  diagnostics/test_twin_check.cpp
+  diagnostics/test_audit.cpp
+  applications/test_lammps.cpp
+  applications/test_bridging.cpp
+  applications/test_taylor_bar.cpp
+  applications/test_nanoplate.cpp
+  applications/test_crack_rules.cpp
+  cli/test_did_you_mean.cpp
+  cli/test_option_readers.cpp)
+target_include_directories(mfstab_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(mfstab_tests PRIVATE mfstab::applications mfstab_cli Catch2::Catch2
                       mfstab_warnings)
 target_compile_definitions(mfstab_tests PRIVATE MFSTAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # Debian 12's OpenBLAS 0.3.21 crashes now and then in its AVX-512 zgemv kernel (inside
@@ -39,7 +46,10 @@ target_compile_definitions(mfstab_tests PRIVATE MFSTAB_SOURCE_DIR="${PROJECT_SOU
 # two concurrent `mfstab modes --lattice 10`, backtrace zgemv_n_SKYLAKEX <- zlatrd <- zhetrd; none
 # in 80 with OPENBLAS_NUM_THREADS=1, which OpenBLAS reads when it loads. Every test runs so.
 set(MFSTAB_TEST_ENVIRONMENT "OPENBLAS_NUM_THREADS=1")
-catch_discover_tests(mfstab_tests PROPERTIES ENVIRONMENT "${MFSTAB_TEST_ENVIRONMENT}")
+catch_discover_tests(mfstab_tests TEST_SPEC "~[slow]" PROPERTIES ENVIRONMENT
+                     "${MFSTAB_TEST_ENVIRONMENT}")
+catch_discover_tests(mfstab_tests TEST_SPEC "[slow]" TEST_LIST mfstab_slow_tests PROPERTIES
+                     ENVIRONMENT "${MFSTAB_TEST_ENVIRONMENT}" LABELS slow)
 
 add_test(NAME cli_behaviour COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli.sh $<TARGET_FILE:mfstab>)
 # Usage errors: exit code 2, the unknown name named, with the nearest known one.
@@ -62,6 +72,7 @@ add_test(NAME readme_commands
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_readme.sh ${PROJECT_SOURCE_DIR}/README.md
                  $<TARGET_FILE_DIR:mfstab>)
 set_tests_properties(readme_commands PROPERTIES TIMEOUT 300)
+add_test(NAME doc_numbers COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_doc_numbers.py ${PROJECT_SOURCE_DIR} --mfstab $<TARGET_FILE:mfstab>)
 # Pictures of any map (map --plot, compare --plot) and figure1's refusals.
 add_test(NAME cli_pictures COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_pictures.sh $<TARGET_FILE:mfstab>)
 set_tests_properties(cli_pictures PROPERTIES TIMEOUT 120)
@@ -81,9 +92,17 @@ set_tests_properties(report_in_chromium PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 1
 # The run's and the audit's frames read by VTK itself (python3-vtk9); skipped (77) without it.
 add_test(NAME vtk_files COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_vtk_files.sh $<TARGET_FILE:mfstab>)
 set_tests_properties(vtk_files PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
+# Programs started without a shell (LAMMPS, Gmsh): the injection case of issue 31, odd folder
+# names, a missing, failing or killed program. Skipped (77) without lmp or gmsh.
+add_test(NAME cli_processes
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_processes.sh $<TARGET_FILE:mfstab>)
+set_tests_properties(cli_processes PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 180)
 add_subdirectory(bench)
 add_test(NAME clang_format COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_format.sh ${PROJECT_SOURCE_DIR})
 add_test(NAME architecture COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_architecture.sh ${PROJECT_SOURCE_DIR})
+# the longer shell tests (a minute or more each on 2 busy cores)
+set_tests_properties(cli_behaviour cli_bad_inputs readme_commands install_consumer PROPERTIES
+                     LABELS slow)
 # every test of this folder added above (the Catch2 cases carry it through catch_discover_tests)
 get_property(mfstab_folder_tests DIRECTORY PROPERTY TESTS)
 set_tests_properties(${mfstab_folder_tests} PROPERTIES ENVIRONMENT "${MFSTAB_TEST_ENVIRONMENT}")
