@@ -108,8 +108,8 @@ fi
 rm -f /tmp/mfstab_arch_shell.$$
 
 # (5) files over 400 lines (headers included), but these, whose split is other work of issue 27
-long_ok="src/mfstab/internal_force.hpp src/mfstab/internal_force.cpp python/mfstab_module.cpp
-  tests/core/test_option_combinations.cpp cli/options.cpp"
+long_ok="src/mfstab/internal_force.hpp src/mfstab/internal_force.cpp
+  tests/core/test_option_combinations.cpp"
 files=$(git ls-files '*.cpp' '*.hpp' 2> /dev/null || find $code tests -name '*.[ch]pp')
 while read -r n f; do
   [ "$f" = total ] && continue
