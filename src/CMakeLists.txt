@@ -21,9 +21,14 @@ add_library(mfstab_core
   mfstab/atomic_plate.cpp
   mfstab/lammps_driver.cpp
   mfstab/j2_plasticity.cpp
-  mfstab/history_material.cpp)
+  mfstab/history_material.cpp
+  mfstab/numerics/gsl_status.cpp
+  mfstab/numerics/quadrature.cpp
+  mfstab/numerics/bessel.cpp
+  mfstab/numerics/bracketed_root.cpp
+  mfstab/numerics/bracketed_minimum.cpp)
 add_library(mfstab::core ALIAS mfstab_core)
 set_target_properties(mfstab_core PROPERTIES EXPORT_NAME core) # mfstab::core when installed
 target_include_directories(mfstab_core PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
                            $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(mfstab_core PUBLIC Eigen3::Eigen PRIVATE OpenMP::OpenMP_CXX $<BUILD_INTERFACE:mfstab_warnings>)
+target_link_libraries(mfstab_core PUBLIC Eigen3::Eigen PRIVATE OpenMP::OpenMP_CXX PkgConfig::GSL $<BUILD_INTERFACE:mfstab_warnings>)
