@@ -128,7 +128,8 @@ TEST_CASE("every option: the undeformed lattice is stress-free, never unstable, 
     }
     ++checked;
   }
-  CHECK(checked == 2 * 2 * 3 * 3 * 5); // (2 frames x 3 gradients - 1) x 2 x 2 x 3 weights x 3
+  // (2 frames x 3 gradients - 1) x 2 x 2 x the weights x 3 supports
+  CHECK(checked == int(2 * 2 * 3 * all_weight_kinds.size() * 5));
 }
 
 TEST_CASE("the Lagrangian closed form equals the general path for every option and state, and is "

@@ -10,7 +10,7 @@ TEST_CASE("weights are 1 at the centre and vanish with two derivatives at the su
   for (WeightKind k : all_weight_kinds) {
     INFO(to_string(k));
     CHECK(weight_value(k, 0.0) == Approx(1.0));
-    CHECK(weight_slope(k, 0.0) == Approx(0.0).margin(1e-14));
+    if (k != WeightKind::spiky) CHECK(weight_slope(k, 0.0) == Approx(0.0).margin(1e-14));
     CHECK(std::abs(weight_value(k, 1.0 - 1e-9)) < 1e-20);
     CHECK(std::abs(weight_slope(k, 1.0 - 1e-9)) < 1e-12);
     CHECK(std::abs(weight_curvature(k, 1.0 - 1e-6)) < 1e-4);
@@ -26,10 +26,16 @@ TEST_CASE("weight derivatives equal central differences of the value") {
       const double fd1 = (weight_value(k, q + e) - weight_value(k, q - e)) / (2 * e);
       const double fd2 =
           (weight_value(k, q + e) - 2 * weight_value(k, q) + weight_value(k, q - e)) / (e * e);
-      CHECK(weight_slope(k, q) == Approx(fd1).epsilon(1e-7));
+      CHECK(weight_slope(k, q) == Approx(fd1).epsilon(1e-7).margin(1e-11));
       CHECK(weight_curvature(k, q) == Approx(fd2).epsilon(1e-4).margin(1e-5));
       CHECK(weight_slope_over_q(k, q) * q == Approx(weight_slope(k, q)));
     }
+}
+
+TEST_CASE("the spiky kernel has its cusp at the centre, W'(0+) = -3, and W'/q = 0 there") {
+  CHECK(weight_slope(WeightKind::spiky, 0.0) == -3.0);
+  CHECK(weight_slope_over_q(WeightKind::spiky, 0.0) == 0.0);
+  CHECK(weight_curvature(WeightKind::spiky, 0.0) == 6.0);
 }
 
 TEST_CASE("the quartic spline is eq. (4) of the paper") {
@@ -40,7 +46,8 @@ TEST_CASE("the quartic spline is eq. (4) of the paper") {
 }
 
 TEST_CASE("unknown weight names are refused with the allowed list") {
-  CHECK_THROWS_WITH(weight_kind_from_string("gauss"),
-                    Catch::Contains("quartic, cubic, wendland-c2"));
+  CHECK_THROWS_WITH(
+      weight_kind_from_string("gauss"),
+      Catch::Contains("quartic, cubic, wendland-c2, wendland-c4, wendland-c6, spiky"));
   CHECK(weight_kind_from_string("wendland-c2") == WeightKind::wendland_c2);
 }

@@ -14,6 +14,12 @@ std::string to_string(WeightKind kind) {
     return "cubic";
   case WeightKind::wendland_c2:
     return "wendland-c2";
+  case WeightKind::wendland_c4:
+    return "wendland-c4";
+  case WeightKind::wendland_c6:
+    return "wendland-c6";
+  case WeightKind::spiky:
+    return "spiky";
   }
   return "?";
 }
@@ -22,10 +28,11 @@ WeightKind weight_kind_from_string(const std::string& name) {
   for (WeightKind k : all_weight_kinds)
     if (to_string(k) == name) return k;
   throw InvalidInput("unknown weight function '" + name +
-                     "': allowed are quartic, cubic, wendland-c2");
+                     "': allowed are quartic, cubic, wendland-c2, wendland-c4, wendland-c6, spiky");
 }
 
 double weight_slope(WeightKind kind, double q) {
+  if (kind == WeightKind::spiky) return q < 1.0 ? -3.0 * (1.0 - q) * (1.0 - q) : 0.0;
   return q * weight_slope_over_q(kind, q);
 }
 
@@ -41,6 +48,12 @@ double weight_curvature(WeightKind kind, double q) {
   }
   case WeightKind::wendland_c2: // W'' = -20 (1 - q)^2 (1 - 4q)
     return -20.0 * (1.0 - q) * (1.0 - q) * (1.0 - 4.0 * q);
+  case WeightKind::wendland_c4: // W'' = -56/3 (1 - q)^4 (1 + 4q - 35q^2)
+    return (-56.0 / 3.0) * std::pow(1.0 - q, 4) * (1.0 + q * (4.0 - 35.0 * q));
+  case WeightKind::wendland_c6: // W'' = -22 (1 - q)^6 (1 + 6q - 15q^2 - 160q^3)
+    return -22.0 * std::pow(1.0 - q, 6) * (1.0 + q * (6.0 - q * (15.0 + 160.0 * q)));
+  case WeightKind::spiky: // W'' = 6 (1 - q)
+    return 6.0 * (1.0 - q);
   }
   return 0.0;
 }
@@ -48,16 +61,19 @@ double weight_curvature(WeightKind kind, double q) {
 double weight_integral(WeightKind kind, int dim) {
   if (dim < 1 || dim > 3)
     throw InvalidInput("dimension " + std::to_string(dim) + ": allowed 1, 2, 3");
-  // 6-point Gauss-Legendre on [0, 1/2] and [1/2, 1]: exact for the pieces' W(q) q^2 (degree <= 7).
-  static const double node[6] = {-0.9324695142031521, -0.6612093864662645, -0.2386191860831969,
-                                 0.2386191860831969,  0.6612093864662645,  0.9324695142031521};
-  static const double weight[6] = {0.1713244923791704, 0.3607615730481386, 0.4679139345726910,
-                                   0.4679139345726910, 0.3607615730481386, 0.1713244923791704};
+  // 8-point Gauss-Legendre on [0, 1/2] and [1/2, 1]: exact for the pieces' W(q) q^2 (degree <= 13
+  // for Wendland C6; the rule integrates degree 15 exactly).
+  static const double node[4] = {0.1834346424956498, 0.5255324099163290, 0.7966664774136267,
+                                 0.9602898564975362};
+  static const double weight[4] = {0.3626837833783618, 0.3137066458778871, 0.2223810344533743,
+                                   0.1012285362903767};
   double integral = 0.0;
   for (int piece = 0; piece < 2; ++piece)
-    for (int g = 0; g < 6; ++g) {
-      const double q = 0.25 + 0.5 * piece + 0.25 * node[g];
-      integral += 0.25 * weight[g] * weight_value(kind, q) * std::pow(q, dim - 1);
+    for (int g = 0; g < 8; ++g) {
+      const double x = g < 4 ? -node[3 - g] : node[g - 4];
+      const double w = g < 4 ? weight[3 - g] : weight[g - 4];
+      const double q = 0.25 + 0.5 * piece + 0.25 * x;
+      integral += 0.25 * w * weight_value(kind, q) * std::pow(q, dim - 1);
     }
   const double pi = std::acos(-1.0);
   const double sphere = dim == 1 ? 2.0 : (dim == 2 ? 2.0 * pi : 4.0 * pi);
