@@ -22,6 +22,7 @@ add_library(mfstab_core
   mfstab/lammps_driver.cpp
   mfstab/j2_plasticity.cpp
   mfstab/history_material.cpp
+  mfstab/kernel_convention.cpp
   mfstab/numerics/gsl_status.cpp
   mfstab/numerics/quadrature.cpp
   mfstab/numerics/bessel.cpp
