@@ -30,7 +30,8 @@ add_executable(mfstab_tests
   test_stabilisation.cpp
   test_mirror_planes.cpp
   test_gsl_numerics.cpp
-  test_kernel_conventions.cpp)
+  test_kernel_conventions.cpp
+  test_radial_fourier.cpp)
 target_link_libraries(mfstab_tests PRIVATE mfstab::analysis mfstab::solver mfstab::twin mfstab_cli Catch2::Catch2
                       mfstab_warnings)
 target_compile_definitions(mfstab_tests PRIVATE MFSTAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
