@@ -11,7 +11,8 @@ add_library(mfstab_analysis
   mfstab/band_path.cpp
   mfstab/mode_output.cpp
   mfstab/lattice_phonons.cpp
-  mfstab/radial_fourier.cpp)
+  mfstab/radial_fourier.cpp
+  mfstab/kernel_report.cpp)
 add_library(mfstab::analysis ALIAS mfstab_analysis)
 set_target_properties(mfstab_analysis PROPERTIES EXPORT_NAME analysis) # mfstab::analysis when installed
 target_include_directories(mfstab_analysis PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>

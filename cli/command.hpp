@@ -48,6 +48,7 @@ std::unique_ptr<Command> add_nanoplate_mm_command(CLI::App& app, Invocation invo
 std::unique_ptr<Command> add_nanoplate_command(CLI::App& app, Invocation invocation);
 std::unique_ptr<Command> add_bridging_command(CLI::App& app, Invocation invocation);
 std::unique_ptr<Command> add_taylor_bar_command(CLI::App& app, Invocation invocation);
+std::unique_ptr<Command> add_kernel_command(CLI::App& app, Invocation invocation);
 
 /// "--output is required (a .csv file)" unless output is set.
 void require_output(const std::string& output);

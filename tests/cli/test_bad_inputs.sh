@@ -269,6 +269,20 @@ bad "inverted element 1" "${taylor[@]}" --set "mesh.file=\"$work/inverted.msh\""
 printf "${tets}5 0.3 0.3 0\n\$EndNodes\n\$Elements\n2\n1 4 2 0 1 1 2 3 4\n2 4 2 0 1 1 2 3 5\n\$EndElements\n" > "$work/flat.msh"
 bad "degenerate element 1" "${taylor[@]}" --set "mesh.file=\"$work/flat.msh\"" --set 'taylor.model="full"'
 
+# mfstab kernel (issue 25): the name, the convention, the support, a dimension the code lacks
+kernel=(kernel --output "$out/k.json")
+bad "unknown weight function 'gauss'" "${kernel[@]}" gauss
+bad "unknown kernel convention 'dualsphysics'" "${kernel[@]}" cubic --convention dualsphysics
+bad "--support = 0" "${kernel[@]}" cubic --support 0
+bad "--support = -2" "${kernel[@]}" cubic --support -2
+bad "--hdx = 0" "${kernel[@]}" cubic --convention pysph --hdx 0
+bad "--spacing = 0" "${kernel[@]}" cubic --spacing 0
+bad "--dimension = 4" "${kernel[@]}" cubic --dimension 4
+bad "Dim 1 not supported" "${kernel[@]}" wendland-c2 --convention pysph --dimension 1
+bad "2D and 3D only" "${kernel[@]}" spiky --convention lammps --dimension 1
+bad "sphinxsys has no such kernel" "${kernel[@]}" wendland-c6 --convention sphinxsys
+bad "--support excludes --hdx" "${kernel[@]}" cubic --support 2 --hdx 1
+
 echo "$cases bad inputs"
 if [ "$cases" -lt 60 ]; then echo "FAILED: fewer than 60 cases"; fail=1; fi
 exit "$fail"
