@@ -8,9 +8,15 @@ namespace mfstab::cli {
 
 namespace {
 
-const char* verdict(const SweglePrediction& p) {
+// "stable", "unstable" or "neutral" (W'' = 0 at the neighbour, or no neighbour in the support).
+const char* verdict_word(const SweglePrediction& p) {
+  if (p.curvature == 0.0) return "neutral";
+  return p.destabilising ? "unstable" : "stable";
+}
+
+std::string verdict(const SweglePrediction& p) {
   if (p.curvature == 0.0) return "neutral (W'' = 0 there)";
-  return p.destabilising ? "unstable (sigma W'' > 0)" : "stable (sigma W'' < 0)";
+  return std::string(verdict_word(p)) + (p.destabilising ? " (sigma W'' > 0)" : " (sigma W'' < 0)");
 }
 
 // W''(q) = d2W/dq2 at h = 1, q = r/h: C_d p''(u) / s^2, u = q / s.
@@ -116,8 +122,8 @@ nlohmann::json kernel_report_json(const KernelReport& r) {
                  {"neighbour_r_over_h", r.tension.q * s},
                  {"neighbour_r_over_support", r.tension.q},
                  {"curvature_at_neighbour_per_q2", curvature_in_q(r, r.tension.q)},
-                 {"tension", r.tension.destabilising ? "unstable" : "stable"},
-                 {"compression", r.compression.destabilising ? "unstable" : "stable"}};
+                 {"tension", verdict_word(r.tension)},
+                 {"compression", verdict_word(r.compression)}};
   const TransformMinimum& f = r.fourier;
   j["fourier"] = {{"transform_at_zero", f.transform_at_zero},
                   {"minimum", f.value},
