@@ -84,8 +84,6 @@ set_tests_properties(report_in_chromium PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 1
 # The run's and the audit's frames read by VTK itself (python3-vtk9); skipped (77) without it.
 add_test(NAME vtk_files COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_vtk_files.sh $<TARGET_FILE:mfstab>)
 set_tests_properties(vtk_files PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
-# mfstab kernel: its report, its JSON file, bad input refused (exit 2, no file).
-add_test(NAME cli_kernel COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_kernel_command.sh $<TARGET_FILE:mfstab>)
 add_subdirectory(bench)
 add_test(NAME clang_format COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_format.sh ${PROJECT_SOURCE_DIR})
 add_test(NAME architecture COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_architecture.sh ${PROJECT_SOURCE_DIR})

@@ -167,4 +167,26 @@ paper = [r for r in rows if '(paper)' in r['quantity']]
 coarse = [r for r in rows if r['quantity'] == 'Taylor bar final length (coarse)']
 sys.exit(0 if len(paper) == 1 and paper[0]['note'] == 'kept' and len(coarse) == 1 else 1)" "$work/tb/paper_numbers.json"
 
+# mfstab kernel: its report and its JSON file, written whole (its bad inputs: test_bad_inputs.sh)
+mkdir -p "$work/kernel"
+"$mfstab" kernel cubic --convention pysph --hdx 1.3 --output "$work/kernel/cubic.json" \
+  > "$work/cubic.txt" 2> "$work/stderr.txt"
+check "kernel cubic --convention pysph --hdx 1.3 exits 0" test $? -eq 0
+sed 's/^/    /' "$work/cubic.txt"
+check "the cubic spline's W'' changes sign at r/h = 2/3" grep -qF "r/h = 0.666666666667" "$work/cubic.txt"
+check "tension unstable at hdx = 1.3" grep -qF "tension: unstable" "$work/cubic.txt"
+check "only the JSON file in its folder (no temporary left)" \
+  test "$(ls "$work/kernel")" = "cubic.json"
+check "the JSON file parses and records the command line and the verdicts" /usr/bin/python3 -c "
+import json, sys
+j = json.load(open(sys.argv[1]))
+assert j['command_line'].endswith('--output ' + sys.argv[1]), j['command_line']
+assert j['convention']['name_in_code'] == 'CubicSpline'
+assert abs(j['h_over_dx'] - 1.3) < 1e-12 and abs(j['support_ratio'] - 2.6) < 1e-12
+assert abs(j['normalisation']['integral'] - 1) < 1e-12
+assert j['swegle']['tension'] == 'unstable' and j['swegle']['compression'] == 'stable'
+assert j['fourier']['negative'] is True  # the cubic spline's 2D transform has negative lobes
+" "$work/kernel/cubic.json"
+"$mfstab" kernel --help > "$work/help.txt"
+check "the help names the units and the conventions" grep -qF "R0/dx (dimensionless" "$work/help.txt"
 exit $fail
