@@ -20,11 +20,15 @@ add_executable(mfstab_tests
   core/test_stabilisation.cpp
   core/test_mirror_planes.cpp
   core/test_process.cpp
+  core/test_gsl_numerics.cpp
+  core/test_kernel_conventions.cpp
   analysis/test_dispersion.cpp
   analysis/test_dispersion_3d.cpp
   analysis/test_finite_body.cpp
   analysis/test_lattice_phonons.cpp
   analysis/test_advisor.cpp
+  analysis/test_radial_fourier.cpp
+  analysis/test_kernel_report.cpp
   solver/test_solver.cpp
   solver/test_input_checks.cpp
   diagnostics/test_twin_check.cpp
