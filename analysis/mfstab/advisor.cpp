@@ -88,6 +88,17 @@ std::vector<DiscretisationSpec> candidates(const AdviceRequest& r) {
               out.push_back(d);
             }
     }
+  if (out.empty()) { // every pair refused: only the Eulerian kernel with the SPH gradient is left
+    std::string kernels, gradients;
+    for (KernelFrame k : r.kernels)
+      kernels += (kernels.empty() ? "" : ",") + to_string(k);
+    for (GradientKind g : r.gradients)
+      gradients += (gradients.empty() ? "" : ",") + to_string(g);
+    throw InvalidInput("advise: kernels '" + kernels + "' with gradients '" + gradients +
+                       "' leave no candidate: the Eulerian kernel does not offer the sph "
+                       "gradient; allowed: add lagrangian to the kernels, or corrected or shepard "
+                       "to the gradients");
+  }
   return out;
 }
 

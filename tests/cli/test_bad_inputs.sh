@@ -146,8 +146,14 @@ bad "perturbation.amplitude = 10: allowed" "${patch[@]}" --set perturbation.ampl
 # a mesh whose nodes are all held: nothing can vibrate (was a bare LAPACK error)
 printf '$MeshFormat\n2.2 0 8\n$EndMeshFormat\n$Nodes\n4\n1 0 0 0\n2 0.001 0 0\n3 0.001 0.001 0\n4 0 0.001 0\n$EndNodes\n$Elements\n2\n1 2 2 0 1 1 2 3\n2 2 2 0 1 1 3 4\n$EndElements\n' > "$work/square.msh"
 bad "no free unknowns" modes --mesh "$work/square.msh" --fix boundary --output "$out/modes"
-# advise: an empty candidate set, a non-positive stretch, a run folder without frames, two ranges
+# advise: an empty candidate set (an empty list, or only refused pairs), a non-positive stretch,
+# a run folder without frames, two ranges
 bad "--kernels = ',': the candidate set is empty" advise --lambda1 1:1.1:2 --kernels , --output-dir "$out/adv"
+# the Eulerian kernel refuses the sph gradient, so these two lists leave no candidate (was a crash)
+bad "kernels 'eulerian' with gradients 'sph' leave no candidate" advise --lambda1 1:1.1:2 \
+  --kernels eulerian --gradients sph --output-dir "$out/adv"
+bad "allowed: add lagrangian to the kernels" advise --lambda1 1:1.1:2 --kernels eulerian \
+  --gradients sph,sph --output-dir "$out/adv"
 bad "--lambda1 lower end -1" advise --lambda1 -1:1:3 --output-dir "$out/adv"
 bad "expected F11,F12,F21,F22" advise --states 1,0,0 --output-dir "$out/adv"
 bad "det F = -1" advise --states=-1,0,0,1 --output-dir "$out/adv"
