@@ -250,6 +250,34 @@ std::string speed_accuracy_csv(const TaylorBarStudyOptions& o, const nlohmann::j
   return csv;
 }
 
+// runs.json: this invocation's runs and, kept from <dir>/runs.json, those of other tags (the --full
+// job's paper and fine bars), ordered coarse, paper, fine and by tag within one resolution, so that
+// the main job's coarse runs leave the committed paper and fine records as they are.
+nlohmann::json merged_runs(const TaylorBarStudyOptions& o, const nlohmann::json& runs) {
+  nlohmann::json all = runs;
+  std::ifstream in(o.dir + "/runs.json");
+  nlohmann::json old;
+  if (in) try {
+      in >> old;
+    } catch (const nlohmann::json::exception&) {
+      old = nlohmann::json(); // unreadable: written afresh
+    }
+  auto tag = [](const nlohmann::json& r) { return r.value("tag", std::string()); };
+  if (old.is_array())
+    for (const nlohmann::json& r : old)
+      if (r.is_object() && std::none_of(runs.begin(), runs.end(),
+                                        [&](const nlohmann::json& n) { return tag(n) == tag(r); }))
+        all.push_back(r);
+  auto rank = [&](const nlohmann::json& r) {
+    const std::string t = tag(r), res = t.substr(0, t.find('_'));
+    return std::make_pair(res == "coarse" ? 0 : res == "paper" ? 1 : res == "fine" ? 2 : 3, t);
+  };
+  std::vector<nlohmann::json> v(all.begin(), all.end());
+  std::stable_sort(v.begin(), v.end(),
+                   [&](const auto& a, const auto& b) { return rank(a) < rank(b); });
+  return nlohmann::json(v);
+}
+
 } // namespace
 
 TaylorBarStudy run_taylor_bar_study(const TaylorBarStudyOptions& o) {
@@ -276,7 +304,7 @@ TaylorBarStudy run_taylor_bar_study(const TaylorBarStudyOptions& o) {
                                      "initial kinetic energy 239.8 J from rho pi R^2 L v^2 / 2"},
                           {"rows", all}};
   write_file_atomically(o.dir + "/paper_numbers.json", table.dump(2) + "\n");
-  write_file_atomically(o.dir + "/runs.json", runs.dump(2) + "\n");
+  write_file_atomically(o.dir + "/runs.json", merged_runs(o, runs).dump(2) + "\n");
   write_file_atomically(o.dir + "/speed_accuracy.csv", speed_accuracy_csv(o, runs));
   figures::plot_taylor_speed_accuracy(o.dir + "/speed_accuracy.csv", o.dir + "/speed_accuracy");
   return TaylorBarStudy{o.dir};
