@@ -6,14 +6,26 @@
 #   bash scripts/figures.sh --full   also the long studies: the Taylor bar at the paper's
 #                                    resolution and the 86,940-atom nanoplate, LAMMPS beside the
 #                                    meshfree models (an hour)
+#   ... --update-reference           also replace the committed timings (wall times, speed-ups, the
+#                                    speed chart) with this run's
+# The committed files under figures/ change only where a result changes: the date and git revision
+# of this run and its timings go to the run record figures/run_record/ (not committed; run/ holds
+# this run's own version of every file it rewrote, paper_table.md this run's table with its
+# timings), and the committed timings are the reference, replaced only with --update-reference
+# (scripts/publish_figures.py).
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 full=0
-case "${1:-}" in
-  "") ;;
-  --full) full=1 ;;
-  *) echo "usage: bash scripts/figures.sh [--full]" >&2; exit 2 ;;
-esac
+publish=()
+for arg in "$@"; do
+  case "$arg" in
+    --full) full=1 ;;
+    --update-reference) publish=(--update-reference) ;;
+    *) echo "usage: bash scripts/figures.sh [--full] [--update-reference]" >&2; exit 2 ;;
+  esac
+done
+record=figures/run_record
+/usr/bin/python3 scripts/publish_figures.py keep figures "$record"
 m=./build/cli/mfstab
 export OPENBLAS_NUM_THREADS=1 # see the README's Limits (OpenBLAS 0.3.21 on this kind of machine)
 step() { echo; echo "== $* ($(date -u +%H:%M:%S))"; }
@@ -41,6 +53,9 @@ else
     --paper-numbers figures/nanoplate/paper_numbers.json --work-dir build/nanoplate_quick
 fi
 step "The paper's numbers beside ours"
-"$m" paper-table --input-dir figures --output figures/paper_table.md
+"$m" paper-table --input-dir figures --output "$record/paper_table.md"
+step "The committed figures: results of this run, the reference's timings"
+/usr/bin/python3 scripts/publish_figures.py publish figures "$record" "${publish[@]}"
+"$m" paper-table --input-dir figures --output figures/paper_table.md > /dev/null
 echo
 echo "figures: done in $((SECONDS - t0)) s"

@@ -212,6 +212,12 @@ nlohmann::json merged_rows(const TaylorBarStudyOptions& o, const nlohmann::json&
   return all;
 }
 
+// The order of runs in runs.json and speed_accuracy.csv: coarse, paper, fine, then by tag.
+std::pair<int, std::string> tag_rank(const std::string& tag) {
+  const std::string res = tag.substr(0, tag.find('_'));
+  return {res == "coarse" ? 0 : res == "paper" ? 1 : res == "fine" ? 2 : 3, tag};
+}
+
 // speed_accuracy.csv, the data of the speed-accuracy chart: errors against DYNA3D and the time
 // each run took; the rows of earlier invocations (other resolutions and models) are kept, a run of
 // the same tag replaces its row.
@@ -232,21 +238,25 @@ std::string speed_accuracy_csv(const TaylorBarStudyOptions& o, const nlohmann::j
         if (!replaced && !line.empty()) kept.push_back(line);
       }
   }
-  std::string csv = header + "\n";
-  for (const std::string& line : kept)
-    csv += line + "\n";
   for (const nlohmann::json& r : runs) {
     const auto& t = r["taylor_bar"];
     const auto& m = r["taylor_bar_model"];
-    csv += r["tag"].get<std::string>() + "," + r["status"].get<std::string>() + "," +
-           std::to_string(m["particles"].get<long>()) + "," +
-           std::to_string(m["quadrature_points"].get<long>()) + "," +
-           std::to_string(r["steps"].get<long>()) + "," +
-           fmt(r["timing"]["wall_s_this_session"].get<double>()) + "," +
-           fmt(r["timing"]["particle_steps_per_s"].get<double>()) + "," +
-           fmt(t["final_length_mm"].get<double>() / dyna_length - 1.0) + "," +
-           fmt(t["impact_face_radius_mm"].get<double>() / dyna_radius - 1.0) + "\n";
+    kept.push_back(r["tag"].get<std::string>() + "," + r["status"].get<std::string>() + "," +
+                   std::to_string(m["particles"].get<long>()) + "," +
+                   std::to_string(m["quadrature_points"].get<long>()) + "," +
+                   std::to_string(r["steps"].get<long>()) + "," +
+                   fmt(r["timing"]["wall_s_this_session"].get<double>()) + "," +
+                   fmt(r["timing"]["particle_steps_per_s"].get<double>()) + "," +
+                   fmt(t["final_length_mm"].get<double>() / dyna_length - 1.0) + "," +
+                   fmt(t["impact_face_radius_mm"].get<double>() / dyna_radius - 1.0));
   }
+  auto line_rank = [](const std::string& line) { return tag_rank(line.substr(0, line.find(','))); };
+  std::stable_sort(kept.begin(), kept.end(), [&](const std::string& a, const std::string& b) {
+    return line_rank(a) < line_rank(b);
+  });
+  std::string csv = header + "\n";
+  for (const std::string& line : kept)
+    csv += line + "\n";
   return csv;
 }
 
@@ -268,13 +278,10 @@ nlohmann::json merged_runs(const TaylorBarStudyOptions& o, const nlohmann::json&
       if (r.is_object() && std::none_of(runs.begin(), runs.end(),
                                         [&](const nlohmann::json& n) { return tag(n) == tag(r); }))
         all.push_back(r);
-  auto rank = [&](const nlohmann::json& r) {
-    const std::string t = tag(r), res = t.substr(0, t.find('_'));
-    return std::make_pair(res == "coarse" ? 0 : res == "paper" ? 1 : res == "fine" ? 2 : 3, t);
-  };
   std::vector<nlohmann::json> v(all.begin(), all.end());
-  std::stable_sort(v.begin(), v.end(),
-                   [&](const auto& a, const auto& b) { return rank(a) < rank(b); });
+  std::stable_sort(v.begin(), v.end(), [&](const auto& a, const auto& b) {
+    return tag_rank(tag(a)) < tag_rank(tag(b));
+  });
   return nlohmann::json(v);
 }
 
