@@ -4,6 +4,7 @@
 #include "output.hpp"
 
 #include <iostream>
+#include <numeric>
 
 namespace mfstab::cli {
 
@@ -32,6 +33,12 @@ public:
     j["created_utc"] = p["created_utc"];
     j["merged_from"] = tiles_;
     j["grid"]["threads"] = threads_;
+    // the map's computing time is the tiles' together (tile 0's alone would understate it)
+    j.erase("seconds");
+    if (!t.tile_seconds.empty()) {
+      j["seconds"] = std::accumulate(t.tile_seconds.begin(), t.tile_seconds.end(), 0.0);
+      j["tile_seconds"] = t.tile_seconds;
+    }
     finish_joined_map(t.map, t.csv, t.spec, t.material, t.options, j, output_);
     std::cout << "merge: " << t.count << " tiles, " << t.map.states.size() << " states, "
               << t.map.boundary.size() << " boundary segments; wrote " << output_ << ", "

@@ -23,6 +23,7 @@ TIMING_KEYS = {
     "analysis_s", "cost_measurement_s",  # advice.json
     "wall_s",  # charts: pareto_boundary.json references
     "cpu_s",  # charts: pareto_*.json cheapest_reaching_target
+    "tile_seconds",  # merge sidecar: each tile's seconds (its "seconds" is their sum)
     # summary.json "timing" and audit.json "timing" objects (and taylor-bar runs.json)
     "wall_s_this_session", "integration_s", "output_s", "particle_steps_per_s", "run_wall_s",
     "read_s", "cache_s", "write_s", "total_s",

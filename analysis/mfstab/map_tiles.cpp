@@ -66,6 +66,7 @@ double finish_joined_map(StabilityMap& map, const std::string& csv, const Discre
   locate_boundary(map, states.method);
   const StabilityMap exact = compute_map(map.request, states.exact);
   const double area = misclassified_area(map, exact);
+  if (!sidecar.contains("columns")) sidecar["columns"] = map_columns(map.request);
   sidecar["misclassified_area_vs_exact"] = area;
   sidecar["outputs"] = {{"states", output}, {"boundary", boundary_path(output)}};
   sidecar["verdict_counts"] = verdict_counts(map);
@@ -177,6 +178,10 @@ JoinedTiles join_tiles(const std::vector<std::string>& paths, int threads,
         throw InvalidInput("tile '" + t.csv + "' differs from tile 0 in '" + key + "'");
   }
   out.count = count;
+  for (const Tile& t : tiles)
+    if (t.sidecar.contains("seconds") && t.sidecar["seconds"].is_number())
+      out.tile_seconds.push_back(t.sidecar["seconds"].get<double>());
+  if (out.tile_seconds.size() != tiles.size()) out.tile_seconds.clear();
   out.spec = record(first, "discretisation", first_json, read.spec);
   out.material = record(first, "material", first_json, read.material);
   out.options = record(first, "analysis", first_json, read.options);

@@ -46,6 +46,8 @@ struct JoinedTiles {
   std::string csv;
   StabilityMap map; // request and verdicts of every state; no boundary yet
   nlohmann::json first_sidecar;
+  std::vector<double>
+      tile_seconds; // each tile's "seconds" (s), in tile order; empty if one lacks it
   DiscretisationSpec spec;
   Material material;
   StabilityOptions options;

@@ -68,6 +68,21 @@ check "merged tiles equal the untiled map" cmp -s "$work/whole.csv" "$work/merge
 check "merged boundary equals the untiled boundary" cmp -s "$work/whole_boundary.csv" "$work/merged_boundary.csv"
 "$mfstab" merge "$work/tile0.csv" "$work/tile1.csv" --output "$work/bad.csv" 2> "$work/err.txt"
 check "a missing tile is refused" grep -q "got 2 tiles of a map split into 3" "$work/err.txt"
+# sidecar_agrees <what> <python condition on w (whole), m (this map) and t (the tiles' sidecars)>
+sidecar_agrees() {
+  local what="$1" condition="$2" map="$3"
+  check "$what" /usr/bin/python3 -c "
+import json, sys
+w, m = (json.load(open(f + '.json')) for f in ('$work/whole.csv', '$map'))
+t = [json.load(open('$work/tile%d.csv.json' % i)) for i in range(3)]
+header = open('$work/whole.csv').readline().strip().split(',')
+sys.exit(0 if $condition else 1)"
+}
+sidecar_agrees "the merged sidecar names the columns as the serial one does" \
+  "m['columns'] == w['columns'] and [c['name'] for c in m['columns']] == header" "$work/merged.csv"
+sidecar_agrees "... its seconds are the tiles' sum, each tile's listed" \
+  "m['tile_seconds'] == [x['seconds'] for x in t] and
+   abs(m['seconds'] - sum(x['seconds'] for x in t)) <= 1e-12 * m['seconds']" "$work/merged.csv"
 "$mfstab" map --tile 3/3 --output "$work/bad.csv" 2> "$work/err.txt"
 check "a bad tile index is refused with the rule" grep -q "need 0 <= i < n" "$work/err.txt"
 
@@ -77,6 +92,8 @@ mpirun --allow-run-as-root --oversubscribe -np 2 "$mpi" map "${targs[@]}" --thre
 check "mfstab-mpi on 2 processes exits 0" test $? -eq 0
 check "the MPI map equals the serial map" cmp -s "$work/whole.csv" "$work/mpi.csv"
 check "the MPI boundary equals the serial boundary" cmp -s "$work/whole_boundary.csv" "$work/mpi_boundary.csv"
+sidecar_agrees "the MPI sidecar names the columns as the serial one does" \
+  "m['columns'] == w['columns']" "$work/mpi.csv"
 
 mesh="$(dirname "$0")/../../analysis/meshes/plate_with_hole.msh"
 "$mfstab" modes --mesh "$mesh" --output "$work/modes" > "$work/modes.txt"
