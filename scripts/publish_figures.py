@@ -56,7 +56,8 @@ def written_files(figures, record):
         files |= {pathlib.Path(p) for p in out.split("\0") if p}
     except (OSError, subprocess.CalledProcessError):
         pass
-    return sorted(f for f in files if (figures / f).is_file() and record not in (figures / f).parents)
+    return sorted(f for f in files
+                  if (figures / f).is_file() and record not in (figures / f).parents)
 
 
 def is_timing_quantity(row):
@@ -194,7 +195,9 @@ def publish(figures, record, update):
 
 
 def main(argv):
-    if len(argv) < 4 or argv[1] not in ("keep", "publish") or argv[4:] not in ([], ["--update-reference"]):
+    flags = argv[4:]
+    if len(argv) < 4 or argv[1] not in ("keep", "publish") or flags not in (
+            [], ["--update-reference"]):
         print(__doc__.split("\n\n")[1], file=sys.stderr)
         return 2
     figures, record = pathlib.Path(argv[2]).resolve(), pathlib.Path(argv[3]).resolve()

@@ -70,6 +70,10 @@ add_test(NAME readme_commands
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_readme.sh ${PROJECT_SOURCE_DIR}/README.md
                  $<TARGET_FILE_DIR:mfstab>)
 set_tests_properties(readme_commands PROPERTIES TIMEOUT 300)
+# The main job's publishing: committed figures change only where a result changes.
+add_test(NAME publish_figures
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_publish_figures.py
+                 ${PROJECT_SOURCE_DIR})
 add_test(NAME doc_numbers COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_doc_numbers.py ${PROJECT_SOURCE_DIR} --mfstab $<TARGET_FILE:mfstab>)
 # Pictures of any map (map --plot, compare --plot) and figure1's refusals.
 add_test(NAME cli_pictures COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_pictures.sh $<TARGET_FILE:mfstab>)
