@@ -9,6 +9,7 @@
 #include "mfstab/chain_coupling.hpp"
 #include "mfstab/finite_body.hpp"
 #include "mfstab/finite_body_problem.hpp"
+#include "mfstab/kernel_convention.hpp"
 #include "mfstab/scene_settings.hpp"
 
 #include <catch2/catch.hpp>
@@ -324,6 +325,7 @@ TEST_CASE("every enum's name table round-trips and its parser lists every name",
   check_names<ConstraintFunctions>();
   check_names<VtkFormat>();
   check_names<FailOn>();
+  check_names<KernelCode>();
   // a name with a note: the note is shown, the name alone is parsed
   CHECK(allowed_names<Arrangement>() == "centre, triangles (2D), tetrahedra (3D)");
   CHECK(parse_enum<Arrangement>("triangles", "x") == Arrangement::triangles);
