@@ -21,7 +21,10 @@ add_library(mfstab_core
   mfstab/atomic_plate.cpp
   mfstab/lammps_driver.cpp
   mfstab/j2_plasticity.cpp
-  mfstab/history_material.cpp)
+  mfstab/history_material.cpp
+  mfstab/sph_kernel.cpp
+  mfstab/ulsph_settings.cpp
+  mfstab/ulsph_patch.cpp)
 add_library(mfstab::core ALIAS mfstab_core)
 set_target_properties(mfstab_core PROPERTIES EXPORT_NAME core) # mfstab::core when installed
 target_include_directories(mfstab_core PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
