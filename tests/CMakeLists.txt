@@ -28,7 +28,11 @@ add_executable(mfstab_tests
   test_nanoplate.cpp
   test_crack_rules.cpp
   test_stabilisation.cpp
-  test_mirror_planes.cpp)
+  test_mirror_planes.cpp
+  test_ulsph_rates.cpp
+  test_ulsph_pysph_reference.cpp
+  test_ulsph_analysis.cpp
+  pysph/ulsph_harness.cpp)
 target_link_libraries(mfstab_tests PRIVATE mfstab::analysis mfstab::solver mfstab::twin mfstab_cli Catch2::Catch2
                       mfstab_warnings)
 target_compile_definitions(mfstab_tests PRIVATE MFSTAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -80,6 +84,9 @@ set_tests_properties(report_in_chromium PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 1
 # The run's and the audit's frames read by VTK itself (python3-vtk9); skipped (77) without it.
 add_test(NAME vtk_files COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_vtk_files.sh $<TARGET_FILE:mfstab>)
 set_tests_properties(vtk_files PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
+# mfstab's prediction for a setting of tests/pysph/periodic_patch.py, as JSON.
+add_executable(ulsph_prediction pysph/ulsph_prediction.cpp pysph/ulsph_harness.cpp)
+target_link_libraries(ulsph_prediction PRIVATE mfstab::analysis nlohmann_json::nlohmann_json mfstab_warnings)
 add_subdirectory(bench)
 add_test(NAME clang_format COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_format.sh ${PROJECT_SOURCE_DIR})
 add_test(NAME architecture COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_architecture.sh ${PROJECT_SOURCE_DIR})
