@@ -25,7 +25,9 @@ add_library(mfstab_solver
   mfstab/quasi_static.cpp
   mfstab/nanoplate_scene.cpp
   mfstab/nanoplate_comparison.cpp
-  mfstab/run.cpp)
+  mfstab/run.cpp
+  mfstab/rate_integrators.cpp
+  mfstab/ulsph_system.cpp)
 add_library(mfstab::solver ALIAS mfstab_solver)
 set_target_properties(mfstab_solver PROPERTIES EXPORT_NAME solver) # mfstab::solver when installed
 target_include_directories(mfstab_solver PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>

@@ -32,6 +32,7 @@ add_executable(mfstab_tests
   test_ulsph_rates.cpp
   test_ulsph_pysph_reference.cpp
   test_ulsph_analysis.cpp
+  test_ulsph_dynamics.cpp
   pysph/ulsph_harness.cpp)
 target_link_libraries(mfstab_tests PRIVATE mfstab::analysis mfstab::solver mfstab::twin mfstab_cli Catch2::Catch2
                       mfstab_warnings)

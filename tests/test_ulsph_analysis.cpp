@@ -2,9 +2,10 @@
 // its rate function, against independent results:
 //   - the Bloch blocks reproduce the whole periodic patch's spectrum (AD of every particle);
 //   - long waves travel at beta c_L and beta c_T, the linearised Hooke + EOS speeds scaled by the
-//     lattice sum beta = sum_b V_b |W'(r_b)| x_b^2 / r_b of the uncorrected gradient (derived below);
-//   - at the zone boundary the roots equal SCHEME.md section 10's closed form (written here from its
-//     equations with the kernel's W, W', W''), and the pattern linearisation of the switched
+//     lattice sum beta = sum_b V_b |W'(r_b)| x_b^2 / r_b of the uncorrected gradient (derived
+//     below);
+//   - at the zone boundary the roots equal SCHEME.md section 10's closed form (written here from
+//     its equations with the kernel's W, W', W''), and the pattern linearisation of the switched
 //     viscosity equals half the always-on one there;
 //   - artificial viscosity never cures a tension instability: a positive root remains for every
 //     alpha of a sweep, and equals (-C + sqrt(C^2 + 4 Gamma M)) / 2 at (pi, 0);

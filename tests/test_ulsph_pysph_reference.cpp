@@ -2,13 +2,14 @@
 // (tests/pysph/results.json, made by tests/pysph/run_study.py with Debian's PySPH 1.0b1: 15 cases,
 // tension and compression, eps 0 and 0.3, viscosity on and off, XSPH off, WendlandQuintic,
 // hdx 1.5, the stock ghost groups; four zone-boundary modes each). Per mode:
-//   - mfstab's Re(lambda) and |Im(lambda)| equal PySPH's linearised right-hand side's ("linearised",
-//     eigenvalues of the Jacobian of PySPH's own evaluations) to 1e-6 (relative, or absolute in
-//     c_L/dx below 1e-3), and the harness's closed form ("spec") to the same;
+//   - mfstab's Re(lambda) and |Im(lambda)| equal PySPH's linearised right-hand side's
+//     ("linearised", eigenvalues of the Jacobian of PySPH's own evaluations) to 1e-6 (relative, or
+//     absolute in c_L/dx below 1e-3), and the harness's closed form ("spec") to the same;
 //   - mfstab's EPEC rate at the run's dt agrees with PySPH's integrated EPEC run ("integrated")
 //     within 10 % where either grows or decays faster than the harness's threshold (1e-4 c_L/dx),
 //     and both stay below the threshold otherwise (issue 25's acceptance).
-// The switched viscosity is linearised on each mode's own approaching pairs (exact for these modes).
+// The switched viscosity is linearised on each mode's own approaching pairs (exact for these
+// modes).
 #include "pysph/ulsph_harness.hpp"
 
 #include <catch2/catch.hpp>

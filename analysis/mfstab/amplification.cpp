@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include <lapacke.h>
+
 namespace mfstab {
 
 ComplexDynMat epec_amplification(const ComplexDynMat& J, double dt) {
@@ -78,10 +80,35 @@ double epec_radius(const std::vector<std::complex<double>>& roots, double dt) {
 
 } // namespace
 
+namespace {
+
+// D^-1 J D with LAPACK's diagonal balancing D (zgebal, scaling only): the same roots, and, since
+// the leapfrog step treats each unknown alone, the same rho(G). J's units (m, m/s, kg/m^3, Pa) span
+// fifteen decades; unbalanced, the leapfrog G's cluster of eigenvalues at 1 (the rest roots) is
+// resolved only to ~1e-8, the amplification tolerance.
+ComplexDynMat balanced(const ComplexDynMat& J) {
+  ComplexDynMat B = J;
+  const lapack_int n = static_cast<lapack_int>(J.rows());
+  lapack_int lo = 0, hi = 0;
+  std::vector<double> scale(n);
+  const lapack_int info =
+      LAPACKE_zgebal(LAPACK_COL_MAJOR, 'S', n, reinterpret_cast<lapack_complex_double*>(B.data()),
+                     n, &lo, &hi, scale.data());
+  if (info != 0) return J;
+  return B;
+}
+
+double leapfrog_radius(const ComplexDynMat& J, const std::vector<bool>& kicked, double dt,
+                       VelocityEstimate estimate) {
+  return spectral_radius(leapfrog_amplification(J, kicked, dt, estimate));
+}
+
+} // namespace
+
 double step_spectral_radius(const ComplexDynMat& J, const std::vector<bool>& kicked, double dt,
                             RateIntegrator integrator, VelocityEstimate estimate) {
   if (integrator == RateIntegrator::epec) return epec_radius(lapack_eigenvalues(J, false), dt);
-  return spectral_radius(leapfrog_amplification(J, kicked, dt, estimate));
+  return leapfrog_radius(balanced(J), kicked, dt, estimate);
 }
 
 template <int dim>
@@ -95,7 +122,7 @@ TimeStepLimit<dim> critical_time_step(const BlochOperator<dim>& op,
   std::vector<std::vector<std::complex<double>>> roots;
   TimeStepLimit<dim> out;
   for (const Vec<dim>& xi : samples) {
-    J.push_back(bloch_matrix(op, xi));
+    J.push_back(balanced(bloch_matrix(op, xi)));
     roots.push_back(lapack_eigenvalues(J.back(), false));
     for (const std::complex<double>& l : roots.back())
       out.max_abs_lambda = std::max(out.max_abs_lambda, std::abs(l));
@@ -112,10 +139,24 @@ TimeStepLimit<dim> critical_time_step(const BlochOperator<dim>& op,
     return -1;
   };
   if (!(out.max_abs_lambda > 0.0)) throw InvalidInput("critical time step: J(k) vanishes");
-  double lo = 1e-3 / out.max_abs_lambda;
+  // no dt helps a growing root, nor EPEC an undamped oscillation (|g|^2 = 1 + (omega dt)^4 / 4);
+  // roots below 1e-8 max|lambda| are rest roots, zero to round-off
+  const double small = 1e-8;
+  for (std::size_t s = 0; s < samples.size(); ++s)
+    for (const std::complex<double>& l : roots[s]) {
+      if (!(std::abs(l) > small * out.max_abs_lambda)) continue;
+      const bool grows = l.real() > small * std::abs(l);
+      const bool undamped = l.real() >= -small * std::abs(l) && std::abs(l.imag()) > 0.0;
+      if (grows || (options.integrator == RateIntegrator::epec && undamped)) {
+        out.unstable_for_every_dt = true;
+        out.xi_critical = samples[s];
+        return out;
+      }
+    }
+  double lo = 1e-6 / out.max_abs_lambda;
   out.smallest_dt_tried = lo;
   int bad = exceeding(lo);
-  if (bad >= 0) {
+  if (bad >= 0) { // damped so weakly that even this step exceeds the tolerance
     out.unstable_for_every_dt = true;
     out.xi_critical = samples[bad];
     return out;
@@ -123,7 +164,7 @@ TimeStepLimit<dim> critical_time_step(const BlochOperator<dim>& op,
   double hi = lo;
   while (bad < 0) {
     lo = hi;
-    hi *= 1.02;
+    hi *= hi * out.max_abs_lambda < 1e-2 ? 2.0 : 1.02;
     if (hi * out.max_abs_lambda > 1e3)
       throw InvalidInput("critical time step: stable beyond dt = 1e3 / max|lambda|");
     bad = exceeding(hi);

@@ -11,10 +11,12 @@
 //
 // The critical time step is the largest dt below which the spectral radius rho(G) <= 1 + tolerance
 // at every sampled wave vector (tolerance 1e-8 per step by default: round-off, and growth below
-// e^0.01 over a million steps). It is found by a geometric scan in dt (factor 1.02 from
-// 1e-3 / max|lambda|) and bisection of the first crossing to a relative 1e-7. A state that grows
-// under the semi-discrete system (Re(lambda) > 0, rate_stability.hpp) has no critical step; EPEC
-// without damping has none either (reported as unstable_for_every_dt).
+// e^0.01 over a million steps). It is found by a geometric scan in dt (factor 2 up to
+// 1e-2 / max|lambda|, then 1.02, from 1e-6 / max|lambda|) and bisection of the first crossing to a
+// relative 1e-7. No step exists (unstable_for_every_dt) when a root grows (Re(lambda) > 1e-8
+// |lambda|: the semi-discrete instability, rate_stability.hpp), or for EPEC when a root is an
+// undamped oscillation (Re(lambda) >= -1e-8 |lambda|, Im(lambda) != 0); roots below 1e-8
+// max|lambda| are the rest roots, zero to round-off, and left out of both tests.
 #pragma once
 
 #include "mfstab/rate_integration.hpp"
