@@ -208,9 +208,11 @@ TEST_CASE("ULSPH twin: the solver's growth of a seeded mode is the analysis' pre
     Vec<2> xi, g; // g = 0: the fastest root of the always-on analysis at xi
   };
   for (const Case& c :
-       {Case{1.05, 0.0, 0.0, ViscositySwitch::approaching, {1, 0}, {1, 0}},  // grows
-        Case{1.05, 0.3, 1.0, ViscositySwitch::approaching, {1, 0}, {1, 0}},  // damped, switched
-        Case{1.05, 0.3, 1.0, ViscositySwitch::approaching, {1, 1}, {1, 0}},  // damped oscillation
+       {Case{1.05, 0.0, 0.0, ViscositySwitch::approaching, {1, 0}, {1, 0}}, // grows
+        Case{1.05, 0.3, 1.0, ViscositySwitch::approaching, {1, 0}, {1, 0}}, // damped, switched
+        Case{1.05, 0.3, 1.0, ViscositySwitch::approaching, {1, 1}, {1, 0}}, // damped oscillation
+        Case{1.05, 0.0, 1.0, ViscositySwitch::always, {1, 0.25}, {0, 0}},   // grows, general k
+        Case{1.05, 0.0, 1.0, ViscositySwitch::always, {0.75, 0.75}, {0, 0}},
         Case{1.05, 0.0, 1.0, ViscositySwitch::always, {0.75, 0.25}, {0, 0}}, // rho, S coupled
         Case{1.05, 0.3, 1.0, ViscositySwitch::always, {0.25, 0.75}, {0, 0}},
         Case{1.05, 0.3, 1.0, ViscositySwitch::always, {0.5, 0.25}, {0, 0}},
@@ -357,5 +359,50 @@ TEST_CASE("ULSPH: the solver's blow-up time step is the predicted critical step"
                                << " dx/c_L (ratio " << measured / predicted << ") at xi "
                                << format_point(limit.xi_critical));
     }
+  }
+}
+
+TEST_CASE("ULSPH twin, leapfrog form: the solver's growth is ln rho(G) / dt", "[ulsph]") {
+  for (double alpha : {0.0, 1.0}) {
+    UlsphSettings s;
+    s.artificial_stress_eps = 0.0, s.alpha = s.beta = alpha;
+    s.viscosity_switch = ViscositySwitch::always;
+    const Mat<2> cell = s.spacing * Mat<2>::Identity();
+    const UlsphUniformState st = prestressed_state<2>(s, plane_stretch(1.05, 1.0));
+    const UlsphAnalyser<2> analyser(s, cell, st);
+    const BlochOperator<2> op = analyser.bloch(ViscosityLinearisation::always_on);
+    const Vec<2> xi(1.0, 0.25);
+    const double dt = 0.1 * s.spacing / s.longitudinal_speed();
+    const double predicted =
+        std::log(step_spectral_radius(bloch_matrix(op, xi), op.kicked, dt, RateIntegrator::leapfrog,
+                                      VelocityEstimate::extrapolated)) /
+        dt;
+    REQUIRE(predicted > 0.0);
+    const UlsphLattice<2> lat = uniform_lattice<2>(cell, 8, st);
+    UlsphSystem<2> system(s, lat.patch);
+    const Eigen::VectorXd scale = unit_scales(s, st.rho);
+    ComplexDynMat vectors;
+    const std::vector<std::complex<double>> roots = rate_roots(op, xi, &vectors);
+    Eigen::Index fastest = 0; // seed the growing root's eigenvector
+    for (std::size_t r = 1; r < roots.size(); ++r)
+      if (roots[r].real() > roots[fastest].real()) fastest = static_cast<Eigen::Index>(r);
+    RateState state;
+    state.y = seeded(
+        lat, vectors.col(fastest).cwiseQuotient(scale.cast<std::complex<double>>()).normalized(),
+        xi, scale, 1e-9);
+    const RateLeapfrog leapfrog(dt, VelocityEstimate::extrapolated);
+    leapfrog.start(system, state);
+    std::vector<double> log_size;
+    const int steps = static_cast<int>(12.0 / (predicted * dt));
+    for (int n = 0; n <= steps; ++n) {
+      log_size.push_back(std::log(
+          component(lat, state.y, xi).cwiseQuotient(scale.cast<std::complex<double>>()).norm()));
+      leapfrog.advance(system, state);
+    }
+    const double measured = slope(log_size) / dt;
+    CHECK(std::abs(measured - predicted) <= 0.05 * predicted);
+    WARN("leapfrog twin, xi (1, 0.25), alpha "
+         << alpha << ": solver " << measured << " 1/s, analysis " << predicted
+         << " 1/s, relative gap " << (measured - predicted) / predicted);
   }
 }
