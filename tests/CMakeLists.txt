@@ -85,9 +85,22 @@ set_tests_properties(report_in_chromium PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 1
 # The run's and the audit's frames read by VTK itself (python3-vtk9); skipped (77) without it.
 add_test(NAME vtk_files COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_vtk_files.sh $<TARGET_FILE:mfstab>)
 set_tests_properties(vtk_files PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
-# mfstab's prediction for a setting of tests/pysph/periodic_patch.py, as JSON.
+# The rate-form SPH against PySPH itself (issue 25): mfstab's predicted growth rates of the
+# zone-boundary modes (ulsph_prediction, JSON) against PySPH's own runs of the periodic patch
+# (tests/pysph/periodic_patch.py, three representative settings, compiled into this build folder's
+# cache); skipped (77) without python3-pysph. With it, the harness's own self-check
+# (check_harness.py: equilibrium, closed form = PySPH's Jacobian, run = EPEC rate, the ghost lag, bad
+# input, SCHEME.md's table; 47 s warm at load 7). They share the compile cache, so never run at once.
 add_executable(ulsph_prediction pysph/ulsph_prediction.cpp pysph/ulsph_harness.cpp)
 target_link_libraries(ulsph_prediction PRIVATE mfstab::analysis nlohmann_json::nlohmann_json mfstab_warnings)
+add_test(NAME pysph_ulsph_rates
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/pysph/compare_with_mfstab.py
+                 --prediction $<TARGET_FILE:ulsph_prediction> --cache-dir ${CMAKE_CURRENT_BINARY_DIR}/pysph-cache)
+add_test(NAME pysph_harness
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/pysph/check_harness.py
+                 --cache-dir ${CMAKE_CURRENT_BINARY_DIR}/pysph-cache)
+set_tests_properties(pysph_ulsph_rates pysph_harness PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900
+                     RESOURCE_LOCK pysph_cache)
 add_subdirectory(bench)
 add_test(NAME clang_format COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_format.sh ${PROJECT_SOURCE_DIR})
 add_test(NAME architecture COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_architecture.sh ${PROJECT_SOURCE_DIR})
