@@ -224,3 +224,38 @@ TEST_CASE("ULSPH: the AD Jacobian of the rate function equals its central differ
     }
   }
 }
+
+TEST_CASE("ULSPH in 3D: the uniform state at rest is an equilibrium, long waves at beta c",
+          "[ulsph]") {
+  UlsphSettings s;
+  const double dx = s.spacing;
+  for (const Mat<3>& F :
+       {Mat<3>(Mat<3>::Identity()), Mat<3>(Vec3(1.03, 0.99, 1.01).asDiagonal())}) {
+    const UlsphAnalyser<3> a(s, dx * F, prestressed_state<3>(s, F));
+    CHECK(a.uniform_state_residual() < 1e-14);
+  }
+  // unstressed, k along x: omega = beta c_L, beta c_T (test_ulsph_analysis.cpp derives it), with
+  // beta = sum_b V_b |W'(r_b)| x_b^2 / r_b over the cubic lattice
+  const UlsphAnalyser<3> a(s, dx * Mat<3>::Identity(), prestressed_state<3>(s, Mat<3>::Identity()));
+  const SphKernel W = s.sph_kernel(3);
+  double beta = 0.0;
+  for (int i = -3; i <= 3; ++i)
+    for (int j = -3; j <= 3; ++j)
+      for (int k = -3; k <= 3; ++k) {
+        const double r = dx * std::sqrt(double(i * i + j * j + k * k));
+        if (r > 0.0 && r < W.support())
+          beta += std::pow(dx, 3) * std::abs(W.first_derivative(r)) * (dx * i) * (dx * i) / r;
+      }
+  const BlochOperator<3> op = a.bloch();
+  const Vec3 xi(1e-3, 0.0, 0.0);
+  const double kx = wave_vector(op, xi).norm();
+  std::vector<double> speeds;
+  for (const std::complex<double>& l : rate_roots(op, xi))
+    if (l.imag() > 1e-3 * kx) speeds.push_back(l.imag() / kx);
+  REQUIRE(speeds.size() == 3u); // two shear waves and one longitudinal
+  std::sort(speeds.begin(), speeds.end());
+  const double cT = std::sqrt(s.shear_modulus() / s.reference_density);
+  CHECK(speeds[0] == Approx(beta * cT).epsilon(1e-5));
+  CHECK(speeds[1] == Approx(beta * cT).epsilon(1e-5));
+  CHECK(speeds[2] == Approx(beta * s.longitudinal_speed()).epsilon(1e-5));
+}
