@@ -4,7 +4,7 @@
 // source, which names the source once; the last step of the main job.
 #include "command.hpp"
 
-#include "mfstab/atomic_file.hpp"
+#include "mfstab/io/atomic_file.hpp"
 #include "mfstab/types.hpp"
 
 #include <nlohmann/json.hpp>
