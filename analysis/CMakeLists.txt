@@ -19,7 +19,8 @@ add_library(mfstab_analysis
   mfstab/rate_jacobian.cpp
   mfstab/rate_stability.cpp
   mfstab/amplification.cpp
-  mfstab/ulsph_analysis.cpp)
+  mfstab/ulsph_analysis.cpp
+  mfstab/ulsph_point.cpp)
 add_library(mfstab::analysis ALIAS mfstab_analysis)
 set_target_properties(mfstab_analysis PROPERTIES EXPORT_NAME analysis) # mfstab::analysis when installed
 target_include_directories(mfstab_analysis PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>

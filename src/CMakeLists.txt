@@ -24,7 +24,8 @@ add_library(mfstab_core
   mfstab/history_material.cpp
   mfstab/sph_kernel.cpp
   mfstab/ulsph_settings.cpp
-  mfstab/ulsph_patch.cpp)
+  mfstab/ulsph_patch.cpp
+  mfstab/ulsph_scheme.cpp)
 add_library(mfstab::core ALIAS mfstab_core)
 set_target_properties(mfstab_core PROPERTIES EXPORT_NAME core) # mfstab::core when installed
 target_include_directories(mfstab_core PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>

@@ -35,8 +35,10 @@ add_executable(mfstab_tests
   applications/test_nanoplate.cpp
   applications/test_crack_rules.cpp
   core/test_ulsph_rates.cpp
+  core/test_ulsph_scheme.cpp
   analysis/test_ulsph_analysis.cpp
   analysis/test_ulsph_pysph_reference.cpp
+  analysis/test_ulsph_point.cpp
   diagnostics/test_ulsph_integrators.cpp
   diagnostics/test_ulsph_twin.cpp
   cli/test_did_you_mean.cpp
@@ -56,6 +58,9 @@ catch_discover_tests(mfstab_tests TEST_SPEC "[slow]" TEST_LIST mfstab_slow_tests
                      ENVIRONMENT "${MFSTAB_TEST_ENVIRONMENT}" LABELS slow)
 
 add_test(NAME cli_behaviour COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli.sh $<TARGET_FILE:mfstab>)
+# mfstab point --scheme pysph-elastic: help, the artificial stress's effect, dt against dt_crit.
+add_test(NAME cli_scheme_point
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_scheme_point.sh $<TARGET_FILE:mfstab>)
 # Usage errors: exit code 2, the unknown name named, with the nearest known one.
 add_test(NAME cli_usage_errors
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_usage_errors.sh $<TARGET_FILE:mfstab>

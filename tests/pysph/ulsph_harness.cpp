@@ -1,7 +1,6 @@
 #include "ulsph_harness.hpp"
 
 #include <cmath>
-#include <map>
 
 namespace mfstab::test {
 
@@ -39,16 +38,13 @@ HarnessCase harness_case(const nlohmann::json& j) {
   return c;
 }
 
-const HarnessMode& harness_mode(const std::string& name) {
-  static const std::map<std::string, HarnessMode> modes{
-      {"pi0-long", {{1, 0}, {1, 0}}}, {"pi0-trans", {{1, 0}, {0, 1}}},
-      {"0pi-long", {{0, 1}, {0, 1}}}, {"0pi-trans", {{0, 1}, {1, 0}}},
-      {"pipi-x", {{1, 1}, {1, 0}}},   {"pipi-y", {{1, 1}, {0, 1}}}};
-  const auto it = modes.find(name);
-  if (it == modes.end())
-    throw InvalidInput("mode '" + name +
-                       "': allowed pi0-long, pi0-trans, 0pi-long, 0pi-trans, pipi-x, pipi-y");
-  return it->second;
+const UlsphZoneMode& harness_mode(const std::string& name) {
+  std::string allowed;
+  for (const UlsphZoneMode& m : ulsph_zone_boundary_modes()) {
+    if (m.name == name) return m;
+    allowed += (allowed.empty() ? "" : ", ") + m.name;
+  }
+  throw InvalidInput("mode '" + name + "': allowed " + allowed);
 }
 
 nlohmann::json predict(const HarnessCase& c, const std::vector<std::string>& modes,
@@ -67,7 +63,7 @@ nlohmann::json predict(const HarnessCase& c, const std::vector<std::string>& mod
                      {"rho", state.rho},
                      {"uniform_state_residual", analyser.uniform_state_residual()}};
   for (const std::string& name : modes) {
-    const HarnessMode& mode = harness_mode(name);
+    const UlsphZoneMode& mode = harness_mode(name);
     const BlochOperator<2> op = how == ViscosityLinearisation::pattern
                                     ? analyser.bloch_on_pattern(mode.xi, mode.g)
                                     : analyser.bloch(how);

@@ -3,7 +3,7 @@
 // program (ulsph_prediction.cpp) and by the test against results.json.
 #pragma once
 
-#include "mfstab/ulsph_analysis.hpp"
+#include "mfstab/ulsph_point.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -25,11 +25,8 @@ struct HarnessCase {
 /// dt; others ignored). deltap <= 0 switches the artificial stress off (PySPH's wdeltap = -1).
 HarnessCase harness_case(const nlohmann::json& settings);
 
-/// The zone-boundary modes of periodic_patch.py: wave vector xi (units pi/a) and direction.
-struct HarnessMode {
-  Vec<2> xi, g;
-};
-const HarnessMode& harness_mode(const std::string& name);
+/// The zone-boundary mode of periodic_patch.py called `name` (ulsph_zone_boundary_modes).
+const UlsphZoneMode& harness_mode(const std::string& name);
 
 /// Per mode: "rate" (largest Re(lambda) of the mode's two roots), "imag" (its |Im|), "epec_rate"
 /// (max ln|1 + z + z^2/2| / dt), "roots" ([Re, Im] each), all in c_L/dx; and the case's dt.
