@@ -5,6 +5,7 @@
 #include "options.hpp"
 #include "output.hpp"
 #include "plots.hpp"
+#include "scheme_point.hpp"
 
 #include "mfstab/audit.hpp"
 #include "mfstab/band_path.hpp"
@@ -39,9 +40,12 @@ public:
     app_->add_option("--fail-on", fail_on_,
                      "exit with code 4 when the discretisation is unstable (unstable) or also "
                      "neutral (neutral) at a state where the material is stable");
+    add_scheme_options(*app_, scheme_);
   }
 
   int run() override {
+    check_scheme_options(*app_, scheme_);
+    if (!scheme_.scheme.empty()) return run_scheme();
     fail_on_from_string(fail_on_); // a bad value is refused before any work
     if (dimension_ == 3) return run_3d();
     if (dimension_ != 2)
@@ -110,6 +114,14 @@ public:
 
 private:
   MethodOptions method_;
+  SchemePointOptions scheme_;
+
+  int run_scheme() {
+    scheme_.output = output_;
+    scheme_.k_samples = method_.analysis.k_samples;
+    scheme_.zero_tolerance = method_.analysis.zero_tolerance;
+    return run_scheme_point(scheme_, state_.to_F(), invocation_);
+  }
   StateOptions state_;
   std::string fail_on_;
 

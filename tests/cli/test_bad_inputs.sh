@@ -255,6 +255,23 @@ cp "$work/t1.csv" "$work/gridn1.csv"; sed 's/"n": 3/"n": "three"/' "$work/t1.csv
 bad "gridn.csv.json': record 'grid'" merge "$work/gridn.csv" "$work/gridn1.csv" --output "$csv"
 bad "no sidecar" merge "$work/t0.csv" "$work/missing.csv" --output "$csv"
 
+# mfstab point --scheme (issue 25): the scheme, its parameters by PySPH's names, dt, the viscosity
+scheme=(point --scheme pysph-elastic --lambda1 1.05 --output "$out/p.json")
+bad "--scheme 'pysph-elastik': allowed pysph-elastic" point --scheme pysph-elastik --output "$out/p.json"
+bad "artificial_stress_eps = -0.1: allowed >= 0" "${scheme[@]}" --set artificial_stress_eps=-0.1
+bad "artificial stress exponent n = 0: allowed n >= 1" "${scheme[@]}" --set n=0
+bad "artificial stress exponent n = 0: allowed n >= 1" "${scheme[@]}" --set artificial_stress_n=0
+bad "n = '2.5': allowed a whole number >= 1" "${scheme[@]}" --set n=2.5
+bad "has no parameter 'epsilon'; allowed E, nu" "${scheme[@]}" --set epsilon=0.3
+bad "PySPH kernel 'Gaussian': allowed are CubicSpline" "${scheme[@]}" --set kernel=Gaussian
+bad "hdx = 'big': not a finite number" "${scheme[@]}" --set hdx=big
+bad "nu = 0.5: allowed (-1, 0.5)" "${scheme[@]}" --set nu=0.5
+bad "--set 'alpha': allowed NAME=VALUE" "${scheme[@]}" --set alpha
+bad "--dt = -1e-05 s: allowed > 0" "${scheme[@]}" --dt -1e-5
+bad "viscosity linearisation 'sometimes'" "${scheme[@]}" --viscosity sometimes
+bad "--weight is an option of mfstab's own discretisation" "${scheme[@]}" --weight cubic
+bad "--set belongs to --scheme" point --set alpha=1 --output "$out/p.csv"
+
 # the Taylor bar (issue 11): material constants, a wall inside the bar, inverted/flat tetrahedra
 taylor=(run "$scenes/taylor_bar.toml" --output "$out/run" --set "mesh.cache=\"$work/meshes\"")
 bad "nu = 0.5" "${taylor[@]}" --set material.poisson_ratio=0.5

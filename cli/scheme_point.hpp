@@ -1,0 +1,36 @@
+// `mfstab point --scheme NAME [--set NAME=VALUE ...] [--dt S] [--viscosity half|always-on]`: one
+// state of a production code's rate-form SPH scheme (src/mfstab/ulsph_scheme.hpp), its zone
+// verdict, the zone-boundary modes' growth rates and the critical steps of EPEC and leapfrog
+// (analysis/mfstab/ulsph_point.hpp). The options are read here, in one place.
+#pragma once
+
+#include "command.hpp"
+
+#include "mfstab/types.hpp"
+
+#include <string>
+#include <vector>
+
+namespace mfstab::cli {
+
+struct SchemePointOptions {
+  std::string scheme;             // empty: mfstab's own discretisation (the point command's)
+  std::vector<std::string> sets;  // NAME=VALUE in the scheme's names
+  double dt = 0.0;                // s; 0 = none given
+  std::string viscosity = "half"; // half | always-on
+  std::string output;             // JSON record (optional)
+  int k_samples = 16;             // of the zone
+  double zero_tolerance = 1e-6;
+};
+
+/// --scheme, --set, --dt, --viscosity on `app`, and the schemes' help in its footer.
+void add_scheme_options(CLI::App& app, SchemePointOptions& o);
+
+/// InvalidInput naming the first option of mfstab's own discretisation given with --scheme (the
+/// scheme fixes those), a scheme option given without --scheme, or --dt <= 0.
+void check_scheme_options(const CLI::App& app, const SchemePointOptions& o);
+
+/// Analyses and prints the state F; writes the JSON record when output is set. Exit code 0.
+int run_scheme_point(const SchemePointOptions& o, const Mat<2>& F, Invocation invocation);
+
+} // namespace mfstab::cli
