@@ -5,6 +5,7 @@
 #include "options.hpp"
 #include "output.hpp"
 #include "plots.hpp"
+#include "scheme_point.hpp"
 
 #include <iostream>
 
@@ -37,10 +38,13 @@ public:
     app_->add_option("--tile", tile_,
                      "i/n: compute only tile i (0-based) of n, a block of lambda2 rows, "
                      "for job arrays; join the tiles with mfstab merge");
+    add_scheme_options(*app_, scheme_, false);
   }
 
   int run() override {
     require_output(output_);
+    check_scheme_options(*app_, scheme_);
+    if (!scheme_.scheme.empty()) return run_scheme();
     if (dimension_ != 2 && dimension_ != 3)
       throw InvalidInput("--dimension = " + std::to_string(dimension_) + ": allowed 2, 3");
     const DiscretisationSpec spec = method_.disc.to_spec(dimension_);
@@ -90,6 +94,17 @@ public:
 
 private:
   MethodOptions method_;
+  SchemePointOptions scheme_;
+
+  int run_scheme() {
+    MapRequest request = map_grid_.to_request();
+    request.locate_boundary = !no_boundary_;
+    if (!tile_.empty()) parse_tile(tile_, request);
+    scheme_.k_samples = method_.analysis.k_samples;
+    scheme_.zero_tolerance = method_.analysis.zero_tolerance;
+    scheme_.refine = !method_.analysis.no_refine;
+    return run_scheme_map(scheme_, request, output_, invocation_);
+  }
   MapGridOptions map_grid_;
   std::string output_, tile_, plot_, vtk_;
   bool no_boundary_ = false;

@@ -120,6 +120,7 @@ private:
     scheme_.output = output_;
     scheme_.k_samples = method_.analysis.k_samples;
     scheme_.zero_tolerance = method_.analysis.zero_tolerance;
+    scheme_.refine = !method_.analysis.no_refine;
     return run_scheme_point(scheme_, state_.to_F(), invocation_);
   }
   StateOptions state_;

@@ -2,9 +2,13 @@
 
 #include "output.hpp"
 
+#include "mfstab/map_job.hpp"
 #include "mfstab/ulsph_point.hpp"
 #include "mfstab/ulsph_scheme.hpp"
 
+#include "mfstab/timing.hpp"
+
+#include <chrono>
 #include <cmath>
 #include <iostream>
 
@@ -13,12 +17,27 @@ namespace mfstab::cli {
 namespace {
 
 // The point command's options of mfstab's own discretisation, which a scheme fixes itself.
-const char* const own_options[] = {
-    "--kernel",         "--integration",    "--arrangement",      "--weight",
-    "--support",        "--gradient",       "--eulerian-support", "--stabilisation",
-    "--spacing",        "--density",        "--material",         "--mu",
-    "--lame-lambda",    "--imag-tolerance", "--general-path",     "--plot",
-    "--points-per-leg", "--dimension",      "--lambda3",          "--fail-on"};
+const char* const own_options[] = {"--kernel",
+                                   "--integration",
+                                   "--arrangement",
+                                   "--weight",
+                                   "--support",
+                                   "--gradient",
+                                   "--eulerian-support",
+                                   "--stabilisation",
+                                   "--spacing",
+                                   "--density",
+                                   "--material",
+                                   "--mu",
+                                   "--lame-lambda",
+                                   "--imag-tolerance",
+                                   "--general-path",
+                                   "--plot",
+                                   "--points-per-leg",
+                                   "--dimension",
+                                   "--lambda3",
+                                   "--fail-on",
+                                   "--vtk"};
 
 std::string percent(double fraction) {
   return fmt(100.0 * fraction) + " %";
@@ -103,7 +122,7 @@ nlohmann::json report_json(const RateScheme& scheme, const std::vector<std::stri
 
 } // namespace
 
-void add_scheme_options(CLI::App& app, SchemePointOptions& o) {
+void add_scheme_options(CLI::App& app, SchemePointOptions& o, bool with_dt) {
   std::string names;
   for (const RateScheme& s : rate_schemes())
     names += (names.empty() ? "" : " | ") + s.name;
@@ -112,7 +131,8 @@ void add_scheme_options(CLI::App& app, SchemePointOptions& o) {
       "a production code's rate-form SPH scheme instead of mfstab's own discretisation: " + names +
           " (its parameters, formulas and differences below)");
   app.add_option("--set", o.sets, "NAME=VALUE in the scheme's own names (repeatable)");
-  app.add_option("--dt", o.dt, "time step (s) to compare with the critical steps (--scheme)");
+  if (with_dt)
+    app.add_option("--dt", o.dt, "time step (s) to compare with the critical steps (--scheme)");
   app.add_option("--viscosity", o.viscosity,
                  "--scheme: the switched viscosity linearised at half weight (half) or always on "
                  "(always-on)")
@@ -126,17 +146,52 @@ void add_scheme_options(CLI::App& app, SchemePointOptions& o) {
 void check_scheme_options(const CLI::App& app, const SchemePointOptions& o) {
   if (o.scheme.empty()) {
     for (const char* name : {"--set", "--dt", "--viscosity"})
-      if (app.count(name) > 0)
+      if (app.get_option_no_throw(name) != nullptr && app.count(name) > 0)
         throw InvalidInput(std::string(name) + " belongs to --scheme: allowed only with --scheme");
     return;
   }
-  if (app.count("--dt") > 0 && !(o.dt > 0.0 && std::isfinite(o.dt)))
+  if (app.get_option_no_throw("--dt") != nullptr && app.count("--dt") > 0 &&
+      !(o.dt > 0.0 && std::isfinite(o.dt)))
     throw InvalidInput("--dt = " + fmt(o.dt) + " s: allowed > 0");
   for (const char* name : own_options)
-    if (app.count(name) > 0)
-      throw InvalidInput(std::string(name) +
-                         " is an option of mfstab's own discretisation: with --scheme, set the "
-                         "scheme's parameters by --set NAME=VALUE (see mfstab point --help)");
+    if (app.get_option_no_throw(name) != nullptr && app.count(name) > 0)
+      throw InvalidInput(
+          std::string(name) +
+          " is not taken with --scheme (mfstab's own discretisation, its pictures): set the "
+          "scheme's parameters by --set NAME=VALUE (see mfstab point --help)");
+}
+
+int run_scheme_map(const SchemePointOptions& o, const MapRequest& request, const std::string& csv,
+                   Invocation invocation) {
+  const RateScheme& scheme = rate_scheme(o.scheme);
+  const UlsphSettings settings = scheme_settings(scheme, o.sets);
+  const ViscosityLinearisation viscosity = viscosity_linearisation_from_string(o.viscosity);
+  RateStabilityOptions options;
+  options.k_samples = o.k_samples;
+  options.zero_tolerance = o.zero_tolerance;
+  options.refine = o.refine;
+  const StateFunction state = ulsph_state_function(settings, viscosity, options);
+  const auto t0 = std::chrono::steady_clock::now();
+  const StabilityMap map = compute_map(request, state);
+  const double seconds = seconds_since(t0);
+  nlohmann::json j = provenance(invocation.argc, invocation.argv);
+  j["what"] = "stable-domain map of a rate-form SPH scheme";
+  j["scheme"] = scheme.name;
+  j["set"] = o.sets;
+  j["viscosity_linearisation"] = to_string(viscosity);
+  j["k_samples"] = options.k_samples;
+  j["grid"] = to_json(request);
+  j["seconds"] = seconds;
+  j["exact_domain"] = "not computed: the rate form's hypoelastic material";
+  write_map(csv, map, j);
+  std::cout << "map (" << scheme.name << ", viscosity " << to_string(viscosity)
+            << "): " << map.states.size() << " states in " << fmt(seconds)
+            << " s: " << map.count(Verdict::stable) << " stable, " << map.count(Verdict::neutral)
+            << " neutral, " << map.count(Verdict::unstable) << " unstable, "
+            << map.count(Verdict::degenerate) << " degenerate; " << map.boundary.size()
+            << " boundary segments\nwrote " << csv << ", " << boundary_path(csv) << ", " << csv
+            << ".json\n";
+  return 0;
 }
 
 int run_scheme_point(const SchemePointOptions& o, const Mat<2>& F, Invocation invocation) {
@@ -147,6 +202,7 @@ int run_scheme_point(const SchemePointOptions& o, const Mat<2>& F, Invocation in
   r.viscosity = viscosity_linearisation_from_string(o.viscosity);
   r.analysis.k_samples = o.k_samples;
   r.analysis.zero_tolerance = o.zero_tolerance;
+  r.analysis.refine = o.refine;
   r.dt = o.dt;
   const UlsphPointReport p = analyse_ulsph_point(r);
   print_report(scheme, r, p);

@@ -6,6 +6,7 @@
 
 #include "command.hpp"
 
+#include "mfstab/stability_map.hpp"
 #include "mfstab/types.hpp"
 
 #include <string>
@@ -21,14 +22,21 @@ struct SchemePointOptions {
   std::string output;             // JSON record (optional)
   int k_samples = 16;             // of the zone
   double zero_tolerance = 1e-6;
+  bool refine = true; // the compass search from the fastest sample
 };
 
-/// --scheme, --set, --dt, --viscosity on `app`, and the schemes' help in its footer.
-void add_scheme_options(CLI::App& app, SchemePointOptions& o);
+/// --scheme, --set, --viscosity (and --dt, with_dt) on `app`, and the schemes' help in its footer.
+void add_scheme_options(CLI::App& app, SchemePointOptions& o, bool with_dt = true);
 
 /// InvalidInput naming the first option of mfstab's own discretisation given with --scheme (the
 /// scheme fixes those), a scheme option given without --scheme, or --dt <= 0.
 void check_scheme_options(const CLI::App& app, const SchemePointOptions& o);
+
+/// `mfstab map --scheme`: the scheme's verdict at each state of the request (no exact material
+/// domain: the rate form's hypoelastic material has none computed here); writes the map's CSV,
+/// boundary and sidecar as mfstab map does. Exit code 0.
+int run_scheme_map(const SchemePointOptions& o, const MapRequest& request, const std::string& csv,
+                   Invocation invocation);
 
 /// Analyses and prints the state F; writes the JSON record when output is set. Exit code 0.
 int run_scheme_point(const SchemePointOptions& o, const Mat<2>& F, Invocation invocation);

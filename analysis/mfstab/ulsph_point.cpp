@@ -66,4 +66,30 @@ UlsphPointReport analyse_ulsph_point(const UlsphPointRequest& r) {
   return out;
 }
 
+StateFunction ulsph_state_function(const UlsphSettings& settings, ViscosityLinearisation viscosity,
+                                   const RateStabilityOptions& options) {
+  settings.validate();
+  options.validate();
+  if (viscosity == ViscosityLinearisation::pattern)
+    throw InvalidInput("viscosity linearisation 'pattern' is one mode's: allowed half, always-on");
+  return [settings, viscosity, options](const Mat<2>& F) {
+    StateResult<2> out;
+    try {
+      const UlsphUniformState state = prestressed_state<2>(settings, F);
+      const UlsphAnalyser<2> analyser(settings, Mat<2>(settings.spacing * F), state);
+      const RateStabilityResult<2> r =
+          analyse_rates<2>(analyser.bloch(viscosity), analyser.reference_speed(), options);
+      out.verdict = r.verdict;
+      out.growth_rate = r.verdict == Verdict::unstable ? r.growth_rate : 0.0;
+      out.k_critical = r.k_critical;
+      out.max_omega = r.max_abs_lambda;
+      out.min_normalised = -r.normalised_growth;
+    } catch (const InvalidInput& e) {
+      out.verdict = Verdict::degenerate;
+      out.reason = e.what();
+    }
+    return out;
+  };
+}
+
 } // namespace mfstab

@@ -11,6 +11,7 @@
 // the zone boundary; always_on); pattern is refused here (it is one mode's, not the zone's).
 #pragma once
 
+#include "mfstab/stability_map.hpp"
 #include "mfstab/ulsph_analysis.hpp"
 
 #include <string>
@@ -55,5 +56,12 @@ struct UlsphPointReport {
 
 /// InvalidInput for bad settings, det F <= 0, dt < 0 or the pattern linearisation.
 UlsphPointReport analyse_ulsph_point(const UlsphPointRequest& request);
+
+/// The zone verdict of the scheme at each F of a map (stability_map.hpp), as a StateResult:
+/// verdict, growth_rate = max Re(lambda) (1/s), k_critical (rad/m), max_omega = max|lambda|,
+/// min_normalised = -max Re(lambda) / s(k); degenerate (with the reason) where the state cannot be
+/// formed (det F <= 0). No polarisation, no min_omega2 (the roots are not omega^2). Thread-safe.
+StateFunction ulsph_state_function(const UlsphSettings& settings, ViscosityLinearisation viscosity,
+                                   const RateStabilityOptions& options);
 
 } // namespace mfstab

@@ -4,7 +4,8 @@
 //     prediction: SCHEME.md section 10 says the two coincide there);
 //   - undamped (alpha = beta = xsph_eps = 0, no artificial stress) at rest: the leapfrog form is
 //     central differences, dt_crit = 2 / omega_max, and EPEC has no stable step;
-//   - the reported fraction is dt / dt_crit.
+//   - the reported fraction is dt / dt_crit;
+//   - the map's state function gives the point's zone verdict.
 #include "mfstab/ulsph_point.hpp"
 #include "pysph/ulsph_harness.hpp"
 
@@ -61,4 +62,19 @@ TEST_CASE("ULSPH point: bad requests are refused", "[ulsph]") {
   r.viscosity = ViscosityLinearisation::half;
   r.dt = -1.0;
   CHECK_THROWS_WITH(analyse_ulsph_point(r), Catch::Contains("--dt = -1"));
+}
+
+TEST_CASE("ULSPH map states: the point's zone verdict and growth; det F <= 0 degenerate",
+          "[ulsph]") {
+  UlsphPointRequest r;
+  r.F = plane_stretch(1.05, 0.98);
+  const UlsphPointReport p = analyse_ulsph_point(r);
+  const StateFunction state = ulsph_state_function(r.settings, r.viscosity, r.analysis);
+  const StateResult<2> s = state(r.F);
+  CHECK(s.verdict == p.zone.verdict);
+  CHECK(s.growth_rate == p.zone.growth_rate);
+  CHECK(s.max_omega == p.zone.max_abs_lambda);
+  const StateResult<2> flat = state(plane_stretch(1.0, -1.0));
+  CHECK(flat.verdict == Verdict::degenerate);
+  CHECK_THAT(flat.reason, Catch::Contains("det F"));
 }

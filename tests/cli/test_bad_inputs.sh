@@ -269,7 +269,8 @@ bad "nu = 0.5: allowed (-1, 0.5)" "${scheme[@]}" --set nu=0.5
 bad "--set 'alpha': allowed NAME=VALUE" "${scheme[@]}" --set alpha
 bad "--dt = -1e-05 s: allowed > 0" "${scheme[@]}" --dt -1e-5
 bad "viscosity linearisation 'sometimes'" "${scheme[@]}" --viscosity sometimes
-bad "--weight is an option of mfstab's own discretisation" "${scheme[@]}" --weight cubic
+bad "--weight is not taken with --scheme" "${scheme[@]}" --weight cubic
+bad "--plot is not taken with --scheme" map --scheme pysph-elastic --lambda1 1:1.1:2 --lambda2 1:1.1:2 --output "$csv" --plot "$out/p"
 bad "--set belongs to --scheme" point --set alpha=1 --output "$out/p.csv"
 
 # the Taylor bar (issue 11): material constants, a wall inside the bar, inverted/flat tetrahedra

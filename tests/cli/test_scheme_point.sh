@@ -54,5 +54,26 @@ epec = j["epec"]
 assert epec["critical_dt_s"] * epec["max_abs_lambda_per_s"] <= 2.0 * (1 + 1e-6), epec
 PY
 
+# map --scheme: each state's growth rate is point --scheme's at that F; a lattice stretched beyond
+# the support (lambda > 2 hdx = 2.6 in both directions) has no pairs left: neutral
+"$mfstab" map --scheme pysph-elastic --lambda1 1:1.1:3 --lambda2 1:2.7:2 --no-refine \
+  --output "$work/map.csv" > "$work/map.txt" 2>&1 || cat "$work/map.txt"
+"$mfstab" point --scheme pysph-elastic --lambda1 1.1 --no-refine --output "$work/p11.json" > /dev/null
+check "map --scheme: verdicts and rates as point --scheme's; disconnected lattice neutral" \
+  $py - "$work/map.csv" "$work/p11.json" <<'PY'
+import csv, json, sys
+rows = {(float(r["lambda1"]), float(r["lambda2"])): r for r in csv.DictReader(open(sys.argv[1]))}
+assert rows[(1.0, 1.0)]["verdict"] == "neutral", rows[(1.0, 1.0)]
+point = json.load(open(sys.argv[2]))
+state = rows[(1.1, 1.0)]
+assert state["verdict"] == point["verdict"] == "unstable", (state, point["verdict"])
+assert abs(float(state["growth_rate"]) - point["growth_rate_per_s"]) < 1e-9 * point["growth_rate_per_s"]
+assert json.load(open(sys.argv[1] + ".json"))["scheme"] == "pysph-elastic"
+PY
+"$mfstab" map --scheme pysph-elastic --lambda1 2.7:2.8:2 --lambda2 2.7:2.8:2 --no-boundary \
+  --output "$work/apart.csv" > /dev/null 2>&1
+check "beyond the support in both directions: neutral" \
+  $py -c "import csv,sys; v={r['verdict'] for r in csv.DictReader(open(sys.argv[1]))}; assert v == {'neutral'}, v" "$work/apart.csv"
+
 echo "scheme point: done"
 exit "$fail"
