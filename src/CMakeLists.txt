@@ -25,9 +25,15 @@ add_library(mfstab_core
   mfstab/sph_kernel.cpp
   mfstab/ulsph_settings.cpp
   mfstab/ulsph_patch.cpp
-  mfstab/ulsph_scheme.cpp)
+  mfstab/ulsph_scheme.cpp
+  mfstab/kernel_convention.cpp
+  mfstab/numerics/gsl_status.cpp
+  mfstab/numerics/quadrature.cpp
+  mfstab/numerics/bessel.cpp
+  mfstab/numerics/bracketed_root.cpp
+  mfstab/numerics/bracketed_minimum.cpp)
 add_library(mfstab::core ALIAS mfstab_core)
 set_target_properties(mfstab_core PROPERTIES EXPORT_NAME core) # mfstab::core when installed
 target_include_directories(mfstab_core PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
                            $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(mfstab_core PUBLIC Eigen3::Eigen PRIVATE OpenMP::OpenMP_CXX $<BUILD_INTERFACE:mfstab_warnings>)
+target_link_libraries(mfstab_core PUBLIC Eigen3::Eigen PRIVATE OpenMP::OpenMP_CXX PkgConfig::GSL $<BUILD_INTERFACE:mfstab_warnings>)

@@ -20,11 +20,15 @@ add_executable(mfstab_tests
   core/test_stabilisation.cpp
   core/test_mirror_planes.cpp
   core/test_process.cpp
+  core/test_gsl_numerics.cpp
+  core/test_kernel_conventions.cpp
   analysis/test_dispersion.cpp
   analysis/test_dispersion_3d.cpp
   analysis/test_finite_body.cpp
   analysis/test_lattice_phonons.cpp
   analysis/test_advisor.cpp
+  analysis/test_radial_fourier.cpp
+  analysis/test_kernel_report.cpp
   solver/test_solver.cpp
   solver/test_input_checks.cpp
   diagnostics/test_twin_check.cpp
@@ -81,6 +85,10 @@ add_test(NAME readme_commands
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_readme.sh ${PROJECT_SOURCE_DIR}/README.md
                  $<TARGET_FILE_DIR:mfstab>)
 set_tests_properties(readme_commands PROPERTIES TIMEOUT 300)
+# The main job's publishing: committed figures change only where a result changes.
+add_test(NAME publish_figures
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_publish_figures.py
+                 ${PROJECT_SOURCE_DIR})
 add_test(NAME doc_numbers COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_doc_numbers.py ${PROJECT_SOURCE_DIR} --mfstab $<TARGET_FILE:mfstab>)
 # Pictures of any map (map --plot, compare --plot) and figure1's refusals.
 add_test(NAME cli_pictures COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_pictures.sh $<TARGET_FILE:mfstab>)
