@@ -30,7 +30,6 @@ void UlsphSettings::validate() const {
                                 {"rho_ref", reference_density},
                                 {"hdx", hdx},
                                 {"dx", spacing},
-                                {"kernel support", support_in_h},
                                 {"artificial_stress_eps", artificial_stress_eps},
                                 {"deltap / dx", deltap_over_dx},
                                 {"alpha", alpha},
@@ -44,16 +43,15 @@ void UlsphSettings::validate() const {
   require(reference_density > 0.0, "rho_ref", reference_density, "> 0 kg/m^3");
   require(hdx > 0.0, "hdx", hdx, "> 0");
   require(spacing > 0.0, "dx", spacing, "> 0 m");
-  require(support_in_h > 0.0, "kernel support", support_in_h, "> 0 (in units of h)");
+  const double s = support_in_h(); // InvalidInput if the code has no such kernel
   require(artificial_stress_eps >= 0.0, "artificial_stress_eps", artificial_stress_eps,
           ">= 0 (0 = off)");
   if (artificial_stress_exponent < 1)
     throw InvalidInput("artificial stress exponent n = " +
                        std::to_string(artificial_stress_exponent) + ": allowed n >= 1");
   if (artificial_stress_on())
-    require(deltap_over_dx > 0.0 && deltap_over_dx < support_in_h * hdx, "deltap / dx",
-            deltap_over_dx,
-            "(0, " + num(support_in_h * hdx) + "): W(dp) must be positive inside the support");
+    require(deltap_over_dx > 0.0 && deltap_over_dx < s * hdx, "deltap / dx", deltap_over_dx,
+            "(0, " + num(s * hdx) + "): W(dp) must be positive inside the support");
   require(alpha >= 0.0, "alpha", alpha, ">= 0");
   require(beta >= 0.0, "beta", beta, ">= 0");
   require(eta >= 0.0, "eta", eta, ">= 0");
@@ -82,7 +80,11 @@ double UlsphSettings::viscosity_sound_speed() const {
 }
 
 SphKernel UlsphSettings::sph_kernel(int dim) const {
-  return SphKernel(kernel, support_in_h, smoothing_length(), dim);
+  return SphKernel(kernel_code, kernel, smoothing_length(), dim);
+}
+
+double UlsphSettings::support_in_h() const {
+  return kernel_convention(kernel_code, kernel).support_in_h;
 }
 
 double UlsphSettings::kernel_at_deltap(int dim) const {

@@ -25,11 +25,11 @@ struct UlsphSettings {
   double poisson_ratio = 0.3975;     // [nu]
   double reference_density = 1000.0; // [rho_ref] kg/m^3
 
-  // kernel: h = hdx * spacing, support support_in_h * h
-  WeightKind kernel = WeightKind::cubic; // [CubicSpline]
-  double support_in_h = 2.0;             // PySPH's radius_scale
-  double hdx = 1.3;                      // h / dx (PySPH's examples: 1.3, 1.5; no default)
-  double spacing = 0.002;                // dx (m): the particle spacing h and W(dp) refer to
+  // kernel: h = hdx * spacing, support and C_d as kernel_code defines them (kernel_convention.hpp)
+  WeightKind kernel = WeightKind::cubic;      // [CubicSpline]
+  KernelCode kernel_code = KernelCode::pysph; // whose convention: PySPH's support 2h
+  double hdx = 1.3;                           // h / dx (PySPH's examples: 1.3, 1.5; no default)
+  double spacing = 0.002;                     // dx (m): the particle spacing h and W(dp) refer to
 
   // Monaghan's artificial stress R = -eps sigma+ / rho^2, weighted by f^n, f = W(r) / W(dp)
   double artificial_stress_eps = 0.3; // [artificial_stress_eps]; 0 = off
@@ -47,7 +47,7 @@ struct UlsphSettings {
   double xsph_eps = 0.5; // [xsph_eps]; 0 = off
 
   /// InvalidInput naming the value and the allowed range: E <= 0, nu outside (-1, 0.5),
-  /// rho_ref <= 0, hdx <= 0, spacing <= 0, support <= 0, eps < 0, n < 1, dp outside (0, support)
+  /// rho_ref <= 0, hdx <= 0, spacing <= 0, a kernel the code lacks, eps < 0, n < 1, dp outside (0, support)
   /// with eps > 0, alpha, beta, eta or xsph_eps < 0, sound_speed < 0, any value not finite.
   void validate() const;
 
@@ -58,6 +58,7 @@ struct UlsphSettings {
   double longitudinal_speed() const;                        // sqrt((K + 4G/3) / rho_ref)
   double viscosity_sound_speed() const;                     // sound_speed or c0 (m/s)
   SphKernel sph_kernel(int dim) const;                      // W of this setting
+  double support_in_h() const;                              // s of the kernel (support radius / h)
   double kernel_at_deltap(int dim) const;                   // W(dp) (1/m^d)
   bool artificial_stress_on() const { return artificial_stress_eps > 0.0; }
   bool viscosity_on() const { return alpha > 0.0 || beta > 0.0; }

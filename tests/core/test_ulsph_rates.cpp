@@ -52,7 +52,7 @@ TEST_CASE("ULSPH kernels: PySPH's normalisation constants, unit integral, gradie
        {Case{WeightKind::cubic, 2, 10.0 / (7.0 * pi)}, Case{WeightKind::cubic, 3, 1.0 / pi},
         Case{WeightKind::wendland_c2, 2, 7.0 / (4.0 * pi)},
         Case{WeightKind::wendland_c2, 3, 21.0 / (16.0 * pi)}}) {
-    const SphKernel W(c.profile, 2.0, h, c.dim);
+    const SphKernel W(KernelCode::pysph, c.profile, h, c.dim);
     CHECK(W.value(0.0) * std::pow(h, c.dim) == Approx(c.sigma).epsilon(1e-13));
     CHECK(kernel_integral(W) == Approx(1.0).epsilon(1e-8));
     CHECK(W.value(2.0 * h) == 0.0);
@@ -67,7 +67,7 @@ TEST_CASE("ULSPH kernels: PySPH's normalisation constants, unit integral, gradie
     }
   }
   // PySPH's cubic spline in its own form, sigma_2 w(q) / h^2, q = r/h
-  const SphKernel W(WeightKind::cubic, 2.0, h, 2);
+  const SphKernel W(KernelCode::pysph, WeightKind::cubic, h, 2);
   for (double q : {0.2, 0.7, 1.3, 1.8}) {
     const double w = q < 1.0 ? 1.0 - 1.5 * q * q + 0.75 * q * q * q : 0.25 * std::pow(2.0 - q, 3);
     CHECK(W.value(q * h) == Approx(10.0 / (7.0 * pi * h * h) * w).epsilon(1e-13));
@@ -76,7 +76,7 @@ TEST_CASE("ULSPH kernels: PySPH's normalisation constants, unit integral, gradie
   CHECK(pysph_kernel_profile("WendlandQuintic") == WeightKind::wendland_c2);
   CHECK_THROWS_WITH(pysph_kernel_profile("QuinticSpline"),
                     Catch::Contains("QuinticSpline") && Catch::Contains("CubicSpline"));
-  CHECK_THROWS_AS(SphKernel(WeightKind::cubic, 2.0, -1.0, 2), InvalidInput);
+  CHECK_THROWS_AS(SphKernel(KernelCode::pysph, WeightKind::cubic, -1.0, 2), InvalidInput);
 }
 
 TEST_CASE("ULSPH settings: bad values are refused, naming the value and the range", "[ulsph]") {

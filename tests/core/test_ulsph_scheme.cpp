@@ -14,7 +14,7 @@ std::vector<double> fields(const UlsphSettings& s) {
           s.poisson_ratio,
           s.reference_density,
           static_cast<double>(s.kernel),
-          s.support_in_h,
+          static_cast<double>(s.kernel_code),
           s.hdx,
           s.spacing,
           s.artificial_stress_eps,
@@ -45,7 +45,7 @@ TEST_CASE("pysph-elastic: the printed defaults are the settings' defaults", "[ul
 TEST_CASE("pysph-elastic: each name sets its own field, artificial_stress_n = n", "[ulsph]") {
   const RateScheme& scheme = rate_scheme("pysph-elastic");
   const UlsphSettings s = scheme_settings(
-      scheme, {"E=1e7", "nu=0.3", "rho_ref=1", "dx=5e-4", "hdx=1.5", "kernel=WendlandQuintic",
+      scheme, {"E=1e7", "nu=0.3", "rho_ref=1", "dx=5e-4", "hdx=1.5", "kernel=WendlandQuinticC6",
                "artificial_stress_eps=0.2", "artificial_stress_n=6", "deltap=0.9", "alpha=0.5",
                "beta=0", "xsph_eps=0"});
   CHECK(s.youngs_modulus == 1e7);
@@ -53,7 +53,7 @@ TEST_CASE("pysph-elastic: each name sets its own field, artificial_stress_n = n"
   CHECK(s.reference_density == 1.0);
   CHECK(s.spacing == 5e-4);
   CHECK(s.hdx == 1.5);
-  CHECK(s.kernel == WeightKind::wendland_c2);
+  CHECK(s.kernel == WeightKind::wendland_c6);
   CHECK(s.artificial_stress_eps == 0.2);
   CHECK(s.artificial_stress_exponent == 6);
   CHECK(s.deltap_over_dx == 0.9);
