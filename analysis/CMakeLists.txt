@@ -16,6 +16,11 @@ add_library(mfstab_analysis
   mfstab/band_path.cpp
   mfstab/mode_output.cpp
   mfstab/lattice_phonons.cpp
+  mfstab/rate_jacobian.cpp
+  mfstab/rate_stability.cpp
+  mfstab/amplification.cpp
+  mfstab/ulsph_analysis.cpp
+  mfstab/ulsph_point.cpp
   mfstab/radial_fourier.cpp
   mfstab/kernel_report.cpp)
 add_library(mfstab::analysis ALIAS mfstab_analysis)
