@@ -25,6 +25,10 @@ add_library(mfstab_core
   mfstab/atoms.cpp
   mfstab/j2_plasticity.cpp
   mfstab/history_material.cpp
+  mfstab/sph_kernel.cpp
+  mfstab/ulsph_settings.cpp
+  mfstab/ulsph_patch.cpp
+  mfstab/ulsph_scheme.cpp
   mfstab/kernel_convention.cpp
   mfstab/numerics/gsl_status.cpp
   mfstab/numerics/quadrature.cpp

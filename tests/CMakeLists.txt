@@ -39,8 +39,16 @@ add_executable(mfstab_tests
   applications/test_taylor_bar.cpp
   applications/test_nanoplate.cpp
   applications/test_crack_rules.cpp
+  core/test_ulsph_rates.cpp
+  core/test_ulsph_scheme.cpp
+  analysis/test_ulsph_analysis.cpp
+  analysis/test_ulsph_pysph_reference.cpp
+  analysis/test_ulsph_point.cpp
+  diagnostics/test_ulsph_integrators.cpp
+  diagnostics/test_ulsph_twin.cpp
   cli/test_did_you_mean.cpp
-  cli/test_option_readers.cpp)
+  cli/test_option_readers.cpp
+  pysph/ulsph_harness.cpp)
 target_include_directories(mfstab_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(mfstab_tests PRIVATE mfstab::applications mfstab_cli Catch2::Catch2
                       mfstab_warnings)
@@ -56,6 +64,9 @@ catch_discover_tests(mfstab_tests TEST_SPEC "[slow]" TEST_LIST mfstab_slow_tests
                      ENVIRONMENT "${MFSTAB_TEST_ENVIRONMENT}" LABELS slow)
 
 add_test(NAME cli_behaviour COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli.sh $<TARGET_FILE:mfstab>)
+# mfstab point --scheme pysph-elastic: help, the artificial stress's effect, dt against dt_crit.
+add_test(NAME cli_scheme_point
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_scheme_point.sh $<TARGET_FILE:mfstab>)
 # Usage errors: exit code 2, the unknown name named, with the nearest known one.
 add_test(NAME cli_usage_errors
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_usage_errors.sh $<TARGET_FILE:mfstab>
@@ -105,6 +116,22 @@ set_tests_properties(vtk_files PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
 add_test(NAME cli_processes
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_processes.sh $<TARGET_FILE:mfstab>)
 set_tests_properties(cli_processes PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 180)
+# The rate-form SPH against PySPH itself (issue 25): mfstab's predicted growth rates of the
+# zone-boundary modes (ulsph_prediction, JSON) against PySPH's own runs of the periodic patch
+# (tests/pysph/periodic_patch.py, three representative settings, compiled into this build folder's
+# cache); skipped (77) without python3-pysph. With it, the harness's own self-check
+# (check_harness.py: equilibrium, closed form = PySPH's Jacobian, run = EPEC rate, the ghost lag, bad
+# input, SCHEME.md's table; 47 s warm at load 7). They share the compile cache, so never run at once.
+add_executable(ulsph_prediction pysph/ulsph_prediction.cpp pysph/ulsph_harness.cpp)
+target_link_libraries(ulsph_prediction PRIVATE mfstab::analysis nlohmann_json::nlohmann_json mfstab_warnings)
+add_test(NAME pysph_ulsph_rates
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/pysph/compare_with_mfstab.py
+                 --prediction $<TARGET_FILE:ulsph_prediction> --cache-dir ${CMAKE_CURRENT_BINARY_DIR}/pysph-cache)
+add_test(NAME pysph_harness
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/pysph/check_harness.py
+                 --cache-dir ${CMAKE_CURRENT_BINARY_DIR}/pysph-cache)
+set_tests_properties(pysph_ulsph_rates pysph_harness PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900
+                     RESOURCE_LOCK pysph_cache)
 add_subdirectory(bench)
 add_test(NAME clang_format COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_format.sh ${PROJECT_SOURCE_DIR})
 add_test(NAME architecture COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_architecture.sh ${PROJECT_SOURCE_DIR})
