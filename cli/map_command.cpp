@@ -95,9 +95,10 @@ private:
     MapRequest request = map_grid_.to_request();
     request.locate_boundary = locate_boundary_.value();
     if (!tile_.empty()) parse_tile(tile_, request);
-    scheme_.k_samples = method_.analysis.k_samples;
-    scheme_.zero_tolerance = method_.analysis.zero_tolerance;
-    scheme_.refine = !method_.analysis.no_refine;
+    const StabilityOptions analysis = method_.analysis.to_options();
+    scheme_.k_samples = analysis.k_samples;
+    scheme_.zero_tolerance = analysis.zero_tolerance;
+    scheme_.refine = analysis.refine;
     return run_scheme_map(scheme_, request, output_, invocation_);
   }
   MapGridOptions map_grid_;

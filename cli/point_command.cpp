@@ -110,9 +110,10 @@ private:
 
   int run_scheme() {
     scheme_.output = output_;
-    scheme_.k_samples = method_.analysis.k_samples;
-    scheme_.zero_tolerance = method_.analysis.zero_tolerance;
-    scheme_.refine = !method_.analysis.no_refine;
+    const StabilityOptions analysis = method_.analysis.to_options();
+    scheme_.k_samples = analysis.k_samples;
+    scheme_.zero_tolerance = analysis.zero_tolerance;
+    scheme_.refine = analysis.refine;
     return run_scheme_point(scheme_, state_.to_F(), invocation_);
   }
   StateOptions state_;
