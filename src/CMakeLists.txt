@@ -21,6 +21,8 @@ add_library(mfstab_core
   mfstab/sparse_tangent.cpp
   mfstab/atoms.cpp
   mfstab/j2_plasticity.cpp
+  mfstab/j2_point.cpp
+  mfstab/hencky.cpp
   mfstab/history_material.cpp)
 add_library(mfstab::core ALIAS mfstab_core)
 set_target_properties(mfstab_core PROPERTIES EXPORT_NAME core) # mfstab::core when installed

@@ -16,6 +16,7 @@ add_executable(mfstab_tests
   core/test_atoms.cpp
   core/test_cauchy_born.cpp
   core/test_j2_plasticity.cpp
+  core/test_j2_tangent.cpp
   core/test_vtk_io.cpp
   core/test_stabilisation.cpp
   core/test_mirror_planes.cpp

@@ -32,43 +32,20 @@ J2State J2State::load(const double* h) {
   return s;
 }
 
-namespace {
-Mat3 deviator(const Mat3& a) {
-  return a - a.trace() / 3.0 * Mat3::Identity();
-}
-} // namespace
-
 double von_mises(const Mat3& stress) {
-  const Mat3 s = deviator(0.5 * (stress + stress.transpose()));
+  const Mat3 s = j2_detail::deviator<double>(0.5 * (stress + stress.transpose()));
   return std::sqrt(1.5 * s.cwiseProduct(s).sum());
 }
 
 J2Return j2_return(const J2Plasticity& m, const Mat3& trial_strain, double eps_p) {
-  const double G = m.shear_modulus(), K = m.bulk_modulus(), H = m.hardening_modulus;
-  const Mat3 e = deviator(trial_strain);
-  const double tr = trial_strain.trace();
-  const Mat3 s_tr = 2.0 * G * e;
-  const double q_tr = std::sqrt(1.5 * s_tr.cwiseProduct(s_tr).sum());
-  const double f = q_tr - m.flow_stress(eps_p);
-  J2Return r;
-  if (!(f > 0.0)) { // elastic: tau = K tr(eps) I + 2 G dev(eps)
-    r.tau = K * tr * Mat3::Identity() + s_tr;
-    r.elastic_strain = trial_strain;
-    return r;
-  }
-  // radial return, exact in one step for linear hardening: q = q_tr - 3 G dgamma = sigma_y(eps_p)
-  r.dgamma = f / (3.0 * G + H);
-  const double theta = 1.0 - 3.0 * G * r.dgamma / q_tr;
-  r.tau = K * tr * Mat3::Identity() + theta * s_tr;
-  r.elastic_strain = trial_strain - 1.5 * r.dgamma / q_tr * s_tr; // flow along n = 3/2 s / q
-  return r;
+  return j2_return<double>(m, trial_strain, eps_p, J2Branch::solver);
 }
 
 Tensor4<3> j2_return_tangent(const J2Plasticity& m, const Mat3& trial_strain, double eps_p) {
   // D = K I (x) I + 2 G theta I_dev - 6 G^2 sigma_y(eps_p,n) / ((3 G + H) q_tr) n^ (x) n^,
   // n^ = s_tr / |s_tr|, theta = 1 - 3 G dgamma / q_tr (Simo & Taylor 1985); elastic: theta = 1.
   const double G = m.shear_modulus(), K = m.bulk_modulus(), H = m.hardening_modulus;
-  const Mat3 s_tr = 2.0 * G * deviator(trial_strain);
+  const Mat3 s_tr = 2.0 * G * j2_detail::deviator(trial_strain);
   const double norm = s_tr.norm(), q_tr = std::sqrt(1.5) * norm;
   const double f = q_tr - m.flow_stress(eps_p);
   const bool plastic = f > 0.0;
@@ -90,37 +67,7 @@ Tensor4<3> j2_return_tangent(const J2Plasticity& m, const Mat3& trial_strain, do
 }
 
 J2Update j2_update(const J2Plasticity& m, const Mat3& F, const J2State& committed) {
-  const double J = F.determinant();
-  if (!(J > 0.0))
-    throw DegenerateDiscretisation("J2 stress update at det F = " + num(J) + ": must be > 0");
-  const Mat3 Finv = F.inverse();
-  Mat3 be_tr = F * committed.plastic_metric_inverse * F.transpose();
-  be_tr = 0.5 * (be_tr + be_tr.transpose());
-  // closed-form 3x3 eigen-decomposition (Eigen's computeDirect: the characteristic cubic after a
-  // shift by tr/3); near a double root the cubic's roots keep only about half the digits, so the
-  // eigenvalues are then taken as the Rayleigh quotients lambda_A = v_A . be_tr v_A of its
-  // eigenvectors (error quadratic in theirs). tau and b^e are isotropic functions of be_tr: where
-  // eigenvalues nearly coincide the choice of eigenvectors within their plane does not reach them.
-  Eigen::SelfAdjointEigenSolver<Mat3> eig;
-  eig.computeDirect(be_tr);
-  const Mat3& V = eig.eigenvectors();
-  const Vec3 lam2 = (V.transpose() * be_tr * V).diagonal();
-  if (!(lam2.minCoeff() > 0.0))
-    throw DegenerateDiscretisation("J2 stress update: trial b^e not positive definite");
-  // principal trial logarithmic strains eps_A = 1/2 ln lambda_A^2; the return is coaxial
-  const Vec3 eps = 0.5 * lam2.array().log().matrix();
-  const J2Return r = j2_return(m, eps.asDiagonal().toDenseMatrix(), committed.eps_p);
-  const Vec3 tau_A = r.tau.diagonal();
-  const Vec3 be_A = (2.0 * r.elastic_strain.diagonal().array()).exp().matrix();
-  J2Update u;
-  u.tau = V * tau_A.asDiagonal() * V.transpose();
-  const Mat3 be = V * be_A.asDiagonal() * V.transpose();
-  u.P = u.tau * Finv.transpose();
-  Mat3 Cpinv = Finv * be * Finv.transpose();
-  u.state.plastic_metric_inverse = 0.5 * (Cpinv + Cpinv.transpose());
-  u.state.eps_p = committed.eps_p + r.dgamma;
-  u.dgamma = r.dgamma;
-  return u;
+  return j2_update<double>(m, F, committed, J2Branch::solver);
 }
 
 double j2_elastic_energy(const J2Plasticity& m, const Mat3& F, const J2State& s) {

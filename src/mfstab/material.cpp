@@ -12,8 +12,12 @@ std::string material_name(const Material& m) {
     return "stvk";
   case 3:
     return "cauchy-born-lj";
-  default:
+  case 4:
     return "cauchy-born-lj-chain";
+  case 5:
+    return "hencky";
+  default:
+    return "j2";
   }
 }
 
@@ -27,8 +31,12 @@ Material make_material(const std::string& name, double mu, double lambda) {
                        " Pa: must exceed -2/3 mu (positive bulk modulus)");
   if (name == "neo-hookean") return NeoHookean{mu, lambda};
   if (name == "stvk") return StVenantKirchhoff{mu, lambda};
+  if (name == "hencky") return Hencky{mu, lambda};
+  if (name == "j2")
+    throw InvalidInput("material 'j2' is a plastic state: give it with --plastic-strain and its "
+                       "history (mfstab point), not as a hyperelastic material");
   throw InvalidInput("unknown material '" + name +
-                     "': allowed are paper, neo-hookean, stvk, "
+                     "': allowed are paper, neo-hookean, stvk, hencky, "
                      "cauchy-born-lj, cauchy-born-lj-chain");
 }
 

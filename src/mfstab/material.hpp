@@ -20,12 +20,17 @@
 // cauchy_born.hpp):
 //   CauchyBornTriangular  "cauchy-born-lj": the LJ triangular lattice, eq. (13)-(14), (19).
 //   CauchyBornChain       "cauchy-born-lj-chain": the LJ chain, psi = phi(F11 r0)/r0.
+//   Hencky                "hencky": psi = lambda/2 (tr eps)^2 + mu eps : eps, eps = 1/2 ln b.
+//   J2Point               "j2": a J2 material at a frozen plastic state (j2_point.hpp); built
+//                         from a state, not by make_material.
 // Example:
 //   Material m = PaperHyperelastic{};
 //   Mat3 P = first_piola(m, F);  Tensor4<3> A = tangent_moduli(m, F);
 #pragma once
 
 #include "mfstab/cauchy_born.hpp"
+#include "mfstab/hencky.hpp"
+#include "mfstab/j2_point.hpp"
 #include "mfstab/types.hpp"
 
 #include <cmath>
@@ -75,15 +80,16 @@ struct StVenantKirchhoff {
 };
 
 using Material = std::variant<PaperHyperelastic, NeoHookean, StVenantKirchhoff,
-                              CauchyBornTriangular, CauchyBornChain>;
+                              CauchyBornTriangular, CauchyBornChain, Hencky, J2Point>;
 
 /// True for the materials written directly in F (members energy(F), first_piola(F), tangent(F,
 /// plane_dim)); false for the invariant-based ones (member invariants(I1, I2, I3)).
 template <class M>
 constexpr bool is_direct_material =
-    std::is_same_v<M, CauchyBornTriangular> || std::is_same_v<M, CauchyBornChain>;
+    std::is_same_v<M, CauchyBornTriangular> || std::is_same_v<M, CauchyBornChain> ||
+    std::is_same_v<M, Hencky> || std::is_same_v<M, J2Point>;
 
-/// "paper", "neo-hookean", "stvk", "cauchy-born-lj", "cauchy-born-lj-chain".
+/// "paper", "neo-hookean", "stvk", "cauchy-born-lj", "cauchy-born-lj-chain", "hencky", "j2".
 std::string material_name(const Material& m);
 /// Builds a material from its name and Lame-type constants in Pa (ignored for "paper", which uses
 /// the paper's constants, and for the Cauchy-Born materials, which use the reduced LJ potential
