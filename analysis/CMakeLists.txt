@@ -6,6 +6,7 @@ add_library(mfstab_analysis
   mfstab/finite_body.cpp
   mfstab/eigenvalues.cpp
   mfstab/stability.cpp
+  mfstab/j2_state_analysis.cpp
   mfstab/stability_map.cpp
   mfstab/map_csv.cpp
   mfstab/map_job.cpp

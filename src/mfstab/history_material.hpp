@@ -9,7 +9,8 @@
 //
 // History sizes are fixed per material; the history of point q is h[q * history_size() ...].
 // Energies per reference volume (J/m^3). Doubles only: the stability analysis, which differentiates
-// the force, supports the hyperelastic materials of material.hpp.
+// the force, takes the materials of material.hpp; a J2 state is one of them with its history
+// frozen (J2Point, j2_point.hpp: the same j2_update, generic in the scalar).
 //
 //   auto j2 = std::make_shared<J2HistoryMaterial>(J2Plasticity{117e9, 0.35, 400e6, 100e6});
 //   InternalForce<3> force(model, settings, j2->elastic_equivalent(), j2);

@@ -1,0 +1,50 @@
+#include "mfstab/j2_state_analysis.hpp"
+
+#include "mfstab/dispersion.hpp"
+
+namespace mfstab {
+
+template <int dim>
+void require_history_carrying(const DiscretisationSpec& spec, const Material& material,
+                              const Mat<dim>& F) {
+  for (const CellPointState<dim>& p : cell_point_states<dim>(spec, material, F))
+    if ((p.F - F).norm() > 1e-10 * F.norm())
+      throw InvalidInput(
+          "a J2 state on this scheme (" + to_string(spec.kernel.frame) + " kernel, " +
+          to_string(spec.integration) + ", " + to_string(spec.kernel.gradient) +
+          " gradients): its " + (p.stress_point ? "stress point" : "particle") +
+          " at X/h = " + format_point(Vec<dim>(p.X / spec.spacing)) +
+          " carries F_q != F (|F_q - F| = " + num((p.F - F).norm()) +
+          "), so one history cannot be every point's; allowed: schemes whose points all carry F "
+          "(--gradient corrected)");
+}
+
+template <int dim>
+J2StateVerdicts<dim> analyse_j2_state(const DiscretisationSpec& spec, const J2Plasticity& m,
+                                      const Mat<dim>& F, const J2State& h,
+                                      const StabilityOptions& options) {
+  m.validate();
+  J2StateVerdicts<dim> v;
+  v.pair = j2_point_pair(m, embed_in_3d<dim, double>(F), h);
+  require_history_carrying<dim>(spec, v.pair.unloading, F);
+  auto verdicts = [&](const J2Point& p, StateResult<dim>& method, StateResult<dim>& material) {
+    method = StateAnalyser<dim>(spec, p, options).analyse(F);
+    material = exact_state<dim>(p, spec.density, F, options.zero_tolerance);
+  };
+  verdicts(v.pair.loading, v.loading, v.loading_material);
+  verdicts(v.pair.unloading, v.unloading, v.unloading_material);
+  return v;
+}
+
+template void require_history_carrying<2>(const DiscretisationSpec&, const Material&,
+                                          const Mat<2>&);
+template void require_history_carrying<3>(const DiscretisationSpec&, const Material&,
+                                          const Mat<3>&);
+template J2StateVerdicts<2> analyse_j2_state<2>(const DiscretisationSpec&, const J2Plasticity&,
+                                                const Mat<2>&, const J2State&,
+                                                const StabilityOptions&);
+template J2StateVerdicts<3> analyse_j2_state<3>(const DiscretisationSpec&, const J2Plasticity&,
+                                                const Mat<3>&, const J2State&,
+                                                const StabilityOptions&);
+
+} // namespace mfstab
