@@ -74,8 +74,6 @@ void add_discretisation_options(CLI::App& app, DiscretisationOptions& o) {
   app.add_option("--density", o.density, "reference density rho0 in kg/m^3")->capture_default_str();
 }
 
-namespace {
-
 double parse_number(const std::string& text, const std::string& name) {
   try {
     std::size_t end = 0;
@@ -87,6 +85,8 @@ double parse_number(const std::string& text, const std::string& name) {
     throw InvalidInput(name + " = '" + text + "': expected one finite number");
   }
 }
+
+namespace {
 
 // --rotation in degrees, checked, as radians.
 double rotation_radians(double degrees) {
@@ -211,6 +211,7 @@ void add_material_options(CLI::App& app, MaterialOptions& o) {
   app.add_option(
          "--material", o.name,
          "paper (eq. 10: c1 = 0.1256, c2 = 0.01012, lambda = 10.12 MPa) | neo-hookean | stvk | "
+         "hencky | j2 (mfstab point: a plastic state, see --plastic-strain) | "
          "cauchy-born-lj (LJ triangular lattice, eq. 13-14, 19; reduced units, lengths in sigma, "
          "stresses in epsilon/sigma^2) | cauchy-born-lj-chain (1D)")
       ->capture_default_str();

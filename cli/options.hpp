@@ -76,6 +76,8 @@ struct StateOptions {
   Mat<3> to_F3() const;
 };
 void add_state_options(CLI::App& app, StateOptions& o);
+/// One finite number from text; InvalidInput "NAME = 'TEXT': expected one finite number".
+double parse_number(const std::string& text, const std::string& name);
 void add_material_options(CLI::App& app, MaterialOptions& o);
 void add_analysis_options(CLI::App& app, AnalysisOptions& o);
 

@@ -5,6 +5,7 @@
 #include "options.hpp"
 #include "output.hpp"
 #include "plots.hpp"
+#include "point_j2.hpp"
 
 #include "mfstab/audit.hpp"
 #include "mfstab/band_path.hpp"
@@ -27,6 +28,7 @@ public:
                 inv) {
     add_method_options(*app_, method_);
     add_state_options(*app_, state_);
+    add_j2_state_options(*app_, j2_);
     app_->add_option("--dimension", dimension_,
                      "2 (plane strain) | 3 (3D lattice: --F with nine numbers or the stretches "
                      "and --lambda3)")
@@ -43,6 +45,13 @@ public:
 
   int run() override {
     fail_on_from_string(fail_on_); // a bad value is refused before any work
+    refuse_j2_options_unless_j2(*app_, method_.material.name);
+    if (method_.material.name == "j2") {
+      if (!plot_.empty())
+        throw InvalidInput("--plot with --material j2: the branch plot is of one tangent; use "
+                           "--output for the record of both verdicts");
+      return run_j2_point(method_, state_, j2_, dimension_, fail_on_, output_, invocation_);
+    }
     if (dimension_ == 3) return run_3d();
     if (dimension_ != 2)
       throw InvalidInput("--dimension = " + std::to_string(dimension_) + ": allowed 2, 3");
@@ -111,6 +120,7 @@ public:
 private:
   MethodOptions method_;
   StateOptions state_;
+  J2StateOptions j2_;
   std::string fail_on_;
 
   /// 0, or audit_failure_exit_code when --fail-on is set and the state fails it (said on stderr).

@@ -24,6 +24,7 @@
 #include "mfstab/in_run_audit.hpp"
 #include "mfstab/input_checks.hpp"
 #include "mfstab/io/gmsh_reader.hpp"
+#include "mfstab/j2_state_analysis.hpp"
 #include "mfstab/map_job.hpp"
 #include "mfstab/mode_output.hpp"
 #include "mfstab/stability.hpp"
@@ -326,10 +327,65 @@ py::dict point_result(const DiscretisationSpec& spec, const Material& mat,
   return d;
 }
 
+template <int dim>
+py::dict j2_verdict(const StateResult<dim>& method, const StateResult<dim>& material) {
+  py::dict d;
+  d["verdict"] = to_string(method.verdict);
+  d["reason"] = method.reason;
+  d["growth_rate_per_s"] = method.growth_rate;
+  d["min_normalised"] = method.min_normalised;
+  d["critical_k_rad_per_m"] =
+      std::vector<double>(method.k_critical.data(), method.k_critical.data() + dim);
+  d["material_verdict"] = to_string(material.verdict);
+  d["material_min_Q_over_mu0"] = material.min_normalised;
+  d["instability_of"] = material.verdict == Verdict::unstable ? "material"
+                        : method.verdict == Verdict::unstable ? "method"
+                                                              : "none";
+  return d;
+}
+
+/// point(material="j2", ...): a J2 state, F with its committed history (plastic_strain and
+/// plastic_metric = C^p^-1 or elastic_left_cauchy_green = b^e, 3 x 3), j2_constants = (E, nu,
+/// sigma_y, H) in MPa; both verdicts (j2_state_analysis.hpp).
+template <int dim>
+py::dict j2_point(Options& o, const DiscretisationSpec& spec) {
+  const StabilityOptions options = analysis(o);
+  const Mat<dim> F = state<dim>(o);
+  const std::vector<double> c = o.get<std::vector<double>>(
+      "j2_constants", {117000.0, 0.35, 400.0, 100.0}, "four numbers (E, nu, sigma_y, H) in MPa");
+  if (c.size() != 4) throw InvalidInput("j2_constants: expected four numbers (E, nu, sigma_y, H)");
+  const J2Plasticity m{c[0] * 1e6, c[1], c[2] * 1e6, c[3] * 1e6};
+  const double eps_p = o.number("plastic_strain", 0.0);
+  const py::object Cp = o.object("plastic_metric"), be = o.object("elastic_left_cauchy_green");
+  if (!Cp.is_none() && !be.is_none())
+    throw InvalidInput("plastic_metric and elastic_left_cauchy_green both given: allowed one");
+  o.finish();
+  const Mat3 F3 = embed_in_3d<dim, double>(F);
+  J2State h;
+  h.eps_p = eps_p;
+  if (!Cp.is_none()) h.plastic_metric_inverse = matrix_from<3>(Cp, "plastic_metric");
+  if (!be.is_none())
+    h = j2_history_from_elastic(F3, matrix_from<3>(be, "elastic_left_cauchy_green"), eps_p);
+  J2StateVerdicts<dim> v;
+  {
+    py::gil_scoped_release free;
+    v = analyse_j2_state<dim>(spec, m, F, h, options);
+  }
+  py::dict d;
+  d["position"] = v.pair.position();
+  d["trial_yield_function_over_sigma_y"] = v.pair.yield_function;
+  d["eps_p"] = h.eps_p;
+  d["plastic_loading"] = j2_verdict<dim>(v.loading, v.loading_material);
+  d["elastic_unloading"] = j2_verdict<dim>(v.unloading, v.unloading_material);
+  return d;
+}
+
 py::dict point(const py::kwargs& kw) {
   Options o("point", kw);
   const int dim = dimension(o);
   const DiscretisationSpec spec = discretisation(o, dim);
+  if (o.has("material") && o.text("material", "paper") == "j2")
+    return dim == 3 ? j2_point<3>(o, spec) : j2_point<2>(o, spec);
   const Material mat = material(o);
   const StabilityOptions options = analysis(o);
   if (dim == 3) {
@@ -729,7 +785,11 @@ PYBIND11_MODULE(mfstab, m) {
         "discretisation (kernel, integration, arrangement, weight, support, gradient, "
         "eulerian_support, stabilisation, spacing, density), the material (material, mu, "
         "lame_lambda in MPa) "
-        "and the analysis (k_samples, zero_tolerance, imag_tolerance, no_refine, general_path).");
+        "and the analysis (k_samples, zero_tolerance, imag_tolerance, no_refine, general_path). "
+        "material='j2': a plastic state, F with its committed history (plastic_strain, and "
+        "plastic_metric = C^p^-1 or elastic_left_cauchy_green = b^e as 3 x 3 arrays; "
+        "j2_constants = (E, nu, sigma_y, H) in MPa): the plastic-loading and elastic-unloading "
+        "verdicts, each beside the acoustic tensor's.");
   m.def("dispersion", &dispersion, py::arg("F"), py::arg("ks") = py::none(),
         "omega^2 (rad^2/s^2, ascending real part) of D(k) (eq. 9) at state F: at the wave "
         "vectors ks (rad/m, shape (m, dim)), or with ks=None along G-X-M-Y-G (2D; "

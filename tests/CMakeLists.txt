@@ -17,6 +17,7 @@ add_executable(mfstab_tests
   core/test_cauchy_born.cpp
   core/test_j2_plasticity.cpp
   core/test_j2_tangent.cpp
+  analysis/test_j2_states.cpp
   core/test_vtk_io.cpp
   core/test_stabilisation.cpp
   core/test_mirror_planes.cpp
@@ -60,6 +61,9 @@ add_test(NAME cli_usage_errors
 add_test(NAME install_consumer
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/consumer/test_consumer.sh ${PROJECT_BINARY_DIR})
 set_tests_properties(install_consumer PROPERTIES TIMEOUT 180)
+# mfstab point --material j2: both verdicts, the J2 state's bad inputs (exit 2, no file).
+add_test(NAME cli_j2_point COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_j2_point.sh $<TARGET_FILE:mfstab>)
+set_tests_properties(cli_j2_point PROPERTIES TIMEOUT 120)
 # A corpus of bad inputs (issue 15): exit 2, the value named, no file written.
 add_test(NAME cli_bad_inputs COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_bad_inputs.sh $<TARGET_FILE:mfstab>)
 set_tests_properties(cli_bad_inputs PROPERTIES TIMEOUT 120)

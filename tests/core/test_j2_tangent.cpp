@@ -88,7 +88,8 @@ TEST_CASE("J2 consistent tangent equals central differences in plastic loading",
     INFO("F0 = " << F0 << ", dgamma = " << pair.update.dgamma);
     CHECK(relative_error(ad, fd) < 1e-6);
     // the loading branch at a plastic trial is the solver's own branch
-    CHECK((pair.loading.first_piola<double>(F) - pair.update.P).norm() <= 1e-12 * pair.update.P.norm());
+    CHECK((pair.loading.first_piola<double>(F) - pair.update.P).norm() <=
+          1e-12 * pair.update.P.norm());
     // and differs from the elastic tangent by a plastic part of relative size O(1)
     CHECK(relative_error(pair.unloading.tangent(F, 3), ad) > 0.1);
   }
@@ -145,8 +146,8 @@ TEST_CASE("Hencky closed-form tangent equals AD and central differences", "[j2][
   for (const Mat3& F : {Mat3(Mat3::Identity() + random_matrix(rng, 0.2)),
                         Mat3(R * Vec3(1.3, 0.8, 0.8).asDiagonal()), Mat3(Mat3::Identity())}) {
     const Tensor4<3> closed = m.tangent(F, 3);
-    const Tensor4<3> fd = central_differences(
-        [&](const Mat3& G) { return m.first_piola<double>(G); }, F);
+    const Tensor4<3> fd =
+        central_differences([&](const Mat3& G) { return m.first_piola<double>(G); }, F);
     CHECK(relative_error(closed, fd) < 1e-6);
     // P = dpsi/dF: central differences of the energy
     const double h = 1e-6;
@@ -182,7 +183,8 @@ TEST_CASE("J2 histories are checked against F", "[j2][input]") {
   h.plastic_metric_inverse = Vec3(1.1, 1.0, 1.0).asDiagonal();
   CHECK_THROWS_WITH(require_j2_history(F, h), Catch::Contains("det C^p^-1 = 1.1"));
   const Mat3 not_spd = Vec3(-1.0, -1.0, 1.0).asDiagonal();
-  CHECK_THROWS_WITH(j2_history_from_elastic(F, not_spd, 0.0), Catch::Contains("b^e has eigenvalue"));
+  CHECK_THROWS_WITH(j2_history_from_elastic(F, not_spd, 0.0),
+                    Catch::Contains("b^e has eigenvalue"));
   CHECK_THROWS_WITH(j2_history_from_elastic(F, Mat3::Identity(), 0.0),
                     Catch::Contains("does not match F"));
   // b^e = F F^T (no plastic flow) gives C^p^-1 = I

@@ -96,6 +96,24 @@ def test_point_3d_and_shear_states():
 # --- dispersion ----------------------------------------------------------------------------------
 
 
+def test_point_of_a_j2_state_equals_the_cli_record(tmp_path):
+    # copper sheared past yield from the virgin history: plastic, both verdicts
+    F = [[1.0, 0.01], [0.0, 1.0]]
+    p = mfstab.point(material="j2", F=F, density=8930, k_samples=4)
+    cli("point", "--material", "j2", "--F", "1,0.01,0,1", "--density", 8930, "--k-samples", 4,
+        "--output", tmp_path / "j2.json")
+    j = json.loads((tmp_path / "j2.json").read_text())
+    assert p["position"] == j["state"]["position"] and p["position"].startswith("plastic")
+    for side in ("plastic_loading", "elastic_unloading"):
+        assert p[side]["verdict"] == j[side]["verdict"]
+        assert close(p[side]["min_normalised"], j[side]["min_normalised"], rel=1e-14)
+        assert close(p[side]["material_min_Q_over_mu0"], j[side]["material_min_Q_over_mu0"], rel=1e-14)
+    # the consistent tangent is softer than the elastic one: so is its acoustic tensor
+    assert p["plastic_loading"]["material_min_Q_over_mu0"] < p["elastic_unloading"]["material_min_Q_over_mu0"]
+    with pytest.raises(ValueError, match=r"plastic strain eps_p = -0.1: must be >= 0"):
+        mfstab.point(material="j2", plastic_strain=-0.1)
+
+
 def read_branches(path):
     with open(path) as f:
         rows = list(csv.DictReader(f))
