@@ -146,8 +146,14 @@ bad "perturbation.amplitude = 10: allowed" "${patch[@]}" --set perturbation.ampl
 # a mesh whose nodes are all held: nothing can vibrate (was a bare LAPACK error)
 printf '$MeshFormat\n2.2 0 8\n$EndMeshFormat\n$Nodes\n4\n1 0 0 0\n2 0.001 0 0\n3 0.001 0.001 0\n4 0 0.001 0\n$EndNodes\n$Elements\n2\n1 2 2 0 1 1 2 3\n2 2 2 0 1 1 3 4\n$EndElements\n' > "$work/square.msh"
 bad "no free unknowns" modes --mesh "$work/square.msh" --fix boundary --output "$out/modes"
-# advise: an empty candidate set, a non-positive stretch, a run folder without frames, two ranges
+# advise: an empty candidate set (an empty list, or only refused pairs), a non-positive stretch,
+# a run folder without frames, two ranges
 bad "--kernels = ',': the candidate set is empty" advise --lambda1 1:1.1:2 --kernels , --output-dir "$out/adv"
+# the Eulerian kernel refuses the sph gradient, so these two lists leave no candidate (was a crash)
+bad "kernels 'eulerian' with gradients 'sph' leave no candidate" advise --lambda1 1:1.1:2 \
+  --kernels eulerian --gradients sph --output-dir "$out/adv"
+bad "allowed: add lagrangian to the kernels" advise --lambda1 1:1.1:2 --kernels eulerian \
+  --gradients sph,sph --output-dir "$out/adv"
 bad "--lambda1 lower end -1" advise --lambda1 -1:1:3 --output-dir "$out/adv"
 bad "expected F11,F12,F21,F22" advise --states 1,0,0 --output-dir "$out/adv"
 bad "det F = -1" advise --states=-1,0,0,1 --output-dir "$out/adv"
@@ -268,6 +274,20 @@ printf "${tets}5 0.3 0.3 0.1\n\$EndNodes\n\$Elements\n2\n1 4 2 0 1 1 2 3 4\n2 4 
 bad "inverted element 1" "${taylor[@]}" --set "mesh.file=\"$work/inverted.msh\"" --set 'taylor.model="full"'
 printf "${tets}5 0.3 0.3 0\n\$EndNodes\n\$Elements\n2\n1 4 2 0 1 1 2 3 4\n2 4 2 0 1 1 2 3 5\n\$EndElements\n" > "$work/flat.msh"
 bad "degenerate element 1" "${taylor[@]}" --set "mesh.file=\"$work/flat.msh\"" --set 'taylor.model="full"'
+
+# mfstab kernel (issue 25): the name, the convention, the support, a dimension the code lacks
+kernel=(kernel --output "$out/k.json")
+bad "unknown weight function 'gauss'" "${kernel[@]}" gauss
+bad "unknown kernel convention 'dualsphysics'" "${kernel[@]}" cubic --convention dualsphysics
+bad "--support = 0" "${kernel[@]}" cubic --support 0
+bad "--support = -2" "${kernel[@]}" cubic --support -2
+bad "--hdx = 0" "${kernel[@]}" cubic --convention pysph --hdx 0
+bad "--spacing = 0" "${kernel[@]}" cubic --spacing 0
+bad "--dimension = 4" "${kernel[@]}" cubic --dimension 4
+bad "Dim 1 not supported" "${kernel[@]}" wendland-c2 --convention pysph --dimension 1
+bad "2D and 3D only" "${kernel[@]}" spiky --convention lammps --dimension 1
+bad "sphinxsys has no such kernel" "${kernel[@]}" wendland-c6 --convention sphinxsys
+bad "--support excludes --hdx" "${kernel[@]}" cubic --support 2 --hdx 1
 
 echo "$cases bad inputs"
 if [ "$cases" -lt 60 ]; then echo "FAILED: fewer than 60 cases"; fail=1; fi
