@@ -46,7 +46,7 @@ bad "a b^e that does not match F" "does not match F" --F 1.01,0,0,1 \
 bad "both histories" "both given" --plastic-metric 1,0,0,0,1,0,0,0,1 \
   --elastic-left-cauchy-green 1,0,0,0,1,0,0,0,1
 bad "a scheme that cannot carry history" "so one history cannot be every point's" \
-  --gradient shepard
+  --gradient shepard --F 1.01,0,0,1
 bad "bad constants" "expected four numbers" --j2-constants 1,2,3
 "$mfstab" point --plastic-strain 0.1 > out.txt 2> err.txt
 rc=$?
