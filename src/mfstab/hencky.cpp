@@ -24,8 +24,8 @@ Tensor4<3> Hencky::tangent(const Mat3& F, int plane_dim) const {
   double A[3][3][3][3] = {};
   for (int a = 0; a < 3; ++a)
     for (int b = 0; b < 3; ++b) {
-      A[a][a][b][b] = (lambda + (a == b ? 2.0 * mu : 0.0)) / (l(a) * l(b)) -
-                      (a == b ? tau(a) / l2(a) : 0.0);
+      A[a][a][b][b] =
+          (lambda + (a == b ? 2.0 * mu : 0.0)) / (l(a) * l(b)) - (a == b ? tau(a) / l2(a) : 0.0);
       if (a == b) continue;
       const double g = half_log_divided_difference(l2(a), l2(b));
       A[a][b][a][b] = 2.0 * mu * g;

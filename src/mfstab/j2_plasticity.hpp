@@ -85,9 +85,9 @@ Tensor4<3> j2_return_tangent(const J2Plasticity& m, const Mat3& trial_strain, do
 
 template <class S>
 struct J2UpdateOf {
-  Mat<3, S> P;    // first Piola-Kirchhoff stress (Pa)
-  Mat<3, S> tau;  // Kirchhoff stress (Pa)
-  J2State state;  // the updated history (values)
+  Mat<3, S> P;   // first Piola-Kirchhoff stress (Pa)
+  Mat<3, S> tau; // Kirchhoff stress (Pa)
+  J2State state; // the updated history (values)
   double dgamma = 0.0;
 };
 using J2Update = J2UpdateOf<double>;
@@ -127,7 +127,8 @@ J2ReturnOf<S> j2_return(const J2Plasticity& m, const Mat<3, S>& trial_strain, do
   const S q_tr = sqrt(1.5 * s_tr.cwiseProduct(s_tr).sum());
   const S f = q_tr - m.flow_stress(eps_p);
   J2ReturnOf<S> r;
-  const bool plastic = branch == J2Branch::loading || (branch == J2Branch::solver && value_of(f) > 0.0);
+  const bool plastic =
+      branch == J2Branch::loading || (branch == J2Branch::solver && value_of(f) > 0.0);
   if (!plastic) { // elastic: tau = K tr(eps) I + 2 G dev(eps)
     r.tau = (K * tr) * Mat<3, S>::Identity() + s_tr;
     r.elastic_strain = trial_strain;

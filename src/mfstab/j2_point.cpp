@@ -7,7 +7,8 @@
 namespace mfstab {
 
 double J2Point::energy(const Mat3& F) const {
-  return j2_elastic_energy(plasticity, F, j2_update<double>(plasticity, F, committed, branch).state);
+  return j2_elastic_energy(plasticity, F,
+                           j2_update<double>(plasticity, F, committed, branch).state);
 }
 
 Tensor4<3> J2Point::tangent(const Mat3& F, int plane_dim) const {
@@ -39,8 +40,8 @@ J2PointPair j2_point_pair(const J2Plasticity& m, const Mat3& F, const J2State& c
   J2PointPair p;
   p.update = j2_update(m, F, committed);
   const J2Update elastic = j2_update<double>(m, F, committed, J2Branch::elastic);
-  p.yield_function = (von_mises(elastic.tau) - m.flow_stress(committed.eps_p)) /
-                     m.flow_stress(committed.eps_p);
+  p.yield_function =
+      (von_mises(elastic.tau) - m.flow_stress(committed.eps_p)) / m.flow_stress(committed.eps_p);
   const bool can_load = p.yield_function >= -yield_tolerance;
   p.loading = J2Point{m, committed, can_load ? J2Branch::loading : J2Branch::elastic};
   p.unloading = J2Point{m, p.update.state, J2Branch::elastic};
@@ -79,13 +80,14 @@ J2State j2_history_from_elastic(const Mat3& F, const Mat3& be, double eps_p) {
   require_spd(be, "b^e");
   const double J2 = F.determinant() * F.determinant(), det = be.determinant();
   if (!(std::abs(det / J2 - 1.0) <= plastic_volume_tolerance))
-    throw InvalidInput("det b^e = " + fmt(det) + " does not match F: allowed (det F)^2 = " +
-                       fmt(J2) + " within a relative " + num(plastic_volume_tolerance) +
-                       " (plastic flow is isochoric)");
+    throw InvalidInput("det b^e = " + fmt(det) +
+                       " does not match F: allowed (det F)^2 = " + fmt(J2) + " within a relative " +
+                       num(plastic_volume_tolerance) + " (plastic flow is isochoric)");
   const Mat3 Finv = F.inverse();
   J2State h;
   h.plastic_metric_inverse = Finv * be * Finv.transpose();
-  h.plastic_metric_inverse = 0.5 * (h.plastic_metric_inverse + h.plastic_metric_inverse.transpose());
+  h.plastic_metric_inverse =
+      0.5 * (h.plastic_metric_inverse + h.plastic_metric_inverse.transpose());
   h.eps_p = eps_p;
   require_j2_history(F, h);
   return h;
