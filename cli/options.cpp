@@ -18,7 +18,8 @@ std::string flag_of(std::string_view key) {
   return flag;
 }
 
-// One finite number, the whole of `text`.
+} // namespace
+
 double parse_number(const std::string& text, const std::string& name) {
   try {
     std::size_t end = 0;
@@ -30,8 +31,6 @@ double parse_number(const std::string& text, const std::string& name) {
     throw InvalidInput(name + " = '" + text + "': expected one finite number");
   }
 }
-
-} // namespace
 
 void CommandLineOptions::add(CLI::App& app,
                              const std::function<void(const OptionSource&)>& reader) {

@@ -96,6 +96,8 @@ struct MethodOptions {
 
 void add_method_options(CLI::App& app, MethodOptions& o);
 void add_discretisation_options(CLI::App& app, DiscretisationOptions& o);
+/// One finite number, the whole of text; InvalidInput "NAME = 'TEXT': expected one finite number".
+double parse_number(const std::string& text, const std::string& name);
 void add_material_options(CLI::App& app, MaterialOptions& o);
 void add_analysis_options(CLI::App& app, AnalysisOptions& o);
 void add_map_grid_options(CLI::App& app, MapGridOptions& o);

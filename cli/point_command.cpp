@@ -5,6 +5,7 @@
 #include "options.hpp"
 #include "output.hpp"
 #include "plots.hpp"
+#include "point_j2.hpp"
 #include "scheme_point.hpp"
 
 #include "mfstab/audit.hpp"
@@ -28,6 +29,7 @@ public:
                 inv) {
     add_method_options(*app_, method_);
     add_state_options(*app_, state_);
+    add_j2_state_options(*app_, j2_);
     dimension_.add(*app_);
     path_points_.add(*app_);
     app_->add_option("--output", output_, "CSV file of the branches (optional)");
@@ -43,6 +45,14 @@ public:
     check_scheme_options(*app_, scheme_);
     if (!scheme_.scheme.empty()) return run_scheme();
     parse_enum<FailOn>(fail_on_, "--fail-on"); // a bad value is refused before any work
+    const MaterialKind kind = method_.material.choice(option::material, MaterialKind::paper);
+    refuse_j2_options_unless_j2(*app_, to_string(kind));
+    if (kind == MaterialKind::j2) {
+      if (!plot_.empty())
+        throw InvalidInput("--plot with --material j2: the branch plot is of one tangent; use "
+                           "--output for the record of both verdicts");
+      return run_j2_point(method_, state_, j2_, dimension_.value(), fail_on_, output_, invocation_);
+    }
     if (dimension_.value() == 3) return run_3d();
     const DiscretisationSpec spec = method_.disc.to_spec(2);
     const Material material = method_.material.to_material();
@@ -117,6 +127,7 @@ private:
     return run_scheme_point(scheme_, state_.to_F(), invocation_);
   }
   StateOptions state_;
+  J2StateOptions j2_;
   std::string fail_on_ = "never";
 
   /// 0, or audit_failure_exit_code when --fail-on is set and the state fails it (said on stderr).

@@ -50,12 +50,19 @@ PYBIND11_MODULE(mfstab, m) {
   py::options options;
   options.disable_function_signatures(); // each docstring opens with its own (signed_doc)
   m.def("point", &point,
-        signed_doc("point", "", point_keywords, "",
-                   "One state's verdict, growth rate, critical k and polarisation, what its "
-                   "quadrature points carry and the material's own verdict (mfstab point). The "
-                   "state: F (2 x 2 or, with dimension=3, 3 x 3 array) or lambda1, lambda2, shear, "
-                   "rotation (degrees), lambda3." +
-                       std::string(method_keywords))
+        signed_doc(
+            "point", "", point_keywords, "j2_constants=None",
+            "One state's verdict, growth rate, critical k and polarisation, what its "
+            "quadrature points carry and the material's own verdict (mfstab point). The "
+            "state: F (2 x 2 or, with dimension=3, 3 x 3 array) or lambda1, lambda2, shear, "
+            "rotation (degrees), lambda3." +
+                std::string(method_keywords) +
+                " material='j2': a plastic state, F with its committed history "
+                "(plastic_strain, and plastic_metric = C^p^-1 or elastic_left_cauchy_green "
+                "= b^e as 3 x 3 arrays; j2_constants = (E, nu, sigma_y, H) in MPa, None: copper "
+                "(117000, 0.35, 400, 100)): the "
+                "plastic-loading and elastic-unloading verdicts, each beside the acoustic "
+                "tensor's.")
             .c_str());
   m.def("dispersion", &dispersion, py::arg("F"), py::arg("ks") = py::none(),
         signed_doc("dispersion", "F, ks=None", dispersion_keywords, "",

@@ -7,6 +7,7 @@
 #include "mfstab/band_path.hpp"
 #include "mfstab/eigenvalues.hpp"
 #include "mfstab/growth_rate.hpp"
+#include "mfstab/j2_state_analysis.hpp"
 #include "mfstab/method_options.hpp"
 #include "mfstab/timing.hpp"
 
@@ -14,6 +15,7 @@
 #include <pybind11/stl.h>
 
 #include <algorithm>
+#include <optional>
 
 namespace mfstab::python {
 
@@ -152,9 +154,45 @@ py::dict band_path_dict(const StateAnalyser<2>& analyser, const Mat<2>& F, int p
   return d;
 }
 
+// point(material="j2", ...): the committed history of a J2 state (cli/point_j2.hpp on the
+// command line); j2_constants, a tuple, is read as an object.
+namespace j2_keyword {
+inline constexpr OptionName plastic_strain{
+    "plastic_strain", {}, {}, "with material='j2': eps_p of the committed history (>= 0)"};
+inline constexpr OptionName plastic_metric{
+    "plastic_metric", {}, {}, "with material='j2': the committed C^p^-1, 3 x 3 (default I)"};
+inline constexpr OptionName elastic_left_cauchy_green{
+    "elastic_left_cauchy_green", {}, {}, "with material='j2': the history as b^e, 3 x 3"};
+} // namespace j2_keyword
+
+struct J2History {
+  double eps_p = 0.0;
+  std::optional<std::vector<double>> plastic_metric, elastic_b; // 9 numbers, row by row
+};
+
+Mat3 matrix9(const std::optional<std::vector<double>>& v, const char* name) {
+  if (v->size() != 9) throw InvalidInput(std::string(name) + ": expected a 3 x 3 array");
+  Mat3 M;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j)
+      M(i, j) = (*v)[3 * i + j];
+  return M;
+}
+
+/// The history at F (3D): from plastic_metric or elastic_left_cauchy_green (not both), or virgin.
+J2State history_at(const J2History& in, const Mat3& F) {
+  std::optional<Mat3> metric, elastic;
+  if (in.plastic_metric) metric = matrix9(in.plastic_metric, "plastic_metric");
+  if (in.elastic_b) elastic = matrix9(in.elastic_b, "elastic_left_cauchy_green");
+  return given_j2_history(F, in.eps_p, metric, elastic, "plastic_metric",
+                          "elastic_left_cauchy_green");
+}
+
 struct PointArgs {
   int dim = 2;
+  bool j2 = false; // then method.material is unused: the J2 constants and history say it
   Method method;
+  J2History history;
   Mat<2> F2 = Mat<2>::Identity();
   Mat<3> F3 = Mat<3>::Identity();
 };
@@ -162,12 +200,79 @@ struct PointArgs {
 PointArgs read_point_args(const OptionSource& s) {
   PointArgs a;
   a.dim = read_dimension(s);
-  a.method = read_method(s, a.dim);
+  a.j2 = s.choice(option::material, MaterialKind::paper) == MaterialKind::j2;
+  if (a.j2)
+    a.method = {read_discretisation(s, a.dim), PaperHyperelastic{}, read_stability_options(s)};
+  else
+    a.method = read_method(s, a.dim);
   if (a.dim == 3)
     a.F3 = read_state<3>(s);
   else
     a.F2 = read_state<2>(s);
+  a.history.eps_p = s.number(j2_keyword::plastic_strain, 0.0, Interval::any());
+  a.history.plastic_metric = s.numbers(j2_keyword::plastic_metric);
+  a.history.elastic_b = s.numbers(j2_keyword::elastic_left_cauchy_green);
+  // a history without material='j2' is refused (its defaults, as the signature shows them, pass)
+  if (!a.j2 && (a.history.eps_p != 0.0 || a.history.plastic_metric || a.history.elastic_b))
+    throw InvalidInput("plastic_strain, plastic_metric, elastic_left_cauchy_green with material "
+                       "= '" +
+                       s.text(option::material, "paper") +
+                       "': a J2 state's keywords, allowed only with material='j2'");
   return a;
+}
+
+/// (E, nu, sigma_y, H) in MPa, default copper.
+J2Plasticity j2_constants(const KeywordOptions& o) {
+  const py::object v = o.object("j2_constants");
+  std::vector<double> c{117000.0, 0.35, 400.0, 100.0};
+  if (!v.is_none()) {
+    try {
+      c = py::cast<std::vector<double>>(v);
+    } catch (const py::cast_error&) {
+      c.clear();
+    }
+    if (c.size() != 4)
+      throw InvalidInput("j2_constants = " + py::cast<std::string>(py::repr(v)) +
+                         ": expected four numbers (E, nu, sigma_y, H) in MPa");
+  }
+  J2Plasticity m{c[0] * 1e6, c[1], c[2] * 1e6, c[3] * 1e6};
+  m.validate();
+  return m;
+}
+
+template <int dim>
+py::dict j2_verdict(const StateResult<dim>& method, const StateResult<dim>& material) {
+  py::dict d;
+  d["verdict"] = to_string(method.verdict);
+  d["reason"] = method.reason;
+  d["growth_rate_per_s"] = method.growth_rate;
+  d["min_normalised"] = method.min_normalised;
+  d["critical_k_rad_per_m"] = array(method.k_critical);
+  d["material_verdict"] = to_string(material.verdict);
+  d["material_min_Q_over_mu0"] = material.min_normalised;
+  d["instability_of"] = material.verdict == Verdict::unstable ? "material"
+                        : method.verdict == Verdict::unstable ? "method"
+                                                              : "none";
+  return d;
+}
+
+/// Both verdicts of a J2 state (j2_state_analysis.hpp), under the keys of mfstab point's record.
+template <int dim>
+py::dict j2_point_result(const Method& m, const J2Plasticity& j2, const Mat<dim>& F,
+                         const J2History& in) {
+  const J2State h = history_at(in, embed_in_3d<dim, double>(F));
+  J2StateVerdicts<dim> v;
+  {
+    py::gil_scoped_release free;
+    v = analyse_j2_state<dim>(m.spec, j2, F, h, m.options);
+  }
+  py::dict d;
+  d["position"] = v.pair.position();
+  d["trial_yield_function_over_sigma_y"] = v.pair.yield_function;
+  d["eps_p"] = h.eps_p;
+  d["plastic_loading"] = j2_verdict<dim>(v.loading, v.loading_material);
+  d["elastic_unloading"] = j2_verdict<dim>(v.unloading, v.unloading_material);
+  return d;
 }
 
 struct DispersionArgs {
@@ -189,6 +294,15 @@ void point_keywords(const OptionSource& s) {
 py::dict point(const py::kwargs& kw) {
   KeywordOptions o("point", kw);
   const PointArgs a = read_point_args(o);
+  if (a.j2) {
+    const J2Plasticity j2 = j2_constants(o);
+    o.finish();
+    return a.dim == 3 ? j2_point_result<3>(a.method, j2, a.F3, a.history)
+                      : j2_point_result<2>(a.method, j2, a.F2, a.history);
+  }
+  if (!o.object("j2_constants").is_none())
+    throw InvalidInput("j2_constants with material = '" + o.text(option::material, "paper") +
+                       "': a J2 state's keyword, allowed only with material='j2'");
   o.finish();
   return a.dim == 3 ? point_result<3>(a.method, a.F3) : point_result<2>(a.method, a.F2);
 }

@@ -24,6 +24,8 @@ add_library(mfstab_core
   mfstab/sparse_tangent.cpp
   mfstab/atoms.cpp
   mfstab/j2_plasticity.cpp
+  mfstab/j2_point.cpp
+  mfstab/hencky.cpp
   mfstab/history_material.cpp
   mfstab/sph_kernel.cpp
   mfstab/ulsph_settings.cpp

@@ -15,6 +15,10 @@ static_assert(
 static_assert(
     std::is_same_v<std::variant_alternative_t<int(MaterialKind::cauchy_born_lj_chain), Material>,
                    CauchyBornChain>);
+static_assert(
+    std::is_same_v<std::variant_alternative_t<int(MaterialKind::hencky), Material>, Hencky>);
+static_assert(std::is_same_v<std::variant_alternative_t<int(MaterialKind::j2), Material>, J2Point>);
+static_assert(std::variant_size_v<Material> == names_of(MaterialKind{}).size());
 
 Material make_material(MaterialKind kind, double mu, double lambda) {
   switch (kind) {
@@ -24,8 +28,12 @@ Material make_material(MaterialKind kind, double mu, double lambda) {
     return CauchyBornTriangular{};
   case MaterialKind::cauchy_born_lj_chain:
     return CauchyBornChain{};
+  case MaterialKind::j2:
+    throw InvalidInput("material 'j2' is a plastic state: give it with --plastic-strain and its "
+                       "history (mfstab point), not as a hyperelastic material");
   case MaterialKind::neo_hookean:
   case MaterialKind::stvk:
+  case MaterialKind::hencky:
     break;
   }
   if (!(mu > 0.0)) throw InvalidInput("shear modulus mu = " + num(mu) + " Pa: must be > 0");
@@ -33,6 +41,7 @@ Material make_material(MaterialKind kind, double mu, double lambda) {
     throw InvalidInput("Lame lambda = " + num(lambda) +
                        " Pa: must exceed -2/3 mu (positive bulk modulus)");
   if (kind == MaterialKind::neo_hookean) return NeoHookean{mu, lambda};
+  if (kind == MaterialKind::hencky) return Hencky{mu, lambda};
   return StVenantKirchhoff{mu, lambda};
 }
 

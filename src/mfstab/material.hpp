@@ -20,6 +20,9 @@
 // cauchy_born.hpp):
 //   CauchyBornTriangular  "cauchy-born-lj": the LJ triangular lattice, eq. (13)-(14), (19).
 //   CauchyBornChain       "cauchy-born-lj-chain": the LJ chain, psi = phi(F11 r0)/r0.
+//   Hencky                "hencky": psi = lambda/2 (tr eps)^2 + mu eps : eps, eps = 1/2 ln b.
+//   J2Point               "j2": a J2 material at a frozen plastic state (j2_point.hpp); built
+//                         from a state, not by make_material.
 // Example:
 //   Material m = PaperHyperelastic{};
 //   Mat3 P = first_piola(m, F);  Tensor4<3> A = tangent_moduli(m, F);
@@ -27,6 +30,8 @@
 
 #include "mfstab/cauchy_born.hpp"
 #include "mfstab/enum_names.hpp"
+#include "mfstab/hencky.hpp"
+#include "mfstab/j2_point.hpp"
 #include "mfstab/types.hpp"
 
 #include <array>
@@ -77,35 +82,46 @@ struct StVenantKirchhoff {
 };
 
 using Material = std::variant<PaperHyperelastic, NeoHookean, StVenantKirchhoff,
-                              CauchyBornTriangular, CauchyBornChain>;
+                              CauchyBornTriangular, CauchyBornChain, Hencky, J2Point>;
 
 /// True for the materials written directly in F (members energy(F), first_piola(F), tangent(F,
 /// plane_dim)); false for the invariant-based ones (member invariants(I1, I2, I3)).
 template <class M>
 constexpr bool is_direct_material =
-    std::is_same_v<M, CauchyBornTriangular> || std::is_same_v<M, CauchyBornChain>;
+    std::is_same_v<M, CauchyBornTriangular> || std::is_same_v<M, CauchyBornChain> ||
+    std::is_same_v<M, Hencky> || std::is_same_v<M, J2Point>;
 
 /// The kinds of Material, in the variant's order.
-enum class MaterialKind { paper, neo_hookean, stvk, cauchy_born_lj, cauchy_born_lj_chain };
-constexpr std::array<EnumName<MaterialKind>, 5> names_of(MaterialKind) {
+enum class MaterialKind {
+  paper,
+  neo_hookean,
+  stvk,
+  cauchy_born_lj,
+  cauchy_born_lj_chain,
+  hencky,
+  j2
+};
+constexpr std::array<EnumName<MaterialKind>, 7> names_of(MaterialKind) {
   using K = MaterialKind;
   return {{{K::paper, "paper"},
            {K::neo_hookean, "neo-hookean"},
            {K::stvk, "stvk"},
            {K::cauchy_born_lj, "cauchy-born-lj"},
-           {K::cauchy_born_lj_chain, "cauchy-born-lj-chain"}}};
+           {K::cauchy_born_lj_chain, "cauchy-born-lj-chain"},
+           {K::hencky, "hencky"},
+           {K::j2, "j2", "a plastic state: point only"}}};
 }
 inline MaterialKind kind_of(const Material& m) {
   return static_cast<MaterialKind>(m.index());
 }
-/// "paper", "neo-hookean", "stvk", "cauchy-born-lj", "cauchy-born-lj-chain".
+/// "paper", "neo-hookean", "stvk", "cauchy-born-lj", "cauchy-born-lj-chain", "hencky", "j2".
 inline std::string material_name(const Material& m) {
   return to_string(kind_of(m));
 }
 /// Builds a material from its kind and Lame-type constants in Pa (ignored for "paper", which uses
 /// the paper's constants, and for the Cauchy-Born materials, which use the reduced LJ potential
 /// epsilon = sigma = 1, spacing r0 = 2^(1/6), cutoff 1.5 r0). Throws InvalidInput on non-positive
-/// moduli.
+/// moduli, and for j2 (a plastic state, built from its history: j2_point.hpp).
 Material make_material(MaterialKind kind, double mu = 1.0e6, double lambda = 1.0e6);
 /// The same by name; throws InvalidInput "material = 'x': allowed are ..." on an unknown name.
 Material make_material(const std::string& name, double mu = 1.0e6, double lambda = 1.0e6);

@@ -57,13 +57,14 @@ inline constexpr OptionName density{"density", "material.density", "density_kg_m
 inline constexpr OptionName material{
     "material", "material.name", "name",
     "paper (eq. 10: c1 = 0.1256, c2 = 0.01012, lambda = 10.12 MPa) | neo-hookean | stvk | "
-    "cauchy-born-lj (LJ triangular lattice, eq. 13-14, 19; reduced units, lengths in sigma, "
+    "hencky | j2 (mfstab point: a plastic state, see --plastic-strain) | cauchy-born-lj (LJ "
+    "triangular lattice, eq. 13-14, 19; reduced units, lengths in sigma, "
     "stresses in epsilon/sigma^2) | cauchy-born-lj-chain (1D)"};
 inline constexpr OptionName mu{"mu", "material.mu", "small_strain_shear_modulus_Pa",
-                               "shear modulus in MPa (neo-hookean, stvk)", 1e6};
+                               "shear modulus in MPa (neo-hookean, stvk, hencky)", 1e6};
 inline constexpr OptionName lame_lambda{"lame_lambda", "material.lame_lambda",
                                         "small_strain_lame_lambda_Pa",
-                                        "Lame lambda in MPa (neo-hookean, stvk)", 1e6};
+                                        "Lame lambda in MPa (neo-hookean, stvk, hencky)", 1e6};
 } // namespace option
 
 /// The allowed ranges (in the units the user writes).

@@ -233,7 +233,7 @@ TEST_CASE("a bad value is refused from each source under the name the user wrote
   const Scene rubber = Scene::from_string("[material]\nname = \"rubber\"", "m.toml");
   CHECK(refusal([&] { read_material(rubber); }) ==
         "m.toml: material.name = 'rubber': allowed are paper, neo-hookean, stvk, cauchy-born-lj, "
-        "cauchy-born-lj-chain");
+        "cauchy-born-lj-chain, hencky, j2 (a plastic state: point only)");
   const CommandLine huge(read_method, {"--mu", "1e300"});
   CHECK(refusal([&] { read_material(huge.options); }) == "--mu = 1e+300: allowed 1e-09 to 1e+09");
   nlohmann::json mat = cli::to_json(Material(NeoHookean{}));
@@ -330,6 +330,9 @@ TEST_CASE("every enum's name table round-trips and its parser lists every name",
   CHECK(allowed_names<Arrangement>() == "centre, triangles (2D), tetrahedra (3D)");
   CHECK(parse_enum<Arrangement>("triangles", "x") == Arrangement::triangles);
   // the material kinds are the variant's alternatives, in order
+  // (j2 is a plastic state, built from its history: make_material refuses it)
   for (MaterialKind k : all_values<MaterialKind>())
-    CHECK(kind_of(make_material(k, 1e6, 1e6)) == k);
+    if (k != MaterialKind::j2) CHECK(kind_of(make_material(k, 1e6, 1e6)) == k);
+  CHECK(refusal([] { make_material(MaterialKind::j2, 1e6, 1e6); }).find("plastic state") !=
+        std::string::npos);
 }
