@@ -9,6 +9,7 @@ add_executable(mfstab_tests
   test_internal_force.cpp
   test_dispersion.cpp
   test_option_combinations.cpp
+  test_option_predictions.cpp
   test_dispersion_3d.cpp
   test_solver.cpp
   test_finite_body.cpp
