@@ -14,7 +14,9 @@ add_library(mfstab_core
   mfstab/gmsh_reader.cpp
   mfstab/arrangement.cpp
   mfstab/discretisation.cpp
+  mfstab/reference_stencil.cpp
   mfstab/internal_force.cpp
+  mfstab/internal_force_assembly.cpp
   mfstab/sparse_tangent.cpp
   mfstab/atoms.cpp
   mfstab/vtk_reader.cpp

@@ -41,8 +41,18 @@
 //
 // Forces in N per m^(3-dim) (Pa m^(dim-1)): in 2D, N per metre of thickness.
 //
-// Every function here is templated on the scalar type, so that the analysis can push automatic-
-// differentiation numbers through the same lines that the solver runs with doubles.
+// Every function of a quadrature point is templated on the scalar type, so that the analysis can
+// push automatic-differentiation numbers through the same lines that the solver runs with doubles:
+// assemble() (the solver) and contribution<S>() (the analysis) call the same per-point functions
+// (F_q and P_q, then the forces, from the same stencil arrays); assemble() only orders the work
+// (threads, the points' forces added in point order). Its one fast path of its own, the assembled
+// constant stabilisation matrix K_s (f_s = K_s u; precondition: no periodic images), is proven
+// equal to the point-wise term that contribution<S>() differentiates, with every other option
+// combination, by tests/test_force_paths.cpp.
+//
+// Files: this header (the interface); reference_stencil.hpp (the stencils, built once);
+// lagrangian_point.hpp and eulerian_point.hpp (one quadrature point of each kernel);
+// internal_force.cpp (construction); internal_force_assembly.cpp (assemble(), the solver's loop).
 //
 // Example:
 //   InternalForce<2> force(model, settings, PaperHyperelastic{});
@@ -55,6 +65,7 @@
 #include "mfstab/material.hpp"
 #include "mfstab/neighbour_search.hpp"
 #include "mfstab/particle_model.hpp"
+#include "mfstab/reference_stencil.hpp"
 #include "mfstab/stabilisation.hpp"
 
 #include <array>
@@ -114,25 +125,6 @@ struct QuadratureContribution {
   Mat<dim, S> P;                  // first Piola-Kirchhoff stress (in-plane block), Pa
   std::vector<int> particle;      // particles receiving force
   std::vector<Vec<dim, S>> force; // force on each of them (added to f_int)
-};
-
-/// The reference-frame stencil of a quadrature point: neighbours with their periodic or mirror
-/// images, Shepard functions (used for slaving stress points) and gradients (Lagrangian kernel; for
-/// SPH gradients the zero-sum g^_J above).
-template <int dim>
-struct ReferenceStencil {
-  std::vector<int> particle;
-  std::vector<Eigen::Matrix<int, dim, 1>> image;
-  /// Per entry the mirror mask m (mirror_planes.hpp): the entry is particle J's image R_m X_J, its
-  /// force acts on J as S_m f; 0 = the particle itself. Empty unless the model has mirror planes.
-  std::vector<unsigned char> mirror;
-  bool any_mirror = false;      // some entry is a mirror image
-  std::vector<Vec<dim>> offset; // X_J + cell * image - X_q (R_m X_J - X_q for a mirror image)
-  std::vector<double> w;
-  std::vector<Vec<dim>> grad;
-  /// C_q = I - M_q, M_q = sum_J offset_J (x) grad_J: F_q = sum_J (x_J - x_c) (x) grad_J + C_q for
-  /// any x_c. Exactly zero for corrected gradients (M_q = I is their defining identity).
-  Mat<dim> deformation_offset = Mat<dim>::Zero();
 };
 
 /// Per-quadrature-point buffers for a parallel assembly, owned by the caller and reused.
@@ -226,18 +218,17 @@ private:
   std::shared_ptr<const HistoryMaterial> history_;
   std::vector<ReferenceStencil<dim>> stencil_;
   NonAffineStabilisation<dim> stabilisation_;
-  Mat<dim> cell_inverse_;
   bool periodic_ = false;        // any periodic direction (else every neighbour image is zero)
   double plane_tolerance_ = 0.0; // a particle within this of a mirror plane lies on it (m)
   // The stencils' particles and gradients once more, end to end in point order (point q holds
-  // entries flat_start_[q] to flat_start_[q + 1]): the solver's passes stream them from memory.
+  // entries flat_start_[q] to flat_start_[q + 1]): every Lagrangian point streams them.
   std::vector<std::size_t> flat_start_;
   std::vector<int> flat_particle_;
   std::vector<Vec<dim>> flat_grad_;
   // with mirror planes, per entry: its mirror mask (the image R_m x_J; 0 = the particle itself)
   std::vector<unsigned char> flat_mirror_;
 
-  std::string describe(std::size_t q) const;
+  std::string describe(std::size_t q) const { return describe_quadrature_point(model_, q); }
   void flatten_stencils(); // flat_* from stencil_
   /// plane_tolerance_ for the model's mirror planes; InvalidInput for a model on both sides of a
   /// plane, or with periodic directions or cracks.
@@ -248,16 +239,44 @@ private:
   template <class Sink>
   double stabilisation_pass(const Configuration<dim>& c, const Sink& sink) const;
 
+  // The solver's loops (internal_force_assembly.cpp): f += every point's forces in point order,
+  // on `threads` threads; h_in / h_out the history of point 0 (history_size() per point) or null.
+  void assemble_lagrangian(const Configuration<dim>& c, std::vector<Vec<dim>>& f,
+                           std::vector<Mat<dim>>& F_q, std::vector<Mat<dim>>& P_q, int threads,
+                           const double* h_in, double* h_out) const;
+  void assemble_eulerian(const Configuration<dim>& c, std::vector<Vec<dim>>& f,
+                         std::vector<Mat<dim>>* F_q, std::vector<Mat<dim>>* P_q,
+                         AssemblyWorkspace<dim>* workspace, int threads, const double* h_in,
+                         double* h_out) const;
+
+  // One point of the Lagrangian kernel (lagrangian_point.hpp).
+  template <class S, class Positions>
+  void lagrangian_contribution(std::size_t q, const Positions& pos, const Configuration<dim>& cfg,
+                               QuadratureContribution<dim, S>& out, const double* h_in,
+                               double* h_out) const;
+  /// F_q (eq. 15, det F > 0 checked) and P_q of point q (the stress half of the contribution).
+  template <class S, class Positions>
+  void lagrangian_stress(std::size_t q, const Positions& pos, const std::vector<Vec<dim>>& x,
+                         const Mat<dim>& cell_now, Mat<dim, S>& F, Mat<dim, S>& P,
+                         const double* h_in, double* h_out) const;
+  /// eq. 15, Lagrangian kernel: F_q of point q for positions pos(J) (x: the same as doubles).
+  template <class S, class Positions>
+  Mat<dim, S> lagrangian_deformation_gradient(std::size_t q, const Positions& pos,
+                                              const std::vector<Vec<dim>>& x,
+                                              const Mat<dim>& cell_now) const;
+  /// eq. 8 for point q with G = V_q P_q: sink(j, J, f_j) for its stencil entry j on particle J,
+  /// f_j = G g_j as it acts on J (S_m G g_j for a mirror image).
+  template <class S, class Sink>
+  void lagrangian_forces(std::size_t q, const Mat<dim, S>& G, const Sink& sink) const;
   /// The stabilisation of Lagrangian point q at F_q (stabilisation.hpp): its forces through
-  /// sink(k, f_k) for stencil entry k, its energy returned.
+  /// sink(k, f_k) for stencil entry k (on the entry, before any mirror sign), its energy returned.
   template <class S, class Positions, class Sink>
   S stabilise(std::size_t q, const Positions& pos, const std::vector<Vec<dim>>& x,
               const Mat<dim>& cell_now, const Mat<dim, S>& F, const Sink& sink) const;
-
-  /// The current position of stencil entry k of st minus the fixed point c (m): its particle's
-  /// position at its periodic image, or reflected to its mirror image.
+  /// The current position of entry j of point q's stencil minus the fixed point c (m): its
+  /// particle's position at its periodic image, or reflected to its mirror image.
   template <class S, class Positions>
-  Vec<dim, S> entry_offset(const ReferenceStencil<dim>& st, std::size_t k, const Positions& pos,
+  Vec<dim, S> entry_offset(std::size_t q, std::size_t j, const Positions& pos,
                            const Mat<dim>& cell_now, const Vec<dim>& c) const;
   /// The position of entry k as doubles (the fixed point of the sums).
   Vec<dim> entry_point(const ReferenceStencil<dim>& st, std::size_t k,
@@ -270,22 +289,12 @@ private:
     return MirrorPlanes<dim>::reflect_vector(f, st.mirror[k]);
   }
 
-  /// Lagrangian kernel: F_q (eq. 15, det F > 0 checked) and P_q of point q (the stress half of
-  /// contribution; its forces are f_J = V_q P_q g_J, quadrature_forces).
+  // One point of the Eulerian kernel (eulerian_point.hpp).
   template <class S, class Positions>
-  void lagrangian_stress(std::size_t q, const Positions& pos, const std::vector<Vec<dim>>& x,
-                         const Mat<dim>& cell_now, Mat<dim, S>& F, Mat<dim, S>& P,
-                         const double* h_in, double* h_out) const;
-
-  /// P (3D) at F: the hyperelastic material, or the history material's stress update.
-  template <class S>
-  Mat<3, S> point_stress(const Mat<3, S>& F3, const double* h_in, double* h_out) const;
-
-  /// eq. 15, Lagrangian kernel: F_q of point q for positions pos(J) (x: the same as doubles).
-  template <class S, class Positions>
-  Mat<dim, S> lagrangian_deformation_gradient(std::size_t q, const Positions& pos,
-                                              const std::vector<Vec<dim>>& x,
-                                              const Mat<dim>& cell_now) const;
+  void eulerian_contribution(std::size_t q, const Positions& pos, const Configuration<dim>& cfg,
+                             const NeighbourSearch<dim>& search,
+                             QuadratureContribution<dim, S>& out, const double* h_in,
+                             double* h_out) const;
   /// eq. 15 in the current frame, Eulerian kernel: F_q^-1 from the current neighbours nb (images
   /// img, mirror masks mir, offsets d_J = x_J - x_q) and their gradients gamma_J.
   template <class S>
@@ -293,14 +302,20 @@ private:
       std::size_t q, const std::vector<int>& nb, const std::vector<Eigen::Matrix<int, dim, 1>>& img,
       const std::vector<unsigned char>& mir, const std::vector<Vec<dim, S>>& offsets,
       const std::vector<Vec<dim, S>>& gamma) const;
-  /// eq. 8 for one quadrature point: f_J = G g_J for each gradient g_J.
-  template <class S, class Gradient>
-  static void quadrature_forces(const Mat<dim, S>& G, const std::vector<Gradient>& grad,
-                                std::vector<Vec<dim, S>>& force);
+
+  // Both kernels.
+  /// P (3D) at F: the hyperelastic material, or the history material's stress update.
+  template <class S>
+  Mat<3, S> point_stress(const Mat<3, S>& F3, const double* h_in, double* h_out) const;
+  /// eq. 8 for one quadrature point: f_j = G g_j for its n gradients grad(j) (Lagrangian
+  /// G = V_q P_q, Eulerian G = V_q P_q F_q^T), each handed to sink(j, f_j).
+  template <class S, class Gradients, class Sink>
+  static void quadrature_forces(const Mat<dim, S>& G, std::size_t n, const Gradients& grad,
+                                const Sink& sink);
 };
 
-// ---- implementation of the templated parts
-// ---------------------------------------------------------
+// ---- the templated parts of both kernels
+// ---------------------------------------------------------------
 
 template <int dim>
 template <class S, class Positions>
@@ -334,86 +349,13 @@ void InternalForce<dim>::contribution(std::size_t q, const Positions& pos,
                                       const NeighbourSearch<dim>* search,
                                       QuadratureContribution<dim, S>& out, const double* h_in,
                                       double* h_out) const {
-  const QuadraturePoint<dim>& qp = model_.quadrature[q];
-  const Mat<dim>& Fbox = cfg.cell_deformation;
-  const Mat<dim> cell_now = Fbox * model_.box.cell;
   if (settings_.frame == KernelFrame::lagrangian) {
-    const ReferenceStencil<dim>& st = stencil_[q];
-    lagrangian_stress<S>(q, pos, cfg.x, cell_now, out.F, out.P, h_in, h_out);
-    out.particle.assign(st.particle.begin(), st.particle.end());
-    // eq. 8 with the first Piola-Kirchhoff stress on the reference volume: G = V_q P_q
-    const Mat<dim, S> G = out.P * S(qp.volume);
-    quadrature_forces<S>(G, st.grad, out.force);
-    if (stabilisation_.active())
-      stabilise<S>(q, pos, cfg.x, cell_now, out.F,
-                   [&](std::size_t k, const Vec<dim, S>& f) { out.force[k] += f; });
-    if (st.any_mirror) // the forces on mirror images act on their particles
-      for (std::size_t k = 0; k < out.force.size(); ++k)
-        out.force[k] = to_particle<S>(st, k, out.force[k]);
-    return;
+    lagrangian_contribution<S>(q, pos, cfg, out, h_in, h_out);
+  } else {
+    if (search == nullptr)
+      throw InvalidInput("the Eulerian kernel needs the current neighbour search (current_search)");
+    eulerian_contribution<S>(q, pos, cfg, *search, out, h_in, h_out);
   }
-
-  // Eulerian kernel.
-  if (search == nullptr)
-    throw InvalidInput("the Eulerian kernel needs the current neighbour search (current_search)");
-  const Vec<dim, S> xq = quadrature_position<S>(q, pos, cell_now);
-  Vec<dim> xq_value;
-  for (int a = 0; a < dim; ++a)
-    xq_value(a) = value_of(xq(a));
-  std::vector<int> nb;
-  std::vector<Eigen::Matrix<int, dim, 1>> img;
-  std::vector<unsigned char> mir; // mirror images in the current support (mirror_planes.hpp)
-  const MirrorPlanes<dim>& planes = model_.mirrors;
-  planes.for_each_neighbour(
-      *search, xq_value, model_.X, plane_tolerance_,
-      [&](int j, const Vec<dim>&, const Eigen::Matrix<int, dim, 1>& n, unsigned m) {
-        nb.push_back(j);
-        img.push_back(n);
-        mir.push_back(static_cast<unsigned char>(m));
-      });
-  std::vector<Vec<dim, S>> offsets(nb.size());
-  for (std::size_t k = 0; k < nb.size(); ++k)
-    offsets[k] =
-        mir[k] != 0
-            ? Vec<dim, S>(planes.reflect_point(Vec<dim, S>(pos(nb[k])), mir[k]) - xq)
-            : Vec<dim, S>(pos(nb[k]) +
-                          (cell_now * img[k].template cast<double>()).template cast<S>() - xq);
-  KernelAtPoint<dim, S> kern;
-  try {
-    kern = evaluate_kernel<dim, S>(offsets, settings_.weight, current_support_radius(Fbox),
-                                   settings_.gradient);
-  } catch (const DegenerateDiscretisation& e) {
-    throw DegenerateDiscretisation(std::string(e.what()) + ", at " + describe(q) +
-                                   " (current x = " + format_point(xq_value) + ")");
-  }
-  const Mat<dim, S> Finv =
-      eulerian_inverse_deformation_gradient<S>(q, nb, img, mir, offsets, kern.grad);
-  if (!(value_of(Finv.determinant()) > 0.0))
-    throw DegenerateDiscretisation("det F^-1 = " + num(value_of(Finv.determinant())) + " at " +
-                                   describe(q) + ": must be positive");
-  out.F = Finv.inverse();
-  const Mat<3, S> P3 = point_stress<S>(embed_in_3d<dim, S>(out.F), h_in, h_out);
-  out.P = P3.template topLeftCorner<dim, dim>();
-  // eq. 8 with the Cauchy stress on the current volume: v sigma = J V (P F^T / J) = V P F^T
-  const Mat<dim, S> G = (out.P * out.F.transpose()) * S(qp.volume);
-  out.particle = nb;
-  quadrature_forces<S>(G, kern.grad, out.force);
-  for (std::size_t k = 0; k < nb.size(); ++k)
-    if (mir[k] != 0) out.force[k] = MirrorPlanes<dim>::reflect_vector(out.force[k], mir[k]);
-}
-
-template <int dim>
-template <class S, class Positions>
-void InternalForce<dim>::lagrangian_stress(std::size_t q, const Positions& pos,
-                                           const std::vector<Vec<dim>>& x, const Mat<dim>& cell_now,
-                                           Mat<dim, S>& F, Mat<dim, S>& P, const double* h_in,
-                                           double* h_out) const {
-  F = lagrangian_deformation_gradient<S>(q, pos, x, cell_now);
-  if (!(value_of(F.determinant()) > 0.0))
-    throw DegenerateDiscretisation("det F = " + num(value_of(F.determinant())) + " at " +
-                                   describe(q) + ": must be positive");
-  const Mat<3, S> P3 = point_stress<S>(embed_in_3d<dim, S>(F), h_in, h_out);
-  P = P3.template topLeftCorner<dim, dim>();
 }
 
 template <int dim>
@@ -434,110 +376,12 @@ Mat<3, S> InternalForce<dim>::point_stress(const Mat<3, S>& F3, const double* h_
 }
 
 template <int dim>
-template <class S, class Positions, class Sink>
-S InternalForce<dim>::stabilise(std::size_t q, const Positions& pos, const std::vector<Vec<dim>>& x,
-                                const Mat<dim>& cell_now, const Mat<dim, S>& F,
-                                const Sink& sink) const {
-  const ReferenceStencil<dim>& st = stencil_[q];
-  // positions relative to the first neighbour, as in lagrangian_deformation_gradient, so that
-  // F = sum_k y_k (x) g_k with the same round-off
-  const Vec<dim> c = entry_point(st, 0, x, cell_now);
-  auto y = [&](std::size_t k) -> Vec<dim, S> {
-    if (periodic_ || st.any_mirror) return entry_offset<S>(st, k, pos, cell_now, c);
-    return Vec<dim, S>(pos(st.particle[k]) - c.template cast<S>());
-  };
-  return stabilisation_.template point<S>(q, st, F, y, sink);
-}
-
-template <int dim>
-template <class S, class Positions>
-Vec<dim, S> InternalForce<dim>::entry_offset(const ReferenceStencil<dim>& st, std::size_t k,
-                                             const Positions& pos, const Mat<dim>& cell_now,
-                                             const Vec<dim>& c) const {
-  const Vec<dim, S> xJ = pos(st.particle[k]);
-  if (st.any_mirror && st.mirror[k] != 0)
-    return Vec<dim, S>(model_.mirrors.reflect_point(xJ, st.mirror[k]) - c.template cast<S>());
-  const Vec<dim> shift = cell_now * st.image[k].template cast<double>() - c;
-  return Vec<dim, S>(xJ + shift.template cast<S>());
-}
-
-template <int dim>
-template <class S, class Positions>
-Mat<dim, S> InternalForce<dim>::lagrangian_deformation_gradient(std::size_t q, const Positions& pos,
-                                                                const std::vector<Vec<dim>>& x,
-                                                                const Mat<dim>& cell_now) const {
-  const ReferenceStencil<dim>& st = stencil_[q];
-  // F = I + sum_J (u_J - u_q) (x) g_J = sum_J (x_J + image - c) (x) g_J + C_q (eq. 15): c (any
-  // constant, here the first neighbour) drops out since sum_J g_J = 0, and keeps round-off
-  // independent of the distance to the origin.
-  const Vec<dim> c = entry_point(st, 0, x, cell_now);
-  if constexpr (std::is_same_v<S, double>) {
-    if (!periodic_) { // the solver's path without periodic images: the same sum, accumulated in
-                      // registers (a mirror image at R_m x_J)
-      std::array<double, dim * dim> a;
-      for (int i = 0; i < dim; ++i)
-        for (int j = 0; j < dim; ++j)
-          a[i * dim + j] = st.deformation_offset(i, j);
-      const bool mirrored = st.any_mirror;
-      const Vec<dim>& p = model_.mirrors.position;
-      for (std::size_t k = flat_start_[q]; k < flat_start_[q + 1]; ++k) {
-        const Vec<dim>& xJ = pos(flat_particle_[k]);
-        const Vec<dim>& g = flat_grad_[k];
-        const unsigned m = mirrored ? flat_mirror_[k] : 0u;
-        for (int i = 0; i < dim; ++i) {
-          const double d = ((m >> i & 1u) ? 2.0 * p(i) - xJ(i) : xJ(i)) - c(i); // (R_m x_J - c)_i
-          for (int j = 0; j < dim; ++j)
-            a[i * dim + j] += d * g(j);
-        }
-      }
-      Mat<dim> F;
-      for (int i = 0; i < dim; ++i)
-        for (int j = 0; j < dim; ++j)
-          F(i, j) = a[i * dim + j];
-      return F;
-    }
-  }
-  Mat<dim, S> F = st.deformation_offset.template cast<S>();
-  for (std::size_t k = 0; k < st.particle.size(); ++k)
-    F += entry_offset<S>(st, k, pos, cell_now, c) * st.grad[k].template cast<S>().transpose();
-  return F;
-}
-
-template <int dim>
-template <class S>
-Mat<dim, S> InternalForce<dim>::eulerian_inverse_deformation_gradient(
-    std::size_t q, const std::vector<int>& nb, const std::vector<Eigen::Matrix<int, dim, 1>>& img,
-    const std::vector<unsigned char>& mir, const std::vector<Vec<dim, S>>& offsets,
-    const std::vector<Vec<dim, S>>& gamma) const {
-  // F^-1 = I - sum_J (u_J - u_q) (x) gamma_J = I + sum_J (dX_J - d_J) (x) gamma_J (eq. 15 in the
-  // current frame), with dX_J = X_J + reference image - X_q and d_J = x_J - x_q; for corrected
-  // gradients sum_J d_J (x) gamma_J = I, leaving F^-1 = sum_J dX_J (x) gamma_J.
-  const QuadraturePoint<dim>& qp = model_.quadrature[q];
-  const bool corrected = settings_.gradient == GradientKind::corrected;
-  Mat<dim, S> Finv = Mat<dim, S>::Constant(S(0.0));
-  if (!corrected) Finv = Mat<dim, S>::Identity();
-  for (std::size_t k = 0; k < nb.size(); ++k) {
-    const Vec<dim> XJ =
-        mir[k] != 0 ? model_.mirrors.reflect_point(model_.X[nb[k]], mir[k])
-                    : Vec<dim>(model_.X[nb[k]] + model_.box.cell * img[k].template cast<double>());
-    const Vec<dim> dX = XJ - qp.X;
-    if (corrected)
-      Finv += dX.template cast<S>() * gamma[k].transpose();
-    else
-      Finv += (dX.template cast<S>() - offsets[k]) * gamma[k].transpose();
-  }
-  return Finv;
-}
-
-template <int dim>
-template <class S, class Gradient>
-void InternalForce<dim>::quadrature_forces(const Mat<dim, S>& G, const std::vector<Gradient>& grad,
-                                           std::vector<Vec<dim, S>>& force) {
-  // eq. 8 for one quadrature point: f_J = G g_J, G = V_q P_q (Lagrangian) or V_q P_q F_q^T
-  // (Eulerian), N per m^(3-dim)
-  force.resize(grad.size());
-  for (std::size_t k = 0; k < grad.size(); ++k)
-    force[k] = G * grad[k].template cast<S>();
+template <class S, class Gradients, class Sink>
+void InternalForce<dim>::quadrature_forces(const Mat<dim, S>& G, std::size_t n,
+                                           const Gradients& grad, const Sink& sink) {
+  // eq. 8 for one quadrature point: f_j = G g_j, N per m^(3-dim)
+  for (std::size_t j = 0; j < n; ++j)
+    sink(j, Vec<dim, S>(G * grad(j).template cast<S>()));
 }
 
 extern template class InternalForce<1>;
@@ -545,3 +389,6 @@ extern template class InternalForce<2>;
 extern template class InternalForce<3>;
 
 } // namespace mfstab
+
+#include "mfstab/eulerian_point.hpp"
+#include "mfstab/lagrangian_point.hpp"

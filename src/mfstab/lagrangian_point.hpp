@@ -1,0 +1,111 @@
+// One quadrature point of the Lagrangian kernel (internal_force.hpp; included from there): its
+// deformation gradient (eq. 15), stress and forces (eq. 8), and the non-affine stabilisation
+// (stabilisation.hpp). Templated on the scalar: contribution<S>() runs these lines with automatic-
+// differentiation numbers for the analysis, and assemble() runs them with doubles for the solver,
+// on the stencils' flat arrays (flat_start_, flat_particle_, flat_grad_, flat_mirror_: point q's
+// entries end to end, streamed from memory) in either case.
+#pragma once
+
+#include "mfstab/internal_force.hpp"
+
+namespace mfstab {
+
+template <int dim>
+template <class S, class Positions>
+void InternalForce<dim>::lagrangian_contribution(std::size_t q, const Positions& pos,
+                                                 const Configuration<dim>& cfg,
+                                                 QuadratureContribution<dim, S>& out,
+                                                 const double* h_in, double* h_out) const {
+  const ReferenceStencil<dim>& st = stencil_[q];
+  const Mat<dim> cell_now = cfg.cell_deformation * model_.box.cell;
+  lagrangian_stress<S>(q, pos, cfg.x, cell_now, out.F, out.P, h_in, h_out);
+  // eq. 8 with the first Piola-Kirchhoff stress on the reference volume: G = V_q P_q
+  const Mat<dim, S> G = out.P * S(model_.quadrature[q].volume);
+  out.particle.resize(st.particle.size());
+  out.force.resize(st.particle.size());
+  lagrangian_forces<S>(q, G, [&](std::size_t j, int J, const Vec<dim, S>& f) {
+    out.particle[j] = J;
+    out.force[j] = f;
+  });
+  if (stabilisation_.active())
+    stabilise<S>(q, pos, cfg.x, cell_now, out.F, [&](std::size_t k, const Vec<dim, S>& f) {
+      out.force[k] += to_particle<S>(st, k, f); // S_m (a + b) = S_m a + S_m b exactly
+    });
+}
+
+template <int dim>
+template <class S, class Positions>
+void InternalForce<dim>::lagrangian_stress(std::size_t q, const Positions& pos,
+                                           const std::vector<Vec<dim>>& x, const Mat<dim>& cell_now,
+                                           Mat<dim, S>& F, Mat<dim, S>& P, const double* h_in,
+                                           double* h_out) const {
+  F = lagrangian_deformation_gradient<S>(q, pos, x, cell_now);
+  if (!(value_of(F.determinant()) > 0.0))
+    throw DegenerateDiscretisation("det F = " + num(value_of(F.determinant())) + " at " +
+                                   describe(q) + ": must be positive");
+  const Mat<3, S> P3 = point_stress<S>(embed_in_3d<dim, S>(F), h_in, h_out);
+  P = P3.template topLeftCorner<dim, dim>();
+}
+
+template <int dim>
+template <class S, class Positions>
+Mat<dim, S> InternalForce<dim>::lagrangian_deformation_gradient(std::size_t q, const Positions& pos,
+                                                                const std::vector<Vec<dim>>& x,
+                                                                const Mat<dim>& cell_now) const {
+  // F = I + sum_J (u_J - u_q) (x) g_J = sum_J (x_J + image - c) (x) g_J + C_q (eq. 15): c (any
+  // constant, here the first neighbour) drops out since sum_J g_J = 0, and keeps round-off
+  // independent of the distance to the origin.
+  const ReferenceStencil<dim>& st = stencil_[q];
+  const Vec<dim> c = entry_point(st, 0, x, cell_now);
+  Mat<dim, S> F = st.deformation_offset.template cast<S>();
+  const std::size_t begin = flat_start_[q], n = flat_start_[q + 1] - begin;
+  for (std::size_t j = 0; j < n; ++j)
+    F += entry_offset<S>(q, j, pos, cell_now, c) *
+         flat_grad_[begin + j].template cast<S>().transpose();
+  return F;
+}
+
+template <int dim>
+template <class S, class Sink>
+void InternalForce<dim>::lagrangian_forces(std::size_t q, const Mat<dim, S>& G,
+                                           const Sink& sink) const {
+  const std::size_t begin = flat_start_[q], n = flat_start_[q + 1] - begin;
+  const bool mirrored = stencil_[q].any_mirror;
+  quadrature_forces<S>(
+      G, n, [&](std::size_t j) -> const Vec<dim>& { return flat_grad_[begin + j]; },
+      [&](std::size_t j, const Vec<dim, S>& f) {
+        const std::size_t k = begin + j;
+        if (!mirrored || flat_mirror_[k] == 0)
+          sink(j, flat_particle_[k], f);
+        else
+          sink(j, flat_particle_[k], MirrorPlanes<dim>::reflect_vector(f, flat_mirror_[k]));
+      });
+}
+
+template <int dim>
+template <class S, class Positions, class Sink>
+S InternalForce<dim>::stabilise(std::size_t q, const Positions& pos, const std::vector<Vec<dim>>& x,
+                                const Mat<dim>& cell_now, const Mat<dim, S>& F,
+                                const Sink& sink) const {
+  const ReferenceStencil<dim>& st = stencil_[q];
+  // positions relative to the first neighbour, as in lagrangian_deformation_gradient, so that
+  // F = sum_k y_k (x) g_k with the same round-off
+  const Vec<dim> c = entry_point(st, 0, x, cell_now);
+  auto y = [&](std::size_t k) { return entry_offset<S>(q, k, pos, cell_now, c); };
+  return stabilisation_.template point<S>(q, st, F, y, sink);
+}
+
+template <int dim>
+template <class S, class Positions>
+Vec<dim, S> InternalForce<dim>::entry_offset(std::size_t q, std::size_t j, const Positions& pos,
+                                             const Mat<dim>& cell_now, const Vec<dim>& c) const {
+  const std::size_t k = flat_start_[q] + j;
+  const Vec<dim, S> xJ = pos(flat_particle_[k]);
+  if (!flat_mirror_.empty() && flat_mirror_[k] != 0) // R_m x_J - c
+    return Vec<dim, S>(model_.mirrors.reflect_point(xJ, flat_mirror_[k]) - c.template cast<S>());
+  if (!periodic_) return Vec<dim, S>(xJ - c.template cast<S>());
+  const Vec<dim> shift = cell_now * stencil_[q].image[j].template cast<double>() - c;
+  return Vec<dim, S>(xJ + shift.template cast<S>());
+}
+
+} // namespace mfstab
