@@ -10,6 +10,7 @@ add_executable(mfstab_tests
   test_dispersion.cpp
   test_option_combinations.cpp
   test_option_predictions.cpp
+  test_force_paths.cpp
   test_dispersion_3d.cpp
   test_solver.cpp
   test_finite_body.cpp
