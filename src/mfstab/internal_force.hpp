@@ -48,7 +48,7 @@
 // (threads, the points' forces added in point order). Its one fast path of its own, the assembled
 // constant stabilisation matrix K_s (f_s = K_s u; precondition: no periodic images), is proven
 // equal to the point-wise term that contribution<S>() differentiates, with every other option
-// combination, by tests/test_force_paths.cpp.
+// combination, by tests/core/test_force_paths.cpp.
 //
 // Files: this header (the interface); reference_stencil.hpp (the stencils, built once);
 // lagrangian_point.hpp and eulerian_point.hpp (one quadrature point of each kernel);
