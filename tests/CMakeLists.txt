@@ -14,6 +14,7 @@ add_executable(mfstab_tests
   core/test_option_combinations.cpp
   core/test_option_predictions.cpp
   core/test_force_paths.cpp
+  core/test_tangent_paths.cpp
   core/test_gmsh_reader.cpp
   core/test_atoms.cpp
   core/test_cauchy_born.cpp

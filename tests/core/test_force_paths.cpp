@@ -12,18 +12,20 @@
 // F_q, P_q and the J2 history, to round-off; 1 and 2 threads give the same bits. The combinations
 // the solver refuses are refused before either path runs, the kernel ones by the analysis' entry
 // (StateAnalyser) with the solver's message; an inverted state names the same first point on
-// every path.
-#include "mfstab/arrangement.hpp"
+// every path. The same over the 2D option table (option_combination.hpp) at each of its supports
+// R0/h = 1.5, 2, 2.7 (the combinations above take 2.1). The cases: force_path_cases.hpp.
+#include "force_path_cases.hpp"
+
 #include "mfstab/stability.hpp"
 #include "mfstab/tangent.hpp"
 
 #include <catch2/catch.hpp>
 
 #include <optional>
-#include <random>
 #include <type_traits>
 
 using namespace mfstab;
+using namespace mfstab::test;
 
 namespace {
 
@@ -36,128 +38,6 @@ using AD = tangent_detail::AD; // the analysis' scalar (tangent.hpp)
 // largest force. Seen: at most 3e-14 (3D). A divergence is far above it: the mutations tried
 // (a lost mirror sign, offset C_q or K_s term, another point's history) gave 1e-2 to 1.
 constexpr double tolerance = 1e-11;
-
-enum class Cracks { none, visibility, diffraction };
-
-struct Case {
-  int dim;
-  KernelFrame frame;
-  Integration integration;
-  Arrangement arrangement;
-  WeightKind weight;
-  GradientKind gradient;
-  EulerianSupport support;
-  double alpha; // stabilisation
-  bool periodic;
-  int planes; // mirror planes X_a = 0 for a < planes
-  Cracks cracks;
-  bool j2; // J2 plasticity (history), else Neo-Hookean
-
-  KernelSettings kernel() const {
-    KernelSettings k;
-    k.frame = frame, k.weight = weight, k.gradient = gradient, k.eulerian_support = support;
-    k.support_ratio = 2.1, k.stabilisation = alpha;
-    return k;
-  }
-  std::string name() const {
-    const char* crack[] = {"none", "visibility", "diffraction"};
-    return std::to_string(dim) + "D " + to_string(frame) + "/" + to_string(integration) + "/" +
-           to_string(arrangement) + "/" + to_string(weight) + "/" + to_string(gradient) + "/" +
-           to_string(support) + "/alpha=" + num(alpha) + (periodic ? "/periodic" : "/free") +
-           "/planes=" + std::to_string(planes) + "/cracks=" + crack[int(cracks)] +
-           (j2 ? "/J2" : "/neo-Hookean");
-  }
-  /// The rule of the solver that refuses this combination (a phrase of its message), or "".
-  std::string refusal() const {
-    if (frame == KernelFrame::eulerian && gradient == GradientKind::sph) return "gradient 'sph'";
-    if (alpha > 0.0 && (frame != KernelFrame::lagrangian || gradient != GradientKind::corrected))
-      return "offered for the Lagrangian kernel with corrected gradients only";
-    if (cracks != Cracks::none && (dim != 2 || frame != KernelFrame::lagrangian))
-      return "supported for the 2D Lagrangian kernel only";
-    if (planes > 0 && periodic) return "mirror (symmetry) planes with periodic directions";
-    if (planes > 0 && cracks != Cracks::none) return "mirror (symmetry) planes with cracks";
-    return "";
-  }
-};
-
-/// Every combination, refused ones included (Eulerian support varied for the Eulerian kernel
-/// only, which alone reads it).
-std::vector<Case> all_cases(int dim) {
-  std::vector<Arrangement> arrangements = {Arrangement::centre};
-  if (dim == 2) arrangements.push_back(Arrangement::triangles);
-  if (dim == 3) arrangements.push_back(Arrangement::tetrahedra);
-  std::vector<Case> out;
-  for (KernelFrame fr : {KernelFrame::lagrangian, KernelFrame::eulerian})
-    for (Integration in : {Integration::nodal, Integration::stress_points})
-      for (Arrangement ar : arrangements)
-        for (WeightKind w : all_weight_kinds)
-          for (GradientKind g : {GradientKind::corrected, GradientKind::shepard, GradientKind::sph})
-            for (EulerianSupport su : {EulerianSupport::fixed, EulerianSupport::scaled})
-              for (double alpha : {0.0, 0.7})
-                for (bool periodic : {true, false})
-                  for (int planes = 0; planes <= dim; ++planes)
-                    for (Cracks cr : {Cracks::none, Cracks::visibility, Cracks::diffraction})
-                      for (bool j2 : {false, true}) {
-                        if (fr == KernelFrame::lagrangian && su == EulerianSupport::scaled)
-                          continue;
-                        out.push_back({dim, fr, in, ar, w, g, su, alpha, periodic, planes, cr, j2});
-                      }
-  return out;
-}
-
-template <int dim>
-ParticleModel<dim> build_model(const Case& c) {
-  const double h = 1e-3;
-  const int n = c.periodic ? 5 : dim == 3 ? 3 : 4;
-  ParticleModel<dim> m;
-  if constexpr (dim == 1)
-    m = make_chain(2 * n, h, c.integration, c.periodic);
-  else if constexpr (dim == 2)
-    m = make_lattice(c.arrangement, n, n, h, c.integration, c.periodic);
-  else
-    m = make_lattice(c.arrangement, n, n, n, h, c.integration, c.periodic);
-  for (int a = 0; a < c.planes; ++a)
-    m.mirrors.mirrored[a] = true; // the planes X_a = 0 through the block's lower faces
-  if (c.cracks != Cracks::none) {
-    // off the lattice's lines and diagonals; in the free block an edge crack (one tip)
-    Vec<dim> a = Vec<dim>::Constant(1.3 * h), b = Vec<dim>::Constant(2.6 * h);
-    a(0) = c.periodic ? 1.2 * h : -0.5 * h;
-    b(dim - 1) = c.periodic ? 3.1 * h : 2.1 * h;
-    m.cracks.push_back({a, b, c.periodic, true});
-    m.crack_rule = c.cracks == Cracks::visibility ? CrackRule::visibility : CrackRule::diffraction;
-    m.diffraction_exponent = 2.0;
-  }
-  return m;
-}
-
-template <int dim>
-InternalForce<dim> build_force(const Case& c) {
-  if (!c.j2) return InternalForce<dim>(build_model<dim>(c), c.kernel(), NeoHookean{1e9, 2e9});
-  auto j2 = std::make_shared<J2HistoryMaterial>(J2Plasticity{});
-  return InternalForce<dim>(build_model<dim>(c), c.kernel(), j2->elastic_equivalent(), j2);
-}
-
-/// x = F0 X + u, u seeded in +-0.04 h per component (none normal to a mirror plane a particle
-/// lies on), the cell deformed by F0; `share` scales the perturbation and the stretch.
-template <int dim>
-Configuration<dim> perturbed_state(const InternalForce<dim>& force, double share, unsigned seed) {
-  const ParticleModel<dim>& m = force.model();
-  Mat<dim> F0 = Mat<dim>::Identity();
-  const double stretch[3] = {0.06, -0.05, 0.03};
-  for (int a = 0; a < dim; ++a)
-    F0(a, a) += share * stretch[a];
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> u(-0.04 * m.spacing, 0.04 * m.spacing);
-  Configuration<dim> c;
-  c.cell_deformation = F0;
-  for (const Vec<dim>& X : m.X) {
-    Vec<dim> d;
-    for (int a = 0; a < dim; ++a)
-      d(a) = m.mirrors.on_plane(X, a, force.plane_tolerance()) ? 0.0 : share * u(rng);
-    c.x.push_back(F0 * X + d);
-  }
-  return c;
-}
 
 template <int dim>
 struct Forces {
@@ -380,6 +260,18 @@ void check_all() {
 
 } // namespace
 
+TEST_CASE("2D option table: assemble() equals the summed contribution<double>() and "
+          "contribution<AD>() at every support",
+          "[force_paths]") {
+  Tally tally;
+  for (const Case& c : table_cases())
+    check_case<2>(c, tally);
+  INFO(tally.accepted << " combinations compared; worst relative difference " << tally.worst);
+  CHECK(tally.refused == 0); // the table holds accepted combinations only
+  CHECK(tally.accepted == int(table_cases().size()));
+  CHECK(tally.accepted == 2 * 180); // (3 Lagrangian + 2 Eulerian gradients) x 2 x 2 x 3 x 3
+}
+
 TEST_CASE("1D: assemble() equals the summed contribution<double>() and contribution<AD>() for "
           "every accepted option combination",
           "[force_paths]") {
@@ -394,6 +286,6 @@ TEST_CASE("2D: assemble() equals the summed contribution<double>() and contribut
 
 TEST_CASE("3D: assemble() equals the summed contribution<double>() and contribution<AD>() for "
           "every accepted option combination",
-          "[force_paths]") {
+          "[force_paths][slow]") {
   check_all<3>();
 }
