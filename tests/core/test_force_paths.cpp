@@ -249,12 +249,14 @@ void check_all() {
   INFO(dim << "D: " << tally.accepted << " combinations compared, " << tally.refused
            << " refused; worst relative difference " << tally.worst);
   CHECK(tally.worst < tolerance);
-  // accepted: 2 integrations x arrangements x 3 weights x 2 materials x (4 Lagrangian kernels
+  // accepted: 2 integrations x arrangements x the weights x 2 materials x (4 Lagrangian kernels
   // (corrected with alpha 0 and 0.7, shepard, sph) x (periodic and free, each with 3 crack
   // options in 2D, + dim plane counts) + 4 Eulerian ones (corrected, shepard x fixed, scaled) x
   // (periodic, free, + dim plane counts))
   const int arrangements = dim == 1 ? 1 : 2, cracks = dim == 2 ? 3 : 1;
-  CHECK(tally.accepted == 2 * arrangements * 3 * 2 * (4 * (2 * cracks + dim) + 4 * (2 + dim)));
+  const int weights = int(all_weight_kinds.size());
+  CHECK(tally.accepted ==
+        2 * arrangements * weights * 2 * (4 * (2 * cracks + dim) + 4 * (2 + dim)));
   CHECK(tally.accepted + tally.refused == int(all_cases(dim).size()));
 }
 
@@ -269,7 +271,8 @@ TEST_CASE("2D option table: assemble() equals the summed contribution<double>() 
   INFO(tally.accepted << " combinations compared; worst relative difference " << tally.worst);
   CHECK(tally.refused == 0); // the table holds accepted combinations only
   CHECK(tally.accepted == int(table_cases().size()));
-  CHECK(tally.accepted == 2 * 180); // (3 Lagrangian + 2 Eulerian gradients) x 2 x 2 x 3 x 3
+  // periodic and free x (3 Lagrangian + 2 Eulerian gradients) x 2 x 2 x the weights x 3 supports
+  CHECK(tally.accepted == 2 * 5 * 2 * 2 * int(all_weight_kinds.size()) * 3);
 }
 
 TEST_CASE("1D: assemble() equals the summed contribution<double>() and contribution<AD>() for "

@@ -150,7 +150,7 @@ Tally check_all(const std::vector<Case>& cases) {
 /// The accepted combinations of all_cases(dim) with one material (test_force_paths.cpp's count).
 int accepted_per_material(int dim) {
   const int arrangements = dim == 1 ? 1 : 2, cracks = dim == 2 ? 3 : 1;
-  return 2 * arrangements * 3 * (4 * (2 * cracks + dim) + 4 * (2 + dim));
+  return 2 * arrangements * int(all_weight_kinds.size()) * (4 * (2 * cracks + dim) + 4 * (2 + dim));
 }
 
 } // namespace
@@ -173,7 +173,8 @@ TEST_CASE("2D option table: the solver's tangent equals the analysis' at every s
           "[tangent_paths]") {
   const Tally t = check_all<2>(table_cases());
   CHECK(t.compared == int(table_cases().size()));
-  CHECK(t.closed_form == 2 * 108); // the Lagrangian third of the table: 3 x 2 x 2 x 3 x 3
+  // the table's Lagrangian part, periodic and free: 3 gradients x 2 x 2 x the weights x 3 supports
+  CHECK(t.closed_form == 2 * 3 * 2 * 2 * int(all_weight_kinds.size()) * 3);
 }
 
 TEST_CASE("3D: the solver's tangent equals the analysis' AD tangent, the derivative of assemble()",
