@@ -20,7 +20,9 @@ add_library(mfstab_core
   mfstab/mesh_unfolding.cpp
   mfstab/arrangement.cpp
   mfstab/discretisation.cpp
+  mfstab/reference_stencil.cpp
   mfstab/internal_force.cpp
+  mfstab/internal_force_assembly.cpp
   mfstab/sparse_tangent.cpp
   mfstab/atoms.cpp
   mfstab/j2_plasticity.cpp
