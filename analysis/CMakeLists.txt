@@ -16,6 +16,7 @@ add_library(mfstab_analysis
   mfstab/band_path.cpp
   mfstab/mode_output.cpp
   mfstab/lattice_phonons.cpp
+  mfstab/analysis_options.cpp
   mfstab/rate_jacobian.cpp
   mfstab/rate_stability.cpp
   mfstab/amplification.cpp

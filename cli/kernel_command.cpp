@@ -50,8 +50,8 @@ public:
 
   int run() override {
     KernelReportRequest request;
-    request.weight = weight_kind_from_string(kernel_);
-    request.code = kernel_code_from_string(convention_);
+    request.weight = parse_enum<WeightKind>(kernel_, "weight");
+    request.code = parse_enum<KernelCode>(convention_, "--convention");
     if (dimension_ < 1 || dimension_ > 3)
       throw InvalidInput("--dimension = " + std::to_string(dimension_) + ": allowed are 1, 2, 3");
     request.dim = dimension_;

@@ -7,6 +7,9 @@ add_library(mfstab_core
   mfstab/io/vtk_reader.cpp
   mfstab/io/vtk_writer.cpp
   mfstab/input_checks.cpp
+  mfstab/option_source.cpp
+  mfstab/method_options.cpp
+  mfstab/line_fit.cpp
   mfstab/weight_function.cpp
   mfstab/material.cpp
   mfstab/cauchy_born.cpp
@@ -17,7 +20,9 @@ add_library(mfstab_core
   mfstab/mesh_unfolding.cpp
   mfstab/arrangement.cpp
   mfstab/discretisation.cpp
+  mfstab/reference_stencil.cpp
   mfstab/internal_force.cpp
+  mfstab/internal_force_assembly.cpp
   mfstab/sparse_tangent.cpp
   mfstab/atoms.cpp
   mfstab/j2_plasticity.cpp

@@ -12,6 +12,9 @@ add_executable(mfstab_tests
   core/test_finite_element_mapping.cpp
   core/test_internal_force.cpp
   core/test_option_combinations.cpp
+  core/test_option_predictions.cpp
+  core/test_force_paths.cpp
+  core/test_tangent_paths.cpp
   core/test_gmsh_reader.cpp
   core/test_atoms.cpp
   core/test_cauchy_born.cpp
@@ -20,6 +23,7 @@ add_executable(mfstab_tests
   core/test_stabilisation.cpp
   core/test_mirror_planes.cpp
   core/test_process.cpp
+  core/test_line_fit.cpp
   core/test_gsl_numerics.cpp
   core/test_kernel_conventions.cpp
   analysis/test_dispersion.cpp
@@ -46,6 +50,7 @@ add_executable(mfstab_tests
   diagnostics/test_ulsph_integrators.cpp
   diagnostics/test_ulsph_twin.cpp
   cli/test_did_you_mean.cpp
+  cli/test_option_readers.cpp
   pysph/ulsph_harness.cpp)
 target_include_directories(mfstab_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(mfstab_tests PRIVATE mfstab::applications mfstab_cli Catch2::Catch2

@@ -107,17 +107,11 @@ if grep -rnE 'std::system *\(|(^|[^A-Za-z_])popen *\(' $code --include='*.cpp' -
 fi
 rm -f /tmp/mfstab_arch_shell.$$
 
-# (5) files over 400 lines (headers included), but these, whose split is other work of issue 27
-long_ok="src/mfstab/internal_force.hpp src/mfstab/internal_force.cpp python/mfstab_module.cpp
-  tests/core/test_option_combinations.cpp cli/options.cpp"
+# (5) no file over 400 lines (headers included)
 files=$(git ls-files '*.cpp' '*.hpp' 2> /dev/null || find $code tests -name '*.[ch]pp')
 while read -r n f; do
   [ "$f" = total ] && continue
-  [ "$n" -le 400 ] && continue
-  case " $(echo $long_ok) " in
-    *" $f "*) ;;
-    *) echo "$f: $n lines (at most 400)"; fail=1 ;;
-  esac
+  [ "$n" -le 400 ] || { echo "$f: $n lines (at most 400)"; fail=1; }
 done < <(echo "$files" | xargs wc -l 2> /dev/null)
 
 [ "$fail" -eq 0 ] &&

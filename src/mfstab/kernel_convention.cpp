@@ -83,27 +83,6 @@ std::vector<KernelConvention> build_conventions() {
 
 } // namespace
 
-std::string to_string(KernelCode code) {
-  switch (code) {
-  case KernelCode::mfstab:
-    return "mfstab";
-  case KernelCode::pysph:
-    return "pysph";
-  case KernelCode::sphinxsys:
-    return "sphinxsys";
-  case KernelCode::lammps:
-    return "lammps";
-  }
-  return "?";
-}
-
-KernelCode kernel_code_from_string(const std::string& name) {
-  for (KernelCode c : all_kernel_codes)
-    if (to_string(c) == name) return c;
-  throw InvalidInput("unknown kernel convention '" + name +
-                     "': allowed are mfstab, pysph, sphinxsys, lammps");
-}
-
 bool KernelConvention::has_dimension(int dim) const {
   return dim >= 1 && dim <= 3 && !std::isnan(constant[dim - 1]);
 }

@@ -56,12 +56,14 @@ namespace mfstab {
 
 /// Whose convention: the code that defines h, the support and the constant.
 enum class KernelCode { mfstab, pysph, sphinxsys, lammps };
-/// "mfstab", "pysph", "sphinxsys", "lammps".
-std::string to_string(KernelCode code);
-/// Inverse of to_string; InvalidInput naming the text and the allowed names.
-KernelCode kernel_code_from_string(const std::string& name);
-inline constexpr std::array<KernelCode, 4> all_kernel_codes{
-    KernelCode::mfstab, KernelCode::pysph, KernelCode::sphinxsys, KernelCode::lammps};
+/// The codes' names (enum_names.hpp: to_string, parse_enum).
+constexpr std::array<EnumName<KernelCode>, 4> names_of(KernelCode) {
+  return {{{KernelCode::mfstab, "mfstab"},
+           {KernelCode::pysph, "pysph"},
+           {KernelCode::sphinxsys, "sphinxsys"},
+           {KernelCode::lammps, "lammps"}}};
+}
+inline constexpr std::array<KernelCode, 4> all_kernel_codes = all_values<KernelCode>();
 
 /// One kernel as one code defines it: W(r; h) = C_d / h^d p(r / (s h)).
 struct KernelConvention {

@@ -6,31 +6,6 @@
 
 namespace mfstab {
 
-std::string to_string(WeightKind kind) {
-  switch (kind) {
-  case WeightKind::quartic:
-    return "quartic";
-  case WeightKind::cubic:
-    return "cubic";
-  case WeightKind::wendland_c2:
-    return "wendland-c2";
-  case WeightKind::wendland_c4:
-    return "wendland-c4";
-  case WeightKind::wendland_c6:
-    return "wendland-c6";
-  case WeightKind::spiky:
-    return "spiky";
-  }
-  return "?";
-}
-
-WeightKind weight_kind_from_string(const std::string& name) {
-  for (WeightKind k : all_weight_kinds)
-    if (to_string(k) == name) return k;
-  throw InvalidInput("unknown weight function '" + name +
-                     "': allowed are quartic, cubic, wendland-c2, wendland-c4, wendland-c6, spiky");
-}
-
 double weight_slope(WeightKind kind, double q) {
   if (kind == WeightKind::spiky) return q < 1.0 ? -3.0 * (1.0 - q) * (1.0 - q) : 0.0;
   return q * weight_slope_over_q(kind, q);

@@ -92,6 +92,6 @@ TEST_CASE("a kernel or dimension a code lacks is refused, naming what it has", "
                     Catch::Contains("Dim 1 not supported"));
   CHECK_THROWS_WITH(kernel_convention(KernelCode::pysph, WeightKind::quartic).normalisation(2),
                     Catch::Contains("1D kernel only"));
-  CHECK_THROWS_WITH(kernel_code_from_string("dualsphysics"),
-                    Catch::Contains("mfstab, pysph, sphinxsys, lammps"));
+  CHECK_THROWS_WITH(parse_enum<KernelCode>("dualsphysics", "--convention"),
+                    Catch::Contains("allowed are mfstab, pysph, sphinxsys, lammps"));
 }

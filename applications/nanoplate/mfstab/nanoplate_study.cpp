@@ -1,6 +1,7 @@
 #include "mfstab/nanoplate_study.hpp"
 
 #include "mfstab/io/atomic_file.hpp"
+#include "mfstab/line_fit.hpp"
 #include "mfstab/nanoplate_study_parts.hpp"
 
 #include <algorithm>
@@ -8,29 +9,10 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
-#include <tuple>
 
 namespace mfstab {
 
 namespace nanoplate_study {
-
-namespace {
-
-// Least squares of log e = log C + rate log N over the points with e > 0.
-std::pair<double, double> power_fit(const std::vector<double>& N, const std::vector<double>& e) {
-  double sx = 0, sy = 0, sxx = 0, sxy = 0;
-  int n = 0;
-  for (std::size_t i = 0; i < N.size(); ++i) {
-    if (!(e[i] > 0.0)) continue;
-    const double x = std::log(N[i]), y = std::log(e[i]);
-    sx += x, sy += y, sxx += x * x, sxy += x * y, ++n;
-  }
-  if (n < 2) return {std::nan(""), std::nan("")};
-  const double rate = (n * sxy - sx * sy) / (n * sxx - sx * sx);
-  return {std::exp((sy - rate * sx) / n), rate};
-}
-
-} // namespace
 
 void Outputs::prepare() {
   Scene scene = Scene::from_file(os.scene);
@@ -53,11 +35,7 @@ void Outputs::prepare() {
                                                                    : CrackRule::visibility};
   } else {
     for (const std::string& r : os.rules) {
-      try {
-        o.rules.push_back(crack_rule_from_string(r));
-      } catch (const InvalidInput&) {
-        throw InvalidInput("--crack-rules '" + r + "': allowed are visibility, diffraction");
-      }
+      o.rules.push_back(parse_enum<CrackRule>(r, "--crack-rules"));
       if (std::count(o.rules.begin(), o.rules.end(), o.rules.back()) > 1)
         throw InvalidInput("--crack-rules lists '" + r + "' twice");
     }
@@ -129,7 +107,8 @@ void Outputs::write_tables() {
        << fmt(m.l2_error.back()) << "," << m.run.stress_points << "," << fmt(m.run.seconds) << "\n";
   }
   write_file_atomically(dir + "/convergence.csv", cv.str());
-  std::tie(C, rate) = power_fit(N, err);
+  const LineFit fit = fit_log_log(N, err); // e = C N^rate over the points with e > 0
+  C = std::exp(fit.intercept), rate = fit.slope;
 
   // stress_yy_step<k>.csv: the atoms of every s-th even row and s-th column (at most ~3,000
   // points), at each stress step
