@@ -207,7 +207,7 @@ TEST_CASE("a bad value is refused from each source under the name the user wrote
       {"discretisation.spacing", "1e10", "spacing", 1e10, "spacing_m", 1e10,
        " = 1e+10: allowed 1e-12 to 1000"},
       {"discretisation.weight", "\"gauss\"", "weight", std::string("gauss"), "weight", "gauss",
-       " = 'gauss': allowed are quartic, cubic, wendland-c2"},
+       " = 'gauss': allowed are quartic, cubic, wendland-c2, wendland-c4, wendland-c6, spiky"},
   };
   for (const Case& c : cases) {
     INFO(c.toml);
