@@ -11,8 +11,9 @@ untracked: RECORD is in .gitignore) and leaves in FIGURES:
   - JSON: the new content without the provenance of the run (created_utc, git_revision,
     absolute_path: RECORD/run/ keeps them), and with the reference's timings (TIMING_KEYS and the
     "ours" of paper_numbers rows named by TIMING_QUANTITIES, scripts/snapshot_rules.py);
-  - CSV: the new rows, with the reference's timing columns (TIMING_COLUMNS) on every row whose
-    other columns are unchanged (a changed result keeps its new timing);
+  - CSV: the new rows, with the reference's timing columns (TIMING_COLUMNS) on every row the
+    reference has, a row named by its identity columns (ROW_IDENTITY, else by every non-timing
+    column): a changed result keeps the committed timing, a new row takes this run's;
   - the charts drawn from timings (TIMING_FILES): the reference;
   - anything else: the new file.
 A file whose published content equals its reference (as JSON or as CSV rows) is left byte for byte
@@ -27,7 +28,8 @@ import subprocess
 import sys
 
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
-from snapshot_rules import TIMING_COLUMNS, TIMING_FILES, TIMING_KEYS, TIMING_QUANTITIES  # noqa
+from snapshot_rules import (ROW_IDENTITY, TIMING_COLUMNS, TIMING_FILES, TIMING_KEYS,  # noqa
+                            TIMING_QUANTITIES)
 
 # where and when the file was made: the run record's, never a committed file's
 RUN_PROVENANCE = {"created_utc", "git_revision", "absolute_path"}
@@ -101,15 +103,20 @@ def merge_json(new, ref, update):
     return new
 
 
-def timing_columns(rel):
-    for pattern, columns in TIMING_COLUMNS.items():
+def rule_of(rel, rules):
+    for pattern, columns in rules.items():
         if fnmatch.fnmatch(str(rel), pattern) or fnmatch.fnmatch(rel.name, pattern):
             return columns
     return []
 
 
-def merge_csv(new_text, ref_text, columns, update):
-    """The new rows; a row whose other columns equal a reference row's takes its timings."""
+def timing_columns(rel):
+    return rule_of(rel, TIMING_COLUMNS)
+
+
+def merge_csv(new_text, ref_text, columns, update, identity=()):
+    """The new rows; a row the reference has (the same identity columns, or, without them in the
+    header, the same non-timing columns) takes the reference's timings."""
     if update or '"' in new_text or '"' in ref_text:
         return new_text
     new_lines, ref_lines = new_text.split("\n"), ref_text.split("\n")
@@ -117,9 +124,12 @@ def merge_csv(new_text, ref_text, columns, update):
         return new_text
     header = new_lines[0].split(",")
     timed = [i for i, name in enumerate(header) if name in columns]
+    named = [i for i, name in enumerate(header) if name in identity]
+    if len(named) != len(identity) or not identity:
+        named = [i for i in range(len(header)) if i not in timed]
 
     def key(fields):
-        return tuple(f for i, f in enumerate(fields) if i not in timed)
+        return tuple(fields[i] for i in named if i < len(fields))
 
     reference = {}
     for line in ref_lines[1:]:
@@ -156,7 +166,8 @@ def published(rel, new_path, ref_path, update):
         return (json.dumps(doc, indent=2, ensure_ascii=False) + "\n").encode()
     columns = timing_columns(rel)
     if rel.suffix == ".csv" and columns and ref is not None:
-        text = merge_csv(new.decode(), ref.decode(), columns, update).encode()
+        text = merge_csv(new.decode(), ref.decode(), columns, update,
+                         rule_of(rel, ROW_IDENTITY)).encode()
         return ref if text == ref else text
     return new
 

@@ -52,6 +52,16 @@ TIMING_COLUMNS = {
     "convergence.csv": ["seconds"],  # nanoplate: meshfree seconds per particle count
 }
 
+# The columns that name a row of those CSV files (the configuration it measures): publishing keeps
+# the committed timing of a row found by these, also when its results changed (timings change
+# only with --update-reference). A file without them names its rows by every non-timing column.
+ROW_IDENTITY = {
+    "pareto_boundary.csv": ["kernel", "grid", "k_samples", "tolerance"],
+    "pareto_solver.csv": ["case", "width_h", "integration", "support"],
+    "speed_accuracy.csv": ["tag"],
+    "convergence.csv": ["crack_rule", "particles"],
+}
+
 # Text lines: (file name pattern, regular expression, what it is). The groups of each match (the
 # timings, or the version) are replaced by <T> before the lines are compared.
 N = r"([-+0-9.eE]+|nan|inf)"  # one printed number

@@ -36,7 +36,7 @@ def committed_state(fig):
     write_json(fig / "a/paper_numbers.json", {"rows": [
         {"quantity": "meshfree time, 400 particles", "ours": 2.0, "paper": 10},
         {"quantity": "l2 error", "ours": 0.25, "paper": None}]})
-    (fig / "a/convergence.csv").write_text("rule,particles,l2,seconds\nd,400,0.25,2.0\n"
+    (fig / "a/convergence.csv").write_text("crack_rule,particles,l2,seconds\nd,400,0.25,2.0\n"
                                            "d,900,0.125,4.0\n")
     (fig / "a/speed_accuracy.svg").write_text("<svg>committed</svg>\n")
     (fig / "a/picture.svg").write_text("<svg>result 1</svg>\n")
@@ -51,8 +51,8 @@ def pretend_job(fig):
     write_json(fig / "a/paper_numbers.json", {"rows": [
         {"quantity": "meshfree time, 400 particles", "ours": 7.0, "paper": 10},
         {"quantity": "l2 error", "ours": 0.25, "paper": None}]})
-    (fig / "a/convergence.csv").write_text("rule,particles,l2,seconds\nd,400,0.25,8.0\n"
-                                           "d,900,0.120,9.0\n")
+    (fig / "a/convergence.csv").write_text("crack_rule,particles,l2,seconds\nd,400,0.25,8.0\n"
+                                           "d,900,0.120,9.0\nd,1600,0.1,16.0\n")
     (fig / "a/speed_accuracy.svg").write_text("<svg>this run</svg>\n")
     (fig / "a/picture.svg").write_text("<svg>result 2</svg>\n")
 
@@ -91,9 +91,11 @@ def main(root):
         for p, data in before.items():
             check(p + ": a new date, revision or timing alone leaves it byte for byte",
                   (fig / p).read_bytes() == data)
-        check("the changed row has its new result; the unchanged row keeps its timing",
+        check("the changed row has its new result and, named by its identity columns, keeps its "
+              "committed timing, as the unchanged row does; a new row has this run's",
               (fig / "a/convergence.csv").read_text() ==
-              "rule,particles,l2,seconds\nd,400,0.25,2.0\nd,900,0.120,9.0\n")
+              "crack_rule,particles,l2,seconds\nd,400,0.25,2.0\nd,900,0.120,4.0\n"
+              "d,1600,0.1,16.0\n")
         side = json.loads((record / "run/a/side.csv.json").read_text())
         check("the run record holds this run's date, revision and seconds",
               (side["created_utc"], side["git_revision"], side["seconds"]) ==
