@@ -55,13 +55,47 @@ Mat<dim, S> InternalForce<dim>::lagrangian_deformation_gradient(std::size_t q, c
   // F = I + sum_J (u_J - u_q) (x) g_J = sum_J (x_J + image - c) (x) g_J + C_q (eq. 15): c (any
   // constant, here the first neighbour) drops out since sum_J g_J = 0, and keeps round-off
   // independent of the distance to the origin.
+  // The sum runs in a flat array of dim*dim scalars with the entry's kind (plain, mirror image,
+  // periodic image) decided once per point: the same operations in the same order as
+  // entry_offset() followed by F += d (x) g, so the same bits, without a matrix temporary per
+  // neighbour.
   const ReferenceStencil<dim>& st = stencil_[q];
   const Vec<dim> c = entry_point(st, 0, x, cell_now);
-  Mat<dim, S> F = st.deformation_offset.template cast<S>();
+  std::array<S, dim * dim> a;
+  for (int i = 0; i < dim; ++i)
+    for (int j = 0; j < dim; ++j)
+      a[i * dim + j] = S(st.deformation_offset(i, j));
   const std::size_t begin = flat_start_[q], n = flat_start_[q + 1] - begin;
-  for (std::size_t j = 0; j < n; ++j)
-    F += entry_offset<S>(q, j, pos, cell_now, c) *
-         flat_grad_[begin + j].template cast<S>().transpose();
+  const bool mirrored = st.any_mirror;
+  const Vec<dim>& plane = model_.mirrors.position;
+  auto add = [&](const Vec<dim, S>& xJ, const Vec<dim>& shift, unsigned m, const Vec<dim>& g) {
+    for (int i = 0; i < dim; ++i) {
+      // (R_m x_J - c)_i, or (x_J + (cell image - c))_i for a periodic image
+      S d;
+      if (m >> i & 1u)
+        d = S(S(2.0 * plane(i)) - xJ(i)) - c(i);
+      else
+        d = xJ(i) + shift(i);
+      for (int j = 0; j < dim; ++j)
+        a[i * dim + j] += d * g(j);
+    }
+  };
+  if (!periodic_) {
+    const Vec<dim> minus_c = -c;
+    for (std::size_t j = 0; j < n; ++j)
+      add(pos(flat_particle_[begin + j]), minus_c, mirrored ? flat_mirror_[begin + j] : 0u,
+          flat_grad_[begin + j]);
+  } else {
+    for (std::size_t j = 0; j < n; ++j) {
+      const unsigned m = mirrored ? flat_mirror_[begin + j] : 0u; // a mirror image: R_m x_J - c
+      const Vec<dim> shift = m ? -c : Vec<dim>(cell_now * st.image[j].template cast<double>() - c);
+      add(pos(flat_particle_[begin + j]), shift, m, flat_grad_[begin + j]);
+    }
+  }
+  Mat<dim, S> F;
+  for (int i = 0; i < dim; ++i)
+    for (int j = 0; j < dim; ++j)
+      F(i, j) = a[i * dim + j];
   return F;
 }
 
