@@ -17,6 +17,7 @@
 
 #include <Eigen/Eigenvalues>
 
+#include <algorithm>
 #include <cmath>
 
 namespace mfstab {
@@ -46,36 +47,67 @@ inline PrincipalFrame principal_frame(const Mat3& B) {
   return p;
 }
 
-/// The divided difference of 1/2 ln x between a and b (1/(2a) at a = b), a, b > 0.
+/// The divided difference of 1/2 ln x between a and b (1/(2a) at a = b), a, b > 0:
+///   g = (1/(2b)) ln(1 + y) / y,  y = (a - b) / b,
+/// by the series ln(1 + y)/y = sum_k=0..8 (-y)^k / (k + 1) for |y| < 1e-2 (truncation below
+/// |y|^9/10 = 1e-19 relative: exact to round-off without a log1p call; the elastic stretches of
+/// metals are that close), by log1p otherwise.
 inline double half_log_divided_difference(double a, double b) {
   if (a == b) return 0.5 / b;
-  return 0.5 * std::log1p((a - b) / b) / (a - b);
+  const double y = (a - b) / b;
+  if (std::abs(y) < 1e-2) {
+    double series = 1.0 / 9.0;
+    for (int k = 8; k >= 1; --k)
+      series = 1.0 / k - y * series; // Horner: 1 - y/2 + y^2/3 - ... + y^8/9
+    return (0.5 / b) * series;
+  }
+  return 0.5 * std::log1p(y) / (a - b);
 }
 
 /// L^ = 1/2 ln B^ for B^ = V^T B V, to first order about diag(lambda) (see the header):
 /// L^_AB = delta_AB 1/2 ln lambda_A + g_AB (B^_AB - delta_AB lambda_A). Exact in value up to the
 /// square of the eigenvectors' error (the first-order part corrects it), exact in derivative.
+/// g_AB = g_BA is evaluated once per pair, in the order (larger, smaller) of the eigenvalues.
 template <class S>
 Mat<3, S> principal_half_log(const Mat<3, S>& B_hat, const Vec3& lambda) {
   Mat<3, S> L;
-  for (int a = 0; a < 3; ++a)
-    for (int b = 0; b < 3; ++b) {
-      const double at = a == b ? lambda(a) : 0.0;
-      L(a, b) = S(a == b ? 0.5 * std::log(lambda(a)) : 0.0) +
-                half_log_divided_difference(lambda(a), lambda(b)) * (B_hat(a, b) - at);
+  for (int a = 0; a < 3; ++a) {
+    L(a, a) = S(0.5 * std::log(lambda(a))) + (0.5 / lambda(a)) * (B_hat(a, a) - lambda(a));
+    for (int b = a + 1; b < 3; ++b) {
+      const double g = half_log_divided_difference(std::max(lambda(a), lambda(b)),
+                                                   std::min(lambda(a), lambda(b)));
+      L(a, b) = g * B_hat(a, b);
+      L(b, a) = g * B_hat(b, a);
     }
+  }
   return L;
 }
 
+/// sinh(x) / x, by its series 1 + x^2/3! + x^4/5! + x^6/7! + x^8/9! for |x| < 0.1 (truncation
+/// below x^10/11! < 3e-18: exact to round-off), else by sinh.
+inline double sinh_over_x(double x) {
+  const double x2 = x * x;
+  if (std::abs(x) < 0.1)
+    return 1.0 + x2 / 6.0 * (1.0 + x2 / 20.0 * (1.0 + x2 / 42.0 * (1.0 + x2 / 72.0)));
+  return std::sinh(x) / x;
+}
+
 /// The inverse for values: exp(2 E^) to first order about diag(E^_AA), the off-diagonal part by
-/// the divided difference of exp(2 x), 2 exp(e_A + e_B) sinh(e_A - e_B) / (e_A - e_B).
+/// the divided difference of exp(2 x), 2 exp(e_A + e_B) sinh(e_A - e_B) / (e_A - e_B), with
+/// exp(e_A + e_B) = sqrt(exp(2 e_A)) sqrt(exp(2 e_B)) (roundings, not three more exp calls) and
+/// the factor evaluated once per pair (it is symmetric in A, B).
 inline Mat3 principal_exp2(const Mat3& E_hat) {
   Mat3 B;
+  Vec3 root;
+  for (int a = 0; a < 3; ++a) {
+    B(a, a) = std::exp(2.0 * E_hat(a, a));
+    root(a) = std::sqrt(B(a, a));
+  }
   for (int a = 0; a < 3; ++a)
-    for (int b = 0; b < 3; ++b) {
-      const double ea = E_hat(a, a), eb = E_hat(b, b), x = ea - eb;
-      const double sinhc = std::abs(x) < 1e-8 ? 1.0 : std::sinh(x) / x;
-      B(a, b) = a == b ? std::exp(2.0 * ea) : 2.0 * std::exp(ea + eb) * sinhc * E_hat(a, b);
+    for (int b = a + 1; b < 3; ++b) {
+      const double factor = 2.0 * root(a) * root(b) * sinh_over_x(E_hat(a, a) - E_hat(b, b));
+      B(a, b) = factor * E_hat(a, b);
+      B(b, a) = factor * E_hat(b, a);
     }
   return B;
 }
