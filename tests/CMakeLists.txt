@@ -20,6 +20,7 @@ add_executable(mfstab_tests
   core/test_cauchy_born.cpp
   core/test_j2_plasticity.cpp
   core/test_j2_tangent.cpp
+  core/test_principal_log.cpp
   analysis/test_j2_states.cpp
   core/test_vtk_io.cpp
   core/test_stabilisation.cpp
