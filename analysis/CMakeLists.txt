@@ -24,7 +24,9 @@ add_library(mfstab_analysis
   mfstab/ulsph_analysis.cpp
   mfstab/ulsph_point.cpp
   mfstab/radial_fourier.cpp
-  mfstab/kernel_report.cpp)
+  mfstab/kernel_report.cpp
+  mfstab/critical_step.cpp
+  mfstab/code_time_steps.cpp)
 add_library(mfstab::analysis ALIAS mfstab_analysis)
 set_target_properties(mfstab_analysis PROPERTIES EXPORT_NAME analysis) # mfstab::analysis when installed
 target_include_directories(mfstab_analysis PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>

@@ -49,6 +49,7 @@ add_executable(mfstab_tests
   analysis/test_ulsph_analysis.cpp
   analysis/test_ulsph_pysph_reference.cpp
   analysis/test_ulsph_point.cpp
+  analysis/test_critical_step.cpp
   diagnostics/test_ulsph_integrators.cpp
   diagnostics/test_ulsph_twin.cpp
   cli/test_did_you_mean.cpp
