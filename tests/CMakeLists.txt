@@ -52,6 +52,7 @@ add_executable(mfstab_tests
   analysis/test_critical_step.cpp
   diagnostics/test_ulsph_integrators.cpp
   diagnostics/test_ulsph_twin.cpp
+  diagnostics/test_blow_up_step.cpp
   cli/test_did_you_mean.cpp
   cli/test_option_readers.cpp
   pysph/ulsph_harness.cpp)
