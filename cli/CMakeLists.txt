@@ -16,7 +16,8 @@ add_library(mfstab_cli STATIC options.cpp output.cpp map_runs.cpp charts.cpp com
   advise_command.cpp paper_table_command.cpp lattice_map_command.cpp nanoplate_mm_command.cpp nanoplate_command.cpp
   bridging_command.cpp compare_command.cpp report_command.cpp report_page.cpp progress.cpp
   taylor_bar_command.cpp shipped_files.cpp
-  kernel_command.cpp kernel_output.cpp)
+  kernel_command.cpp kernel_output.cpp
+  dt_study_command.cpp point_time_step.cpp)
 add_dependencies(mfstab_cli mfstab_version)
 # the shipped scenes are found from any folder (shipped_files.hpp)
 # the shipped scenes' installed folder relative to the installed program (shipped_files.cpp)

@@ -49,6 +49,7 @@ std::unique_ptr<Command> add_nanoplate_command(CLI::App& app, Invocation invocat
 std::unique_ptr<Command> add_bridging_command(CLI::App& app, Invocation invocation);
 std::unique_ptr<Command> add_taylor_bar_command(CLI::App& app, Invocation invocation);
 std::unique_ptr<Command> add_kernel_command(CLI::App& app, Invocation invocation);
+std::unique_ptr<Command> add_dt_study_command(CLI::App& app, Invocation invocation);
 
 /// "--output is required (a .csv file)" unless output is set.
 void require_output(const std::string& output);

@@ -29,6 +29,7 @@ Commands::Commands(CLI::App& app, int argc, char** argv) {
         add_bridging_command, add_compare_command, add_report_command, add_taylor_bar_command})
     commands_.push_back(add(app, inv));
   commands_.push_back(add_kernel_command(app, inv));
+  commands_.push_back(add_dt_study_command(app, inv));
 }
 
 int Commands::run() {

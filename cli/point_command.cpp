@@ -6,6 +6,7 @@
 #include "output.hpp"
 #include "plots.hpp"
 #include "point_j2.hpp"
+#include "point_time_step.hpp"
 #include "scheme_point.hpp"
 
 #include "mfstab/audit.hpp"
@@ -51,6 +52,9 @@ public:
       if (!plot_.empty())
         throw InvalidInput("--plot with --material j2: the branch plot is of one tangent; use "
                            "--output for the record of both verdicts");
+      if (scheme_.dt > 0.0)
+        throw InvalidInput("--dt with --material j2: the critical step is reported for the "
+                           "elastic materials (a J2 state has two tangents)");
       return run_j2_point(method_, state_, j2_, dimension_.value(), fail_on_, output_, invocation_);
     }
     if (dimension_.value() == 3) return run_3d();
@@ -66,6 +70,7 @@ public:
     std::vector<CellPointState<2>> points;
     if (res.verdict != Verdict::degenerate) points = cell_point_states<2>(spec, material, F);
     print_state(F, res, ex, points, spec);
+    const nlohmann::json time_step = report_leapfrog_step<2>(res, scheme_.dt);
     const int code = gate(res.verdict, ex.verdict);
     if (output_.empty() && plot_.empty()) return code;
     const bool degenerate = res.verdict == Verdict::degenerate; // no branches: the record says why
@@ -89,6 +94,7 @@ public:
     j["growth_rate_per_s"] = res.growth_rate;
     j["critical_k_rad_per_m"] = {res.k_critical(0), res.k_critical(1)};
     state_json<2>(j, res, ex, spec);
+    j["time_step"] = time_step;
     j["columns"] = {
         {{"name", "s"}, {"unit", "pi/h"}, {"meaning", "arc length along the path"}},
         {{"name", "k1"}, {"unit", "rad/m"}, {"meaning", "wave vector"}},
@@ -252,6 +258,7 @@ private:
               << " (min Q / mu0 = " << fmt(ex.min_normalised) << ")\n"
               << "analysed in " << fmt(seconds) << " s (" << analyser.samples().size()
               << " wave vectors sampled)\n";
+    const nlohmann::json time_step = report_leapfrog_step<3>(res, scheme_.dt);
     const int code = gate(res.verdict, ex.verdict);
     if (output_.empty()) return code;
     nlohmann::json j = provenance(invocation_.argc, invocation_.argv);
@@ -267,6 +274,7 @@ private:
     j["critical_k_rad_per_m"] = {res.k_critical(0), res.k_critical(1), res.k_critical(2)};
     j["quadrature_points_carry"] = carried_json<3>(points, spec.spacing);
     state_json<3>(j, res, ex, spec);
+    j["time_step"] = time_step;
     j["seconds"] = seconds;
     j["wave_vectors_sampled"] = analyser.samples().size();
     write_file_atomically(output_, j.dump(2) + "\n");

@@ -132,7 +132,9 @@ void add_scheme_options(CLI::App& app, SchemePointOptions& o, bool with_dt) {
           " (its parameters, formulas and differences below)");
   app.add_option("--set", o.sets, "NAME=VALUE in the scheme's own names (repeatable)");
   if (with_dt)
-    app.add_option("--dt", o.dt, "time step (s) to compare with the critical steps (--scheme)");
+    app.add_option("--dt", o.dt,
+                   "time step (s) to compare with the critical step: mfstab's leapfrog, or with "
+                   "--scheme the scheme's EPEC and leapfrog (PySPH's fixed dt)");
   app.add_option("--viscosity", o.viscosity,
                  "--scheme: the switched viscosity linearised at half weight (half) or always on "
                  "(always-on)")
@@ -144,15 +146,15 @@ void add_scheme_options(CLI::App& app, SchemePointOptions& o, bool with_dt) {
 }
 
 void check_scheme_options(const CLI::App& app, const SchemePointOptions& o) {
+  if (app.get_option_no_throw("--dt") != nullptr && app.count("--dt") > 0 &&
+      !(o.dt > 0.0 && std::isfinite(o.dt)))
+    throw InvalidInput("--dt = " + fmt(o.dt) + " s: allowed > 0");
   if (o.scheme.empty()) {
-    for (const char* name : {"--set", "--dt", "--viscosity"})
+    for (const char* name : {"--set", "--viscosity"})
       if (app.get_option_no_throw(name) != nullptr && app.count(name) > 0)
         throw InvalidInput(std::string(name) + " belongs to --scheme: allowed only with --scheme");
     return;
   }
-  if (app.get_option_no_throw("--dt") != nullptr && app.count("--dt") > 0 &&
-      !(o.dt > 0.0 && std::isfinite(o.dt)))
-    throw InvalidInput("--dt = " + fmt(o.dt) + " s: allowed > 0");
   for (const char* name : own_options)
     if (app.get_option_no_throw(name) != nullptr && app.count(name) > 0)
       throw InvalidInput(

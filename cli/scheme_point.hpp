@@ -29,7 +29,8 @@ struct SchemePointOptions {
 void add_scheme_options(CLI::App& app, SchemePointOptions& o, bool with_dt = true);
 
 /// InvalidInput naming the first option of mfstab's own discretisation given with --scheme (the
-/// scheme fixes those), a scheme option given without --scheme, or --dt <= 0.
+/// scheme fixes those), a scheme option (--set, --viscosity) given without --scheme, or --dt <= 0
+/// (--dt is also the time step of mfstab's own leapfrog).
 void check_scheme_options(const CLI::App& app, const SchemePointOptions& o);
 
 /// `mfstab map --scheme`: the scheme's verdict at each state of the request (no exact material

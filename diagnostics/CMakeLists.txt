@@ -15,7 +15,8 @@ add_library(mfstab_diagnostics
   mfstab/in_run_audit.cpp
   mfstab/finite_body_problem.cpp
   mfstab/modes_options.cpp
-  mfstab/blow_up_step.cpp)
+  mfstab/blow_up_step.cpp
+  mfstab/blow_up_study.cpp)
 add_library(mfstab::diagnostics ALIAS mfstab_diagnostics)
 set_target_properties(mfstab_diagnostics PROPERTIES EXPORT_NAME diagnostics) # mfstab::diagnostics
 target_include_directories(mfstab_diagnostics PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>

@@ -74,6 +74,10 @@ add_test(NAME cli_behaviour COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cl
 # mfstab point --scheme pysph-elastic: help, the artificial stress's effect, dt against dt_crit.
 add_test(NAME cli_scheme_point
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_scheme_point.sh $<TARGET_FILE:mfstab>)
+# mfstab point's critical time step (the default path's 2 / omega_max, --dt's share) and the bad
+# values of --dt, --set and dt-study.
+add_test(NAME cli_point_time_step
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_point_time_step.sh $<TARGET_FILE:mfstab>)
 # Usage errors: exit code 2, the unknown name named, with the nearest known one.
 add_test(NAME cli_usage_errors
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_usage_errors.sh $<TARGET_FILE:mfstab>

@@ -57,10 +57,10 @@ double critical_step_fraction(double dt, double critical_dt) {
 
 std::string critical_step_usage(const std::string& rule, double dt, double critical_dt) {
   const double fraction = critical_step_fraction(dt, critical_dt);
-  const std::string head = rule + " gives dt = " + fmt(dt) + " s: ";
+  const std::string head = rule + " gives dt = " + num(dt) + " s: ";
   if (fraction == 0.0) return head + "no time step is stable (a root grows for every dt)";
-  return head + "it uses " + fmt(100.0 * fraction) +
-         " % of the critical step (dt_crit = " + fmt(critical_dt) + " s)" +
+  return head + "it uses " + num(100.0 * fraction) +
+         " % of the critical step (dt_crit = " + num(critical_dt) + " s)" +
          (fraction > 1.0 ? ", beyond it: the run blows up" : "");
 }
 
