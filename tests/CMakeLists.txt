@@ -78,6 +78,10 @@ add_test(NAME cli_scheme_point
 # values of --dt, --set and dt-study.
 add_test(NAME cli_point_time_step
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_point_time_step.sh $<TARGET_FILE:mfstab>)
+# mfstab dt-study in full: within 3 %, and equal to its committed data (about a minute).
+add_test(NAME cli_dt_study COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_dt_study.sh
+                                   $<TARGET_FILE:mfstab> ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli_dt_study PROPERTIES LABELS slow)
 # Usage errors: exit code 2, the unknown name named, with the nearest known one.
 add_test(NAME cli_usage_errors
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_usage_errors.sh $<TARGET_FILE:mfstab>
