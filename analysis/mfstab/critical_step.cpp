@@ -26,17 +26,19 @@ DampedMode damped_mode(std::complex<double> lambda) {
   return {size, -lambda.real() / size};
 }
 
-double damped_leapfrog_critical_step(const DampedMode& m) {
+double damped_leapfrog_critical_step(const DampedMode& m, VelocityEstimate velocity) {
   if (!(m.xi >= 0.0) || !std::isfinite(m.xi))
     throw InvalidInput("damping ratio xi = " + num(m.xi) + ": allowed >= 0 and finite");
-  return leapfrog_critical_step(m.omega) * (std::sqrt(1.0 + m.xi * m.xi) - m.xi);
+  const double counted = velocity == VelocityEstimate::extrapolated ? 2.0 * m.xi : m.xi;
+  return leapfrog_critical_step(m.omega) * (std::sqrt(1.0 + counted * counted) - counted);
 }
 
-double damped_leapfrog_critical_step(const std::vector<DampedMode>& modes) {
+double damped_leapfrog_critical_step(const std::vector<DampedMode>& modes,
+                                     VelocityEstimate velocity) {
   if (modes.empty()) throw InvalidInput("damped critical step: no modes");
   double dt = HUGE_VAL;
   for (const DampedMode& m : modes)
-    dt = std::min(dt, damped_leapfrog_critical_step(m));
+    dt = std::min(dt, damped_leapfrog_critical_step(m, velocity));
   return dt;
 }
 

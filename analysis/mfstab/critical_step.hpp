@@ -12,9 +12,13 @@
 //   g^2 + (Omega^2 + 2 xi Omega - 2) g + (1 - 2 xi Omega) = 0,   Omega = omega dt,
 // whose root g = -1 at Omega = 2 (sqrt(1 + xi^2) - xi) bounds the stable range:
 //   dt_crit = (2 / omega) (sqrt(1 + xi^2) - xi)                                 (s)
-// least over the modes. Precondition: modal damping (C and K share their eigenvectors, so each
-// mode is one scalar oscillator) and the lagged velocity; where C and K do not commute, or the
-// velocity is another estimate, the amplification matrix of amplification.hpp is the general path.
+// least over the modes. With LAMMPS smd's extrapolated velocity v*_n = v_{n-1/2} + dt/2 a_{n-1}
+// = (3 v_{n-1/2} - v_{n-3/2}) / 2 (rate_integration.hpp), the mode x_n = (-1)^n has v*_n = 4 (-1)^n
+// / dt instead of 2 (-1)^n / dt, so the damping counts twice: Omega^2 + 8 xi Omega - 4 = 0,
+//   dt_crit = (2 / omega) (sqrt(1 + 4 xi^2) - 2 xi)                             (s)
+// (24 % below the lagged limit at xi = 0.3). Precondition: modal damping (C and K share their
+// eigenvectors, so each mode is one scalar oscillator) and one of these two velocities; where C
+// and K do not commute, the amplification matrix of amplification.hpp is the general path.
 // A root of lambda^2 + 2 xi omega lambda + omega^2 = 0 gives omega = |lambda|, xi = -Re(lambda)
 // / |lambda| (underdamped); an overdamped pair (both roots real) is given as its two real roots.
 //
@@ -31,6 +35,8 @@
 //   const double dt = leapfrog_critical_step(result.max_omega);           // stability.hpp
 //   const ModeStep e = runge_kutta_critical_step(roots, 2, 1e-8);          // rate_roots
 #pragma once
+
+#include "mfstab/rate_integration.hpp"
 
 #include <complex>
 #include <vector>
@@ -51,10 +57,14 @@ struct DampedMode {
 /// Re(lambda) > 0 (a growing mode has no stable step).
 DampedMode damped_mode(std::complex<double> lambda);
 
-/// (2 / omega)(sqrt(1 + xi^2) - xi) (s), the lagged-velocity leapfrog's limit of one mode.
-double damped_leapfrog_critical_step(const DampedMode& mode);
+/// The leapfrog's limit of one mode (s): (2 / omega)(sqrt(1 + xi^2) - xi) with the damping at
+/// the lagged velocity (VelocityEstimate::half_step), (2 / omega)(sqrt(1 + 4 xi^2) - 2 xi) at the
+/// extrapolated one.
+double damped_leapfrog_critical_step(const DampedMode& mode,
+                                     VelocityEstimate velocity = VelocityEstimate::half_step);
 /// The least over the modes (s); InvalidInput when there are none.
-double damped_leapfrog_critical_step(const std::vector<DampedMode>& modes);
+double damped_leapfrog_critical_step(const std::vector<DampedMode>& modes,
+                                     VelocityEstimate velocity = VelocityEstimate::half_step);
 
 /// P(z) = sum_{j=0..order} z^j / j!, the amplification of one explicit Runge-Kutta step of that
 /// order (order 1 to 4: one stage per order).

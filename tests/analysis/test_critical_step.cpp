@@ -2,7 +2,8 @@
 // independent paths:
 //   - the damped leapfrog limit (2/omega)(sqrt(1 + xi^2) - xi) equals the blow-up step of the
 //     scalar lagged-velocity recurrence, bisected, and the spectral radius of amplification.hpp's
-//     leapfrog matrix (half-step velocity estimate) on the oscillator's first-order form;
+//     leapfrog matrix (half-step velocity estimate) on the oscillator's first-order form; with
+//     the extrapolated velocity, (2/omega)(sqrt(1 + 4 xi^2) - 2 xi) equals that matrix's limit;
 //   - the Runge-Kutta mode steps on the real and imaginary axes are the textbook stability limits
 //     (EPEC: 2 on the real axis; RK4: 2.7853 and 2 sqrt 2), and EPEC's step over a rate-form
 //     operator's roots equals amplification.hpp's scan-and-bisect critical_time_step;
@@ -59,10 +60,19 @@ TEST_CASE("damped leapfrog: (2/omega)(sqrt(1 + xi^2) - xi) is the blow-up step",
       return step_spectral_radius(J, {false, true}, dt, RateIntegrator::leapfrog,
                                   VelocityEstimate::half_step) > 1.0 + 1e-9;
     });
+    // LAMMPS's extrapolated velocity: the damping counts twice
+    const double extrapolated_rule =
+        damped_leapfrog_critical_step(DampedMode{omega, xi}, VelocityEstimate::extrapolated);
+    const double extrapolated = bisect_blow_up(0.2 * rule, 1.5 * rule, [&](double dt) {
+      return step_spectral_radius(J, {false, true}, dt, RateIntegrator::leapfrog,
+                                  VelocityEstimate::extrapolated) > 1.0 + 1e-9;
+    });
     INFO("xi " << xi << ": rule " << rule << " s, recurrence " << recurrence << " s, matrix "
-               << matrix << " s");
+               << matrix << " s; extrapolated velocity: rule " << extrapolated_rule << " s, matrix "
+               << extrapolated << " s");
     CHECK(recurrence == Approx(rule).epsilon(1e-4));
     CHECK(matrix == Approx(rule).epsilon(1e-4));
+    CHECK(extrapolated == Approx(extrapolated_rule).epsilon(1e-4));
   }
   CHECK(leapfrog_critical_step(omega) == Approx(2.0 / omega).epsilon(1e-15));
   // the least over modes, and the mode of a root
