@@ -40,10 +40,17 @@ using Trial = std::function<bool(double dt, long steps)>;
 // the bracket [0.5, 2] x predicted first if it does not hold the limit.
 void bisect_blow_up(double predicted, const BlowUpSearch& s, const Trial& blows, BlowUpStep& out) {
   double lo = 0.5 * predicted, hi = 2.0 * predicted;
-  while (blows(lo, s.steps) && lo > 1e-3 * predicted)
-    hi = lo, lo *= 0.5;
-  while (!blows(hi, s.steps) && hi < 64.0 * predicted)
+  bool lo_blows = blows(lo, s.steps), hi_blows = false;
+  for (; lo_blows && lo > 1e-3 * predicted; lo_blows = blows(lo, s.steps))
+    hi = lo, lo *= 0.5, hi_blows = true;
+  if (!hi_blows) hi_blows = blows(hi, s.steps);
+  for (; !hi_blows && hi < 64.0 * predicted; hi_blows = blows(hi, s.steps))
     lo = hi, hi *= 2.0;
+  out.bracketed = !lo_blows && hi_blows;
+  if (!out.bracketed) { // no limit in [1e-3, 64] x predicted: said so, not bisected
+    out.lo = lo, out.hi = hi;
+    return;
+  }
   while (hi - lo > s.resolution * predicted) {
     const double mid = 0.5 * (lo + hi);
     (blows(mid, s.steps) ? hi : lo) = mid;

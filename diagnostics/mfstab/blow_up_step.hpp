@@ -11,8 +11,9 @@
 // A trial: a seeded random perturbation of `amplitude` in the units of each unknown (positions:
 // h or dx; the rate form's v: c_L, rho: rho, S: rho c_L^2), integrated `steps` steps at dt; it
 // blows up when the perturbation's norm (in those units) exceeds `growth` times its start.
-// Bisection from [lo, hi] = [0.5, 2] x the patch prediction to (hi - lo) < resolution x it;
-// bisected = (lo + hi) / 2. Past the limit by a relative eps the perturbation grows per step by
+// Bisection from [lo, hi] = [0.5, 2] x the patch prediction (widened by halving lo or doubling
+// hi, within [1e-3, 64] x it, when that does not bracket the blow-up; if none is found, bracketed
+// = false and nothing is bisected) to (hi - lo) < resolution x it; bisected = (lo + hi) / 2. Past the limit by a relative eps the perturbation grows per step by
 // about 1 + 2 sqrt(eps) (undamped leapfrog) or 1 + c eps (a damped root crossing |g| = 1), so a
 // trial of n steps detects eps >~ ln(growth) / (c n): the blow-up dt lies slightly above the limit.
 // When the prediction is that no dt is stable (a growing root), one trial at dt = probe_fraction x
@@ -42,10 +43,11 @@ struct BlowUpSearch {
 };
 
 struct BlowUpStep {
-  double predicted_zone = 0.0;      // s, over the sampled zone; 0: no dt is stable
-  double predicted_patch = 0.0;     // s, over the patch's wave vectors; 0: no dt is stable
-  double bisected = 0.0;            // s, (lo + hi) / 2; 0 when no limit was bisected
-  double lo = 0.0, hi = 0.0;        // s: lo ran stable, hi blew up
+  double predicted_zone = 0.0;  // s, over the sampled zone; 0: no dt is stable
+  double predicted_patch = 0.0; // s, over the patch's wave vectors; 0: no dt is stable
+  bool bracketed = false;       // a stable lo and a blowing-up hi found in [1e-3, 64] x predicted
+  double bisected = 0.0;        // s, (lo + hi) / 2; 0 when no limit was bisected
+  double lo = 0.0, hi = 0.0;    // s: lo ran stable, hi blew up
   double relative_difference = 0.0; // bisected / predicted_patch - 1 (0 without a limit)
   double dt_unit = 0.0;             // s: h / c_L (Xiao-Yang: c_L small-strain), dx / c_L
   double growth_rate = 0.0;         // 1/s: the analysis' max growth (no stable step), else 0

@@ -50,6 +50,7 @@ nlohmann::json to_json(const BlowUpRow& r) {
                    {"trials", b.trials},
                    {"seconds", b.seconds}};
   if (b.predicted_patch > 0.0) {
+    j["bracketed"] = b.bracketed;
     j["bisected_dt_s"] = b.bisected;
     j["bisected_dt_units"] = b.bisected / u;
     j["bracket_dt_units"] = {b.lo / u, b.hi / u};

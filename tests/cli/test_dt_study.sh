@@ -17,6 +17,7 @@ assert len(new["rows"]) == len(old["rows"]) == 7
 for r, o in zip(new["rows"], old["rows"]):
     what = f'{r["scheme"]} {r["state"]} ({r["F11"]}, {r["F22"]})'
     if r["stable_step_predicted"]:
+        assert r["bracketed"], what
         assert abs(r["relative_difference"]) <= 0.03, what
         assert abs(r["relative_difference_zone"]) <= 0.03, what
     else:

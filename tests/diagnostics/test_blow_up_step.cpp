@@ -19,6 +19,7 @@ TEST_CASE("dt twin: the Xiao-Yang leapfrog blows up at 2 / omega_max", "[dtcrit]
                     << ") h/c_L, bisected in [" << r.lo / r.dt_unit << ", " << r.hi / r.dt_unit
                     << "], " << r.trials << " trials, " << r.seconds << " s");
   REQUIRE(r.predicted_patch > 0.0);
+  REQUIRE(r.bracketed);
   CHECK(std::abs(r.relative_difference) <= 0.03);
   CHECK(r.lo <= r.predicted_patch * 1.03);
   CHECK(std::abs(r.predicted_zone / r.predicted_patch - 1.0) <= 0.03);
@@ -35,6 +36,7 @@ TEST_CASE("dt twin: the rate form's EPEC blows up at its amplification limit", "
                     << ") dx/c_L, bisected in [" << r.lo / r.dt_unit << ", " << r.hi / r.dt_unit
                     << "], " << r.trials << " trials, " << r.seconds << " s");
   REQUIRE(r.predicted_patch > 0.0);
+  REQUIRE(r.bracketed);
   CHECK(std::abs(r.relative_difference) <= 0.03);
   CHECK(std::abs(r.predicted_zone / r.predicted_patch - 1.0) <= 0.03);
   // in tension no dt is stable, and the run blows up at half of 2 / max|lambda| as well
