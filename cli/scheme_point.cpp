@@ -88,7 +88,7 @@ void print_report(const RateScheme& scheme, const UlsphPointRequest& r, const Ul
   std::cout << "critical dt, EPEC: " << step_text(p.epec) << "\n"
             << "critical dt, leapfrog (extrapolated velocity): " << step_text(p.leapfrog) << "\n";
   if (r.dt > 0.0) {
-    std::cout << "dt = " << fmt(r.dt) << " s uses "
+    std::cout << "PySPH's fixed dt = " << fmt(r.dt) << " s uses "
               << (p.dt_fraction_epec > 0 ? percent(p.dt_fraction_epec) : "(no stable step)")
               << " of the critical step of EPEC, "
               << (p.dt_fraction_leapfrog > 0 ? percent(p.dt_fraction_leapfrog) : "(no stable step)")
