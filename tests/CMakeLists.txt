@@ -50,8 +50,10 @@ add_executable(mfstab_tests
   analysis/test_ulsph_analysis.cpp
   analysis/test_ulsph_pysph_reference.cpp
   analysis/test_ulsph_point.cpp
+  analysis/test_critical_step.cpp
   diagnostics/test_ulsph_integrators.cpp
   diagnostics/test_ulsph_twin.cpp
+  diagnostics/test_blow_up_step.cpp
   cli/test_did_you_mean.cpp
   cli/test_option_readers.cpp
   pysph/ulsph_harness.cpp)
@@ -73,6 +75,14 @@ add_test(NAME cli_behaviour COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cl
 # mfstab point --scheme pysph-elastic: help, the artificial stress's effect, dt against dt_crit.
 add_test(NAME cli_scheme_point
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_scheme_point.sh $<TARGET_FILE:mfstab>)
+# mfstab point's critical time step (the default path's 2 / omega_max, --dt's share) and the bad
+# values of --dt, --set and dt-study.
+add_test(NAME cli_point_time_step
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_point_time_step.sh $<TARGET_FILE:mfstab>)
+# mfstab dt-study in full: within 3 %, and equal to its committed data (about a minute).
+add_test(NAME cli_dt_study COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_dt_study.sh
+                                   $<TARGET_FILE:mfstab> ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli_dt_study PROPERTIES LABELS slow)
 # Usage errors: exit code 2, the unknown name named, with the nearest known one.
 add_test(NAME cli_usage_errors
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_usage_errors.sh $<TARGET_FILE:mfstab>
