@@ -145,6 +145,7 @@ template <int dim>
 void ParticleSystem<dim>::acceleration(double t, const Eigen::VectorXd& x, Eigen::VectorXd& a) {
   for (std::size_t I = 0; I < cfg_.x.size(); ++I)
     cfg_.x[I] = x.template segment<dim>(I * dim);
+  cfg_.cell_deformation = cell_deformation_ + t * cell_rate_;
   force_.assemble(cfg_, f_int_, &F_q_, &P_q_, &workspace_, threads_, &committed_history_,
                   &trial_history_);
   // rigid walls: f = k_I p along the normal while the particle penetrates by p > 0
@@ -227,7 +228,21 @@ void ParticleSystem<dim>::constrain_velocity(double t, Eigen::VectorXd& v) {
 
 template <int dim>
 double ParticleSystem<dim>::external_power(const Eigen::VectorXd& v) const {
-  return (f_ext_ + reaction_).dot(v);
+  return (f_ext_ + reaction_).dot(v) + cell_power();
+}
+
+template <int dim>
+double ParticleSystem<dim>::cell_power() const {
+  // W(w; F_box) with x_I = F_box X_I + w_I: dW/dF_box at fixed w is sum_q V_q P_q (Lagrangian
+  // kernel: F_q = F_box + sum_J w_J (x) g_J), at fixed x it is that less sum_I f_int,I (x) X_I
+  if (cell_rate_.isZero() || P_q_.empty()) return 0.0;
+  const ParticleModel<dim>& m = force_.model();
+  double p = 0.0;
+  for (std::size_t q = 0; q < m.quadrature.size() && q < P_q_.size(); ++q)
+    p += m.quadrature[q].volume * P_q_[q].cwiseProduct(cell_rate_).sum();
+  for (std::size_t I = 0; I < m.num_particles() && I < f_int_.size(); ++I)
+    p -= f_int_[I].dot(cell_rate_ * m.X[I]);
+  return p;
 }
 
 template class ParticleSystem<1>;

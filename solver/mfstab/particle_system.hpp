@@ -7,7 +7,10 @@
 //                        a symmetry plane holds the normal component of the particles on it);
 //   nodal load           f_ext,iI(t) = value * ramp(t) (a traction times each particle's tributary
 //                        length or area);
-//   periodic             through the model's periodic cell, whose deformation F_box is held fixed;
+//   periodic             through the model's periodic cell, whose deformation F_box is held fixed,
+//                        or stretched at a constant rate: F_box(t) = F_box(0) + t dF_box/dt
+//                        (set_cell_rate; then x_I = F_box(t) X_I with v_I = dF_box/dt X_I is a
+//                        force-free motion, a steady homogeneous flow);
 //   rigid wall           a frictionless plane x_c = position (RigidWall): penalty contact.
 // ramp(t) = min(t / ramp_time, 1) (1 for ramp_time = 0).
 // A history-dependent material (history_material.hpp) keeps its history here: committed (the
@@ -81,6 +84,9 @@ public:
   const InternalForce<dim>& force() const { return force_; }
   const Eigen::VectorXd& mass() const { return mass_; } // per unknown, kg m^(dim-3)
   const Mat<dim>& cell_deformation() const { return cell_deformation_; }
+  /// Stretches the periodic cell at the constant rate dF_box/dt (1/s): F_box(t) = F_box(0) + t rate.
+  void set_cell_rate(const Mat<dim>& rate) { cell_rate_ = rate; }
+  const Mat<dim>& cell_rate() const { return cell_rate_; }
   /// 1 for each unknown whose velocity is prescribed.
   const std::vector<char>& prescribed() const { return prescribed_; }
 
@@ -97,8 +103,12 @@ public:
   /// Total wall force on the body along each wall's normal (N), of the last acceleration() call.
   const std::vector<double>& wall_forces() const { return wall_force_; }
   /// Power of the external loads and of the reactions at prescribed velocities, (f_ext + R) . v,
-  /// for the forces of the last acceleration() call.
+  /// and of a stretched cell (cell_power), for the forces of the last acceleration() call.
   double external_power(const Eigen::VectorXd& v) const;
+  /// The power of the cell's stretching, dW/dF_box : dF_box/dt at fixed positions (0 when the
+  /// cell is held): sum_q V_q P_q : dF/dt - sum_I f_int,I . (dF/dt X_I), W (the Lagrangian kernel's
+  /// stored energy) seen as W(w; F_box) with x_I = F_box X_I + w_I.
+  double cell_power() const;
   /// F at every quadrature point, of the last acceleration() call (stresses follow from it).
   const std::vector<Mat<dim>>& quadrature_F() const { return F_q_; }
   /// The smallest principal stretch sqrt(min eig F^T F) over the quadrature points, of the last
@@ -123,6 +133,7 @@ public:
 private:
   InternalForce<dim> force_;
   Mat<dim> cell_deformation_;
+  Mat<dim> cell_rate_ = Mat<dim>::Zero();
   Eigen::VectorXd mass_;
   std::vector<VelocityCondition> velocity_;
   std::vector<NodalLoad> loads_;
