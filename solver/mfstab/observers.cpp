@@ -60,8 +60,17 @@ template <int dim>
 std::optional<PerturbationGrowth> PatchObserver<dim>::growth() const {
   // Fit the exponential phase: from 100 x the seed to a tenth of the largest amplitude reached.
   const double top = peak();
-  auto [slope, samples] = log_slope(t, amp, 100.0 * amplitude0, 0.1 * top);
-  return PerturbationGrowth{slope, samples, top > 100.0 * amplitude0};
+  const double lo = 100.0 * amplitude0, hi = 0.1 * top;
+  auto [slope, samples] = log_slope(t, amp, lo, hi);
+  PerturbationGrowth g{slope, samples, top > lo};
+  if (!t.empty()) g.window_start = t.front(), g.window_end = t.back();
+  if (samples >= 3) {
+    std::vector<double> fitted;
+    for (std::size_t i = 0; i < t.size(); ++i)
+      if (amp[i] >= lo && amp[i] <= hi) fitted.push_back(t[i]);
+    g.window_start = fitted.front(), g.window_end = fitted.back();
+  }
+  return g;
 }
 
 template <int dim>

@@ -27,6 +27,9 @@ struct PerturbationGrowth {
   double fit_slope = 0.0; // 1/s, least-squares slope (0 with fewer than 3 samples)
   int fit_samples = 0;
   bool grew = false; // the peak exceeded 100 x the seed amplitude
+  /// s: the times of the first and last fitted sample (with fewer than 3, the whole run): where a
+  /// drifting state is linearised (the plastic flow's twin, plastic_flow.hpp)
+  double window_start = 0.0, window_end = 0.0;
 };
 
 template <int dim>
