@@ -17,6 +17,7 @@ add_library(mfstab_solver
   mfstab/run_loop.cpp
   mfstab/loop_scene.cpp
   mfstab/patch_scene.cpp
+  mfstab/plastic_flow.cpp
   mfstab/bar_scene.cpp
   mfstab/plate_scene.cpp
   mfstab/solver_scene_kinds.cpp

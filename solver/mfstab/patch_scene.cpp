@@ -1,5 +1,6 @@
 #include "mfstab/patch_scene.hpp"
 
+#include "mfstab/history_material.hpp"
 #include "mfstab/input_checks.hpp"
 #include "mfstab/time_step_choice.hpp"
 
@@ -30,8 +31,16 @@ template <int dim>
 PatchSettings<dim> read_patch_settings(const Scene& s) {
   PatchSettings<dim> p;
   p.spec = read_discretisation(s, dim);
-  p.material = read_material(s);
   p.F = patch_deformation<dim>(s);
+  if (s.text("material.name", "paper") == "j2") {
+    if (dim != 2)
+      throw InvalidInput("material.name = 'j2' on a periodic_patch: allowed in dimension 2 (a "
+                         "plane-strain plastic flow)");
+    p.plastic = read_plastic_flow(s, embed_in_3d<dim, double>(p.F));
+    p.material = J2HistoryMaterial(p.plastic->material).elastic_equivalent();
+  } else {
+    p.material = read_material(s);
+  }
   p.cells = s.integer("patch.cells", 8, 2, 512);
   p.kind = s.text("perturbation.kind", "bloch");
   p.mode = s.text("perturbation.mode", "fastest");
@@ -52,7 +61,16 @@ PatchSettings<dim> read_patch_settings(const Scene& s) {
 
 template <int dim>
 std::unique_ptr<ParticleSystem<dim>> build_patch_system(const PatchSettings<dim>& p) {
-  InternalForce<dim> force(periodic_patch<dim>(p.spec, int(p.cells)), p.spec.kernel, p.material);
+  ParticleModel<dim> model = periodic_patch<dim>(p.spec, int(p.cells));
+  if constexpr (dim == 2)
+    if (p.plastic) {
+      auto system = std::make_unique<ParticleSystem<dim>>(
+          plastic_patch_force<dim>(std::move(model), p.spec.kernel, *p.plastic), p.spec.density,
+          p.F);
+      start_plastic_flow<dim>(*system, *p.plastic);
+      return system;
+    }
+  InternalForce<dim> force(std::move(model), p.spec.kernel, p.material);
   return std::make_unique<ParticleSystem<dim>>(std::move(force), p.spec.density, p.F);
 }
 
@@ -61,13 +79,24 @@ SceneSetup<dim> setup_patch(const PatchSettings<dim>& p, const RunSettings& rs,
                             const PatchSeed& seed, nlohmann::json& info) {
   SceneSetup<dim> st;
   st.system = build_patch_system<dim>(p);
-  auto obs = std::make_unique<PatchObserver<dim>>();
+  std::unique_ptr<PatchObserver<dim>> obs = std::make_unique<PatchObserver<dim>>();
   obs->x_hom = st.system->homogeneous_positions();
-  obs->stop_amplitude = p.stop_amplitude;
-
-  // Initial state: homogeneous positions plus the perturbation, at rest.
+  // Initial state: homogeneous positions plus the perturbation, at rest (in plastic flow: moving
+  // with the background, v_I = dF/dt X_I)
   st.initial.x = obs->x_hom;
   st.initial.v = Eigen::VectorXd::Zero(st.initial.x.size());
+  if constexpr (dim == 2)
+    if (p.plastic) {
+      auto flow = std::make_unique<PlasticPatchObserver<dim>>();
+      flow->x_hom0 = flow->x_hom = obs->x_hom;
+      flow->v_hom = st.initial.v = flow_velocities<dim>(*st.system);
+      flow->eps_previous.assign(st.system->force().model().quadrature.size(),
+                                p.plastic->history0.eps_p);
+      flow->eps_p_start = flow->eps_p_end = p.plastic->history0.eps_p;
+      obs = std::move(flow);
+      info["plastic_flow"] = p.plastic->to_json();
+    }
+  obs->stop_amplitude = p.stop_amplitude;
   const ParticleModel<dim>& m = st.system->force().model();
   if (p.kind == "bloch") {
     Vec<dim> k = Vec<dim>::Zero();

@@ -6,8 +6,12 @@
 // Keys: [state] lambda1, lambda2; [patch] cells; [perturbation] kind (bloch | noise), mode
 // (fastest | index, with m1, m2: k = 2 pi m / (cells h)), amplitude (in h), seed (noise);
 // [run] stop_amplitude (in h): the run ends when the perturbation exceeds it.
+// With [material] name = "j2" (2D): the patch in steady plastic flow, its cell stretched at a
+// constant rate from F0 = diag(lambda1, lambda2) (plastic_flow.hpp: its keys, its history and why
+// the frozen consistent tangent describes its perturbations).
 #pragma once
 
+#include "mfstab/plastic_flow.hpp"
 #include "mfstab/scene_settings.hpp"
 #include "mfstab/scene_setup.hpp"
 
@@ -31,9 +35,10 @@ struct PatchSettings {
   std::string kind = "bloch";        // bloch | noise
   std::string mode = "fastest";      // fastest | index (m1, m2)
   long m1 = 1, m2 = 0;
-  double amplitude = 0.0;      // m, RMS of the seeded perturbation
-  long noise_seed = 1;         // of the noise generator
-  double stop_amplitude = 0.0; // m
+  double amplitude = 0.0;             // m, RMS of the seeded perturbation
+  long noise_seed = 1;                // of the noise generator
+  double stop_amplitude = 0.0;        // m
+  std::optional<PlasticFlow> plastic; // material j2: the flow (material is its elastic equivalent)
 };
 
 /// Reads and validates the patch's keys (InvalidInput with the key and the allowed range).
