@@ -4,6 +4,7 @@
 # Above both analysis/ and solver/; what it needs of a scene kind comes in as a list of kinds.
 add_library(mfstab_diagnostics
   mfstab/twin_check.cpp
+  mfstab/plastic_twin.cpp
   mfstab/state_auditor.cpp
   mfstab/audit_cache.cpp
   mfstab/audit_frames.cpp

@@ -1,5 +1,7 @@
 #include "mfstab/twin_check.hpp"
 
+#include "mfstab/plastic_twin.hpp"
+
 #include <cmath>
 
 namespace mfstab {
@@ -32,6 +34,15 @@ PatchSeed patch_seed(const PatchPrediction<dim>& p) {
   return s;
 }
 
+template <int dim>
+PatchSeedChoice seed_choice(const PatchSettings<dim>& s) {
+  PatchSeedChoice choice;
+  choice.noise = s.kind == "noise";
+  choice.by_index = s.mode == "index";
+  choice.m1 = s.m1, choice.m2 = s.m2;
+  return choice;
+}
+
 TwinVerdict twin_check(bool predicted_unstable, double predicted_growth,
                        const PerturbationGrowth& measured) {
   TwinVerdict v;
@@ -51,11 +62,10 @@ namespace {
 // what the run measured against it.
 template <int dim>
 PatchTwin predicted_twin(const PatchSettings<dim>& s) {
-  PatchSeedChoice choice;
-  choice.noise = s.kind == "noise";
-  choice.by_index = s.mode == "index";
-  choice.m1 = s.m1, choice.m2 = s.m2;
-  const PatchPrediction<dim> p = predict_patch<dim>(s.spec, s.material, s.F, s.cells, choice);
+  if constexpr (dim == 2)
+    if (s.plastic) return plastic_patch_twin(s); // in steady plastic flow: plastic_twin.hpp
+  const PatchPrediction<dim> p =
+      predict_patch<dim>(s.spec, s.material, s.F, s.cells, seed_choice<dim>(s));
   PatchTwin twin;
   twin.seed = patch_seed<dim>(p);
   const nlohmann::json prediction = to_json<dim>(p);
@@ -83,5 +93,7 @@ template nlohmann::json to_json<1>(const PatchPrediction<1>&);
 template nlohmann::json to_json<2>(const PatchPrediction<2>&);
 template PatchSeed patch_seed<1>(const PatchPrediction<1>&);
 template PatchSeed patch_seed<2>(const PatchPrediction<2>&);
+template PatchSeedChoice seed_choice<1>(const PatchSettings<1>&);
+template PatchSeedChoice seed_choice<2>(const PatchSettings<2>&);
 
 } // namespace mfstab

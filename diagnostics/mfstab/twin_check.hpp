@@ -33,6 +33,10 @@ nlohmann::json to_json(const PatchPrediction<dim>& p);
 template <int dim>
 PatchSeed patch_seed(const PatchPrediction<dim>& p);
 
+/// Which mode the patch's [perturbation] keys seed.
+template <int dim>
+PatchSeedChoice seed_choice(const PatchSettings<dim>& s);
+
 /// The verdict on a measured growth; the relative error of the rate when predicted unstable.
 TwinVerdict twin_check(bool predicted_unstable, double predicted_growth,
                        const PerturbationGrowth& measured);
