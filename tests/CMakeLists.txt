@@ -38,6 +38,7 @@ add_executable(mfstab_tests
   solver/test_solver.cpp
   solver/test_input_checks.cpp
   diagnostics/test_twin_check.cpp
+  diagnostics/test_plastic_twin.cpp
   diagnostics/test_audit.cpp
   applications/test_lammps.cpp
   applications/test_bridging.cpp

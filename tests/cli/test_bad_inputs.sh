@@ -112,6 +112,13 @@ bad "run.end_time = nan" "${patch[@]}" --set run.end_time=nan
 bad "run.dt = nan" "${patch[@]}" --set run.dt=nan
 bad "run.dt = inf" "${patch[@]}" --set run.dt=inf
 bad "run.periods = inf" "${patch[@]}" --set run.periods=inf
+plastic=(run "$scenes/plastic_patch.toml" --output "$out/run") # the patch in J2 plastic flow
+bad "state.plastic_strain = -0.1: must be >= 0" "${plastic[@]}" --set state.plastic_strain=-0.1
+bad "allowed >= 0.0057129" "${plastic[@]}" --set state.plastic_strain=0.001
+bad "state.strain_rate = 0 1/s: allowed (0, 1e6]" "${plastic[@]}" --set state.strain_rate=0
+bad "unknown key(s) state.plastic_strian" "${plastic[@]}" --set state.plastic_strian=0.01
+bad "inside the yield surface" "${plastic[@]}" --set state.lambda1=1.001 --set state.lambda2=1
+bad "allowed in dimension 2" "${plastic[@]}" --set scene.dimension=1
 bad "run.dt_safety = nan" "${patch[@]}" --set run.dt_safety=nan
 bad "run.output_every = 0" "${patch[@]}" --set run.output_every=0
 bad "run.output_every must be an integer" "${patch[@]}" --set run.output_every=2.5
