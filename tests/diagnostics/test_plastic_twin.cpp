@@ -44,6 +44,65 @@ void require_steady_flow(const RunResult& r) {
   CHECK(r.summary["energy"]["relative_balance_error"].get<double>() < 1e-6); // the cell's work
 }
 
+void long_wave_frequency(const std::string& kernel, const std::string& integration) {
+  Scene scene = plastic_scene();
+  for (const std::string a :
+       {"discretisation.kernel=" + kernel, "discretisation.integration=" + integration,
+        std::string("perturbation.mode=index"), std::string("perturbation.m1=1"),
+        std::string("perturbation.m2=1"), std::string("perturbation.amplitude=1e-7")})
+    scene.set(a);
+  const PatchSettings<2> p = read_patch_settings<2>(scene);
+  const PatchPrediction<2> loading = predict_plastic_patch(p, 0.0);
+  const J2PointPair pair = j2_point_pair(p.plastic->material, p.plastic->F0, p.plastic->history0);
+  const Mat<2> F0 = p.plastic->F0.topLeftCorner<2, 2>();
+  const PatchPrediction<2> elastic =
+      predict_patch<2>(p.spec, pair.unloading, F0, p.cells, seed_choice<2>(p));
+  const double omega_load = std::sqrt(loading.seeded.mu.real() / loading.mass);
+  const double omega_elastic = std::sqrt(elastic.seeded.mu.real() / elastic.mass);
+  REQUIRE(omega_elastic > 3.0 * omega_load);
+
+  nlohmann::json info;
+  SceneSetup<2> st = setup_patch<2>(p, RunSettings{}, patch_seed<2>(loading), info);
+  ParticleSystem<2>& sys = *st.system;
+  const auto& X = sys.force().model().X;
+  Eigen::VectorXd w(sys.size());
+  for (std::size_t I = 0; I < X.size(); ++I)
+    for (int a = 0; a < 2; ++a)
+      w(2 * I + a) =
+          (loading.seeded.g(a) * std::exp(std::complex<double>(0.0, loading.seeded.k.dot(X[I]))))
+              .real();
+  const Eigen::VectorXd x0 = sys.homogeneous_positions(), v0 = flow_velocities<2>(sys);
+  const Leapfrog leapfrog(st.dt);
+  LeapfrogState s = st.initial;
+  leapfrog.start(sys, s);
+  sys.accept_step();
+  std::vector<double> zeros;
+  double c_prev = w.dot(s.x - x0), t_prev = 0.0;
+  double eps_min_growth = 1.0;
+  std::vector<double> eps_prev(sys.force().model().quadrature.size(), p.plastic->history0.eps_p);
+  while (zeros.size() < 5 && s.t < 20 * 2 * M_PI / omega_load) {
+    leapfrog.advance(sys, s);
+    sys.accept_step();
+    for (std::size_t q = 0; q < eps_prev.size(); ++q) {
+      const double e = sys.equivalent_plastic_strain(q);
+      eps_min_growth = std::min(eps_min_growth, e - eps_prev[q]);
+      eps_prev[q] = e;
+    }
+    const double c = w.dot(s.x - x0 - s.t * v0);
+    if ((c > 0) != (c_prev > 0)) zeros.push_back(t_prev + (s.t - t_prev) * c_prev / (c_prev - c));
+    c_prev = c, t_prev = s.t;
+  }
+  REQUIRE(zeros.size() == 5);
+  const double omega = M_PI * 4.0 / (zeros[4] - zeros[0]);
+  const PatchPrediction<2> mid = predict_plastic_patch(p, 0.5 * (zeros[0] + zeros[4]));
+  const double omega_mid = std::sqrt(mid.seeded.mu.real() / mid.mass);
+  INFO(kernel << ", " << integration << ": measured " << omega << " rad/s; consistent tangent "
+              << omega_mid << " (mid), " << omega_load << " (t = 0); elastic " << omega_elastic);
+  CHECK(eps_min_growth > 0.0); // every point loads in every step
+  CHECK(std::abs(omega - omega_mid) / omega_mid < 0.05);
+  CHECK(omega < 0.5 * omega_elastic);
+}
+
 } // namespace
 
 TEST_CASE("plastic flow: the state at t = 0 is on the yield surface, the radial path's history") {
@@ -122,63 +181,12 @@ TEST_CASE("plastic twin: the Lagrangian patch in plastic flow stays bounded as p
 }
 
 TEST_CASE("plastic twin: a long wave in plastic flow oscillates at the consistent tangent's "
-          "frequency, not the elastic one's (Lagrangian, stress points)") {
+          "frequency, not the elastic one's, both kernels, stress points and nodal") {
   // k = 2 pi (1, 1) / (8 h): its soft branch strains along the flow direction, where plastic
   // loading softens the tangent (copper: omega 3.6e5 against 1.9e6 rad/s elastically). Seeded at
   // rest as a standing wave, its modal coordinate c(t) = sum_I w_I . (x_I - F(t) X_I) with
   // w_I = Re(g exp(i k.X_I)) goes as cos(omega t): omega from its zero crossings.
-  Scene scene = plastic_scene();
-  for (const char* a : {"discretisation.kernel=lagrangian", "perturbation.mode=index",
-                        "perturbation.m1=1", "perturbation.m2=1", "perturbation.amplitude=1e-7"})
-    scene.set(a);
-  const PatchSettings<2> p = read_patch_settings<2>(scene);
-  const PatchPrediction<2> loading = predict_plastic_patch(p, 0.0);
-  const J2PointPair pair = j2_point_pair(p.plastic->material, p.plastic->F0, p.plastic->history0);
-  const Mat<2> F0 = p.plastic->F0.topLeftCorner<2, 2>();
-  const PatchPrediction<2> elastic =
-      predict_patch<2>(p.spec, pair.unloading, F0, p.cells, seed_choice<2>(p));
-  const double omega_load = std::sqrt(loading.seeded.mu.real() / loading.mass);
-  const double omega_elastic = std::sqrt(elastic.seeded.mu.real() / elastic.mass);
-  REQUIRE(omega_elastic > 3.0 * omega_load);
-
-  nlohmann::json info;
-  SceneSetup<2> st = setup_patch<2>(p, RunSettings{}, patch_seed<2>(loading), info);
-  ParticleSystem<2>& sys = *st.system;
-  const auto& X = sys.force().model().X;
-  Eigen::VectorXd w(sys.size());
-  for (std::size_t I = 0; I < X.size(); ++I)
-    for (int a = 0; a < 2; ++a)
-      w(2 * I + a) =
-          (loading.seeded.g(a) * std::exp(std::complex<double>(0.0, loading.seeded.k.dot(X[I]))))
-              .real();
-  const Eigen::VectorXd x0 = sys.homogeneous_positions(), v0 = flow_velocities<2>(sys);
-  const Leapfrog leapfrog(st.dt);
-  LeapfrogState s = st.initial;
-  leapfrog.start(sys, s);
-  sys.accept_step();
-  std::vector<double> zeros;
-  double c_prev = w.dot(s.x - x0), t_prev = 0.0;
-  double eps_min_growth = 1.0;
-  std::vector<double> eps_prev(sys.force().model().quadrature.size(), p.plastic->history0.eps_p);
-  while (zeros.size() < 5 && s.t < 20 * 2 * M_PI / omega_load) {
-    leapfrog.advance(sys, s);
-    sys.accept_step();
-    for (std::size_t q = 0; q < eps_prev.size(); ++q) {
-      const double e = sys.equivalent_plastic_strain(q);
-      eps_min_growth = std::min(eps_min_growth, e - eps_prev[q]);
-      eps_prev[q] = e;
-    }
-    const double c = w.dot(s.x - x0 - s.t * v0);
-    if ((c > 0) != (c_prev > 0)) zeros.push_back(t_prev + (s.t - t_prev) * c_prev / (c_prev - c));
-    c_prev = c, t_prev = s.t;
-  }
-  REQUIRE(zeros.size() == 5);
-  const double omega = M_PI * 4.0 / (zeros[4] - zeros[0]);
-  const PatchPrediction<2> mid = predict_plastic_patch(p, 0.5 * (zeros[0] + zeros[4]));
-  const double omega_mid = std::sqrt(mid.seeded.mu.real() / mid.mass);
-  INFO("measured " << omega << " rad/s; consistent tangent " << omega_mid << " (mid), "
-                   << omega_load << " (t = 0); elastic " << omega_elastic);
-  CHECK(eps_min_growth > 0.0); // every point loads in every step
-  CHECK(std::abs(omega - omega_mid) / omega_mid < 0.05);
-  CHECK(omega < 0.5 * omega_elastic);
+  for (const std::string kernel : {"lagrangian", "eulerian"})
+    for (const std::string integration : {"stress-points", "nodal"})
+      long_wave_frequency(kernel, integration);
 }
