@@ -46,7 +46,7 @@ void require_steady_flow(const RunResult& r) {
 
 void long_wave_frequency(const std::string& kernel, const std::string& integration) {
   Scene scene = plastic_scene();
-  for (const std::string a :
+  for (const std::string& a :
        {"discretisation.kernel=" + kernel, "discretisation.integration=" + integration,
         std::string("perturbation.mode=index"), std::string("perturbation.m1=1"),
         std::string("perturbation.m2=1"), std::string("perturbation.amplitude=1e-7")})
