@@ -80,7 +80,7 @@ void write_vtk_frame(const std::string& dir, long frame, const LeapfrogState& s,
   if (stress_q.empty()) return;
   std::vector<Eigen::Vector3d> sp;
   auto pos = [&](int J) -> Vec<dim> { return s.x.template segment<dim>(J * dim); };
-  const Mat<dim> cell_now = sys.cell_deformation() * m.box.cell;
+  const Mat<dim> cell_now = (sys.cell_deformation() + s.t * sys.cell_rate()) * m.box.cell;
   for (std::size_t q : stress_q)
     sp.push_back(to3(sys.force().template quadrature_position<double>(q, pos, cell_now)));
   std::snprintf(name, sizeof name, "stress_points_%06ld.vtu", frame);
