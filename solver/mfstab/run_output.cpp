@@ -25,11 +25,12 @@ void write_vtk_frame(const std::string& dir, long frame, const LeapfrogState& s,
   const auto& Pq = sys.quadrature_P();
   // per-quadrature-point fields: F (3x3), det F, Cauchy stress (3x3), energy density, the
   // reference volume (m^dim), which the stability audit weighs the points by, and, with a history
-  // material, the equivalent plastic strain
+  // material, the equivalent plastic strain and the plastic metric C^p^-1 (3x3, dimensionless):
+  // the committed history h_n+1 at F_n+1, from which the audit analyses each point's own state
   auto qp_fields = [&](const std::vector<std::size_t>& qs) {
     VtkField F{"F", 9, {}}, J{"detF", 1, {}}, S{"cauchy_stress_Pa", 9, {}},
         W{"energy_density_J_m3", 1, {}}, V{"reference_volume", 1, {}},
-        E{"equivalent_plastic_strain", 1, {}};
+        E{"equivalent_plastic_strain", 1, {}}, C{"plastic_metric_inverse", 9, {}};
     for (std::size_t q : qs) {
       V.values.push_back(m.quadrature[q].volume);
       const Mat3 F3 = embed_in_3d<dim, double>(Fq[q]);
@@ -42,10 +43,15 @@ void write_vtk_frame(const std::string& dir, long frame, const LeapfrogState& s,
           F.values.push_back(F3(i, j)), S.values.push_back(sigma(i, j));
       J.values.push_back(F3.determinant());
       W.values.push_back(hm ? hm->elastic_energy(F3, h) : strain_energy(mat, F3));
-      if (hm) E.values.push_back(hm->equivalent_plastic_strain(h));
+      if (!hm) continue;
+      E.values.push_back(hm->equivalent_plastic_strain(h));
+      const Mat3 Cp = hm->plastic_metric_inverse(h);
+      for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j)
+          C.values.push_back(Cp(i, j));
     }
     std::vector<VtkField> out{F, J, S, W, V};
-    if (hm) out.push_back(E);
+    if (hm) out.push_back(E), out.push_back(C);
     return out;
   };
   std::vector<Eigen::Vector3d> pts;
@@ -72,9 +78,12 @@ void write_vtk_frame(const std::string& dir, long frame, const LeapfrogState& s,
   if (std::find(particle_q.begin(), particle_q.end(), std::size_t(-1)) == particle_q.end())
     for (auto& f : qp_fields(particle_q))
       pf.push_back(f);
+  // the history material's constants as field data (the audit rebuilds the material from them)
+  const std::vector<std::pair<std::string, double>> constants =
+      hm ? hm->constants() : std::vector<std::pair<std::string, double>>{};
   char name[64];
   std::snprintf(name, sizeof name, "particles_%06ld.vtu", frame);
-  write_vtu(dir + "/" + name, pts, pf, {}, VtuEncoding{binary});
+  write_vtu(dir + "/" + name, pts, pf, constants, VtuEncoding{binary});
   particle_series.emplace_back(s.t, name);
   write_pvd(dir + "/particles.pvd", particle_series);
   if (stress_q.empty()) return;
@@ -89,7 +98,7 @@ void write_vtk_frame(const std::string& dir, long frame, const LeapfrogState& s,
   for (std::size_t q : stress_q)
     qid.values.push_back(static_cast<double>(q));
   sf.push_back(qid);
-  write_vtu(dir + "/" + name, sp, sf, {}, VtuEncoding{binary});
+  write_vtu(dir + "/" + name, sp, sf, constants, VtuEncoding{binary});
   stress_series.emplace_back(s.t, name);
   write_pvd(dir + "/stress_points.pvd", stress_series);
 }

@@ -21,6 +21,13 @@ double J2HistoryMaterial::elastic_energy(const Mat3& F, const double* h) const {
   return j2_elastic_energy(m_, F, J2State::load(h));
 }
 
+std::vector<std::pair<std::string, double>> J2HistoryMaterial::constants() const {
+  return {{"j2_youngs_modulus_Pa", m_.youngs_modulus},
+          {"j2_poisson_ratio", m_.poisson_ratio},
+          {"j2_yield_stress_Pa", m_.yield_stress},
+          {"j2_hardening_modulus_Pa", m_.hardening_modulus}};
+}
+
 double J2HistoryMaterial::plastic_work(const double* h) const {
   return j2_plastic_work(m_, h[6]);
 }

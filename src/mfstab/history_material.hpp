@@ -20,6 +20,8 @@
 #include "mfstab/material.hpp"
 
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace mfstab {
 
@@ -40,6 +42,11 @@ public:
   virtual double plastic_work(const double* h) const = 0;
   /// Equivalent plastic strain of history h.
   virtual double equivalent_plastic_strain(const double* h) const = 0;
+  /// The plastic metric C^p^-1 of history h (dimensionless; I for a material without one).
+  virtual Mat3 plastic_metric_inverse(const double* h) const = 0;
+  /// The constants that define the material, by name with their units (for the frames' field
+  /// data, from which the audit rebuilds the material).
+  virtual std::vector<std::pair<std::string, double>> constants() const = 0;
 };
 
 /// J2 plasticity (j2_plasticity.hpp) as a history material: history C^p^-1 (6) and eps_p.
@@ -59,6 +66,11 @@ public:
   double elastic_energy(const Mat3& F, const double* h) const override;
   double plastic_work(const double* h) const override;
   double equivalent_plastic_strain(const double* h) const override { return h[6]; }
+  Mat3 plastic_metric_inverse(const double* h) const override {
+    return J2State::load(h).plastic_metric_inverse;
+  }
+  /// j2_youngs_modulus_Pa, j2_poisson_ratio, j2_yield_stress_Pa, j2_hardening_modulus_Pa.
+  std::vector<std::pair<std::string, double>> constants() const override;
 
 private:
   J2Plasticity m_;

@@ -246,6 +246,11 @@ VtuFrame read_vtu(const std::string& path, const std::vector<std::string>& wante
     const bool in_field_data = pos > field_begin && pos < field_end; // not per point
     const bool in_cells = cells_begin != std::string::npos && pos > cells_begin;
     pos = stop + 1;
+    if (in_field_data && !self_closing) { // one value per array, as write_vtu writes them
+      const std::vector<double> v =
+          numbers(s.data() + close + 1, s.data() + stop, path, "FieldData array '" + name + "'");
+      if (v.size() == 1) f.field_data[name] = v[0];
+    }
     if (in_field_data || in_cells) continue;
     if (!in_points && !wanted.empty() &&
         std::find(wanted.begin(), wanted.end(), name) == wanted.end())
