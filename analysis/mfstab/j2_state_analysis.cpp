@@ -40,12 +40,21 @@ J2StateVerdicts<dim> analyse_j2_state(const DiscretisationSpec& spec, const J2Pl
                                       const Mat<dim>& F, const J2State& h,
                                       const StabilityOptions& options) {
   m.validate();
+  const J2PointPair pair = j2_point_pair(m, embed_in_3d<dim, double>(F), h);
+  require_history_carrying<dim>(spec, pair.unloading, F);
+  return analyse_j2_state<dim>(StateAnalyser<dim>(spec, pair.unloading, options), m, F, h,
+                               options.zero_tolerance);
+}
+
+template <int dim>
+J2StateVerdicts<dim> analyse_j2_state(const StateAnalyser<dim>& analyser, const J2Plasticity& m,
+                                      const Mat<dim>& F, const J2State& h, double zero_tolerance) {
   J2StateVerdicts<dim> v;
   v.pair = j2_point_pair(m, embed_in_3d<dim, double>(F), h);
-  require_history_carrying<dim>(spec, v.pair.unloading, F);
+  const double density = analyser.spec().density;
   auto verdicts = [&](const J2Point& p, StateResult<dim>& method, StateResult<dim>& material) {
-    method = StateAnalyser<dim>(spec, p, options).analyse(F);
-    material = exact_state<dim>(p, spec.density, F, options.zero_tolerance);
+    method = analyser.analyse(F, p);
+    material = exact_state<dim>(p, density, F, zero_tolerance);
   };
   verdicts(v.pair.loading, v.loading, v.loading_material);
   verdicts(v.pair.unloading, v.unloading, v.unloading_material);
@@ -62,5 +71,9 @@ template J2StateVerdicts<2> analyse_j2_state<2>(const DiscretisationSpec&, const
 template J2StateVerdicts<3> analyse_j2_state<3>(const DiscretisationSpec&, const J2Plasticity&,
                                                 const Mat<3>&, const J2State&,
                                                 const StabilityOptions&);
+template J2StateVerdicts<2> analyse_j2_state<2>(const StateAnalyser<2>&, const J2Plasticity&,
+                                                const Mat<2>&, const J2State&, double);
+template J2StateVerdicts<3> analyse_j2_state<3>(const StateAnalyser<3>&, const J2Plasticity&,
+                                                const Mat<3>&, const J2State&, double);
 
 } // namespace mfstab

@@ -46,4 +46,12 @@ J2StateVerdicts<dim> analyse_j2_state(const DiscretisationSpec& spec, const J2Pl
                                       const Mat<dim>& F, const J2State& h,
                                       const StabilityOptions& options);
 
+/// The same through a prebuilt analyser of the discretisation (the audit's many states: built once
+/// with a J2Point of m, whose shear modulus every state shares, so the closed form's moments are
+/// reused). Checks the history against F; the scheme's check (require_history_carrying) is the
+/// caller's, once per scheme.
+template <int dim>
+J2StateVerdicts<dim> analyse_j2_state(const StateAnalyser<dim>& analyser, const J2Plasticity& m,
+                                      const Mat<dim>& F, const J2State& h, double zero_tolerance);
+
 } // namespace mfstab

@@ -158,13 +158,20 @@ struct Probe {
 
 template <int dim>
 StateResult<dim> StateAnalyser<dim>::analyse(const Mat<dim>& F) const {
+  return analyse(F, material_);
+}
+
+template <int dim>
+StateResult<dim> StateAnalyser<dim>::analyse(const Mat<dim>& F, const Material& material) const {
+  if (&material != &material_ && !(closed_form() && shear_modulus(material) == mu0_))
+    return StateAnalyser<dim>(spec_, material, options_).analyse(F);
   StateResult<dim> res;
   const bool hermitian = spec_.kernel.frame == KernelFrame::lagrangian;
   std::vector<StiffnessBlock<dim>> blocks;
   std::vector<Tensor4<3>> A;
   try {
     if (closed_form())
-      A = symbol_->tangents(material_, F);
+      A = symbol_->tangents(material, F);
     else
       blocks = this->blocks(F);
   } catch (const DegenerateDiscretisation& e) {

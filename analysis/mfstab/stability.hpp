@@ -92,6 +92,11 @@ class StateAnalyser {
 public:
   StateAnalyser(DiscretisationSpec spec, Material material, StabilityOptions options = {});
   StateResult<dim> analyse(const Mat<dim>& F) const;
+  /// The same discretisation with another material at F: many materials of one analyser (the
+  /// J2 states of an audit, each its own frozen history). On the closed form with the same shear
+  /// modulus (which scales the stabilisation and the normalisation) it reuses the moments; else it
+  /// builds an analyser for `material` (the same result, slower).
+  StateResult<dim> analyse(const Mat<dim>& F, const Material& material) const;
   /// D(k) at state F along the path: used by `mfstab point`.
   ComplexMat<dim> matrix(const Mat<dim>& F, const Vec<dim>& k) const;
   /// The sampled wave vectors (rad/m).
