@@ -5,6 +5,8 @@
 add_library(mfstab_diagnostics
   mfstab/twin_check.cpp
   mfstab/state_auditor.cpp
+  mfstab/j2_state_auditor.cpp
+  mfstab/stabilisation_criterion.cpp
   mfstab/audit_cache.cpp
   mfstab/audit_frames.cpp
   mfstab/audit_keys.cpp

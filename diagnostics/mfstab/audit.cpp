@@ -26,9 +26,11 @@ namespace {
 struct AuditTally {
   int dim = 2;
   double dt = 0.0;
-  nlohmann::json frame_rows = nlohmann::json::array(), first_left, first_method, worst;
+  double min_softness = 1e-3;
+  nlohmann::json frame_rows = nlohmann::json::array(), first_left, first_method, first_soft, worst;
+  nlohmann::json first_plastic_method, first_plastic_soft; // among plastically loading J2 points
   double worst_growth = -1.0;
-  long method_only_total = 0;
+  long method_only_total = 0, soft_total = 0;
   std::size_t n_points = 0;
   std::vector<std::pair<double, std::string>> series; // (time, audit_NNNNNN.vtu)
 
@@ -37,21 +39,32 @@ struct AuditTally {
     const std::size_t n = in.points.size();
     for (std::size_t p = 0; p < n; ++p) {
       const AuditedState& s = auditor.state(fa.cluster[p]);
+      const bool soft = s.soft_mode(min_softness), plastic = s.plastic == 1;
+      const bool new_plastic_method =
+          plastic && first_plastic_method.is_null() && s.method_only_unstable();
+      const bool new_plastic_soft = plastic && first_plastic_soft.is_null() && soft;
       if (!(first_left.is_null() && !in_stable_domain(s.verdict)) &&
-          !(first_method.is_null() && s.method_only_unstable()) && !(s.growth_rate > worst_growth))
+          !(first_method.is_null() && s.method_only_unstable()) &&
+          !(first_soft.is_null() && soft) && !new_plastic_method && !new_plastic_soft &&
+          !(s.growth_rate > worst_growth))
         continue;
       AuditSample here;
       here.time = t;
       here.frame = long(f);
       here.F = auditor.centre(fa.cluster[p]);
+      here.history = auditor.history(fa.cluster[p]);
       here.state = s;
       const nlohmann::json w = detail::where_json(here, long(p), in.points[p], dim, dt);
       if (first_left.is_null() && !in_stable_domain(s.verdict)) first_left = w;
       if (first_method.is_null() && s.method_only_unstable()) first_method = w;
+      if (first_soft.is_null() && soft) first_soft = w;
+      if (new_plastic_method) first_plastic_method = w;
+      if (new_plastic_soft) first_plastic_soft = w;
       if (s.growth_rate > worst_growth) worst_growth = s.growth_rate, worst = w;
     }
     frame_rows.push_back(detail::stats_json(fa.stats, fa.total_volume, long(f), t, long(n), dt));
     method_only_total += fa.stats.method_only_unstable;
+    soft_total += fa.stats.soft_modes;
     for (const AuditSample& a : fa.samples)
       samples.push_back(a);
     char name[64];
@@ -84,7 +97,8 @@ void audit_chunk(const FrameSeries& frames, std::size_t c0, std::size_t nc,
                          " (frames of one run share their points)");
     if (n == 0) throw InvalidInput(in[i].path + ": no frame of the run carries F");
     try {
-      audited[i] = detail::audit_frame(auditor, in[i].F, in[i].volume, long(f), t);
+      audited[i] = detail::audit_frame(auditor, in[i].F, in[i].history, in[i].volume, long(f), t,
+                                       options.min_softness);
     } catch (const InvalidInput& e) {
       throw InvalidInput(in[i].path + ": " + e.what());
     }
@@ -114,6 +128,14 @@ nlohmann::json audit_report(const RunRecord& run, const RunAudit& out, const Aud
   r["first_method_only_instability"] = tally.first_method;
   r["worst"] = tally.worst;
   r["method_only_unstable_point_frames"] = tally.method_only_total;
+  r["first_soft_mode"] = tally.first_soft;
+  r["first_plastic_method_only_instability"] = tally.first_plastic_method;
+  r["first_plastic_soft_mode"] = tally.first_plastic_soft;
+  r["soft_mode_point_frames"] = tally.soft_total;
+  r["min_softness"] = options.min_softness;
+  r["history"] = out.j2 ? "each point's own J2 state (F, C^p^-1, eps_p of the frame), consistent "
+                          "tangent of the solver's return, history frozen"
+                        : "none: the scene's material at each point's F";
   r["clusters"] = {{"tolerance_on_F", options.tolerance},
                    {"max_deviation_from_centre", 0.5 * options.tolerance},
                    {"distinct_states", auditor.clusters()},
@@ -125,7 +147,9 @@ nlohmann::json audit_report(const RunRecord& run, const RunAudit& out, const Aud
                    {"threads", options.threads},
                    {"local_state", "infinite lattice of the run's arrangement at each point's F"}};
   r["legend"] = {{"verdict", "0 stable, 1 neutral, 2 unstable, 3 degenerate"},
-                 {"method_only", "1: discretisation unstable where the material is stable"}};
+                 {"method_only", "1: discretisation unstable where the material is stable"},
+                 {"soft_mode", "min Re(mu)/(mu0 V0 |k|^2) below min_softness times the "
+                               "material's min Q/mu0, method stable or neutral, material stable"}};
   return r;
 }
 
@@ -144,15 +168,16 @@ RunAudit audit_run(const std::string& folder, const SceneKinds& kinds,
   out.material = read_material(recorded);
   const FrameSeries frames = list_frames(folder);
   const std::size_t n_frames = frames.frames().size();
+  out.j2 = read_frame(frames, 0).j2; // a J2 run's frames carry its constants and histories
 
-  auto auditor = detail::make_auditor(out.dim, out.spec, out.material, options);
+  auto auditor = detail::make_auditor(out.dim, out.spec, out.material, options, out.j2);
   AuditTimes times;
   auto t0 = Clock::now();
   if (options.cache) auditor->load_cache(folder + "/audit_cache.bin");
   times.cache = seconds_since(t0);
   PartialFolder tmp(folder); // removed with what it holds unless committed
   AuditTally tally;
-  tally.dim = out.dim, tally.dt = run.dt;
+  tally.dim = out.dim, tally.dt = run.dt, tally.min_softness = options.min_softness;
   const std::size_t chunk = 16;
   for (std::size_t c0 = 0; c0 < n_frames; c0 += chunk) {
     const std::size_t nc = std::min(chunk, n_frames - c0);
@@ -166,6 +191,7 @@ RunAudit audit_run(const std::string& folder, const SceneKinds& kinds,
   times.write += seconds_since(t0);
   t0 = Clock::now();
   if (options.cache) auditor->save_cache(tmp.path("audit_cache.bin")); // moved in below
+  out.j2_points = auditor->j2_points();
   times.cache += seconds_since(t0);
   const nlohmann::json& s = run.summary;
   const double run_wall =

@@ -32,6 +32,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -44,7 +45,9 @@ struct RunAudit {
   int dim = 2;
   DiscretisationSpec spec;
   Material material;
-  bool failed(FailOn f) const; // some point of some frame fails the gate
+  std::optional<J2Plasticity> j2;        // a J2 run: its constants
+  std::vector<J2AuditedPoint> j2_points; // a J2 run: every cluster's representative state
+  bool failed(FailOn f) const;           // some point of some frame fails the gate
   FailOn gate = FailOn::never;
 };
 
@@ -54,7 +57,9 @@ struct RunAudit {
 /// stress-point integration, particles.pvd with nodal integration), and writes into `folder`:
 /// audit_NNNNNN.vtu + audit.pvd (per-point verdict, growth_rate, e_foldings_per_step,
 /// critical_k, material_verdict, method_only, the legend in field data), audit.json and
-/// audit_states.csv (one row per frame and cluster). All files appear together or none. Throws
+/// audit_states.csv (one row per frame and cluster). A J2 run's frames (they carry each point's
+/// C^p^-1 and eps_p, and the constants) are audited at each point's own plastic state
+/// (j2_state_auditor.hpp). All files appear together or none. Throws
 /// InvalidInput naming the file and the value for a folder that is not a run, a changed or
 /// missing scene, frames of different point counts, or det F <= 0.
 RunAudit audit_run(const std::string& folder, const SceneKinds& kinds, const AuditOptions& options);

@@ -99,6 +99,43 @@ FrameSeries list_frames(const std::string& folder) {
   return s;
 }
 
+namespace {
+
+// The J2 constants of a frame's field data (J2HistoryMaterial::constants), if it has them.
+std::optional<J2Plasticity> j2_constants(const VtuFrame& frame) {
+  const auto& d = frame.field_data;
+  const char* names[] = {"j2_youngs_modulus_Pa", "j2_poisson_ratio", "j2_yield_stress_Pa",
+                         "j2_hardening_modulus_Pa"};
+  for (const char* n : names)
+    if (!d.count(n)) return std::nullopt;
+  J2Plasticity m{d.at(names[0]), d.at(names[1]), d.at(names[2]), d.at(names[3])};
+  try {
+    m.validate();
+  } catch (const InvalidInput& e) {
+    throw InvalidInput(frame.path + ": field data " + e.what());
+  }
+  return m;
+}
+
+// Each point's committed history (C^p^-1 row by row, eps_p) when the frame carries it.
+void read_history(const VtuFrame& frame, FrameInput& in) {
+  const std::optional<J2Plasticity> j2 = j2_constants(frame);
+  if (!j2) return;
+  in.j2 = j2;
+  const std::vector<double>& C9 = frame.field("plastic_metric_inverse", 9);
+  const std::vector<double>& eps = frame.field("equivalent_plastic_strain", 1);
+  for (std::size_t p = 0; p < frame.points.size(); ++p) {
+    J2State h;
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j)
+        h.plastic_metric_inverse(i, j) = C9[9 * p + 3 * i + j];
+    h.eps_p = eps[p];
+    in.history.push_back(h);
+  }
+}
+
+} // namespace
+
 FrameInput read_frame(const FrameSeries& series, std::size_t f) {
   FrameInput in;
   for (std::size_t src = 0; src < series.lists.size(); ++src) {
@@ -106,8 +143,10 @@ FrameInput read_frame(const FrameSeries& series, std::size_t f) {
     in.path = fs::path(series.pvds[src]).parent_path().string() + "/" + file;
     if (!fs::exists(in.path))
       throw InvalidInput(series.pvds[src] + " lists '" + file + "', which is missing");
-    const VtuFrame frame = read_vtu(in.path, {"F", "reference_volume"});
+    const VtuFrame frame = read_vtu(
+        in.path, {"F", "reference_volume", "plastic_metric_inverse", "equivalent_plastic_strain"});
     if (!frame.fields.count("F")) continue; // particles that are not quadrature points
+    read_history(frame, in);
     const std::vector<double>& F9 = frame.field("F", 9);
     const std::size_t n = frame.points.size();
     in.F.reserve(in.F.size() + n), in.points.reserve(in.points.size() + n);
@@ -126,6 +165,10 @@ FrameInput read_frame(const FrameSeries& series, std::size_t f) {
       in.volume.insert(in.volume.end(), n, 1.0); // an older run: points weigh the same
     }
   }
+  if (!in.history.empty() && in.history.size() != in.F.size())
+    throw InvalidInput(in.path + ": " + std::to_string(in.history.size()) + " of the frame's " +
+                       std::to_string(in.F.size()) +
+                       " quadrature points carry a J2 history (every series of a J2 run does)");
   return in;
 }
 

@@ -5,11 +5,13 @@
 // Every error names the file and what is wrong with it (InvalidInput).
 #pragma once
 
+#include "mfstab/j2_plasticity.hpp"
 #include "mfstab/scene.hpp"
 #include "mfstab/scene_kind.hpp"
 
 #include <nlohmann/json.hpp>
 
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -43,11 +45,15 @@ struct FrameSeries {
 FrameSeries list_frames(const std::string& folder);
 
 /// The quadrature points of one frame (of every series carrying F): positions (m), F (embedded
-/// in 3D) and reference volumes (m^dim; 1 each for a run that wrote none).
+/// in 3D) and reference volumes (m^dim; 1 each for a run that wrote none); for a J2 run (frames
+/// with plastic_metric_inverse, equivalent_plastic_strain and the j2_* constants in their field
+/// data, run_output.cpp) each point's committed history and the material.
 struct FrameInput {
   std::vector<Eigen::Vector3d> points;
   std::vector<Mat3> F;
   std::vector<double> volume;
+  std::vector<J2State> history; // empty for a run without history
+  std::optional<J2Plasticity> j2;
   std::string path; // the last file read, for messages
 };
 FrameInput read_frame(const FrameSeries& series, std::size_t frame);

@@ -26,7 +26,7 @@ void InRunAudit::frame(long frame, double t, const std::vector<Mat3>& F,
                        const std::vector<double>& volume) {
   if (every_ == 0 || frame % every_ != 0) return;
   const auto t0 = Clock::now();
-  const detail::FrameAudit fa = detail::audit_frame(*auditor_, F, volume, frame, t);
+  const detail::FrameAudit fa = detail::audit_frame(*auditor_, F, {}, volume, frame, t, 0.0);
   seconds_ += seconds_since(t0);
   nlohmann::json row = detail::stats_json(fa.stats, fa.total_volume, frame, t, long(F.size()), 0.0);
   row.erase("max_e_foldings_per_step");

@@ -16,7 +16,8 @@ RunAudit preflight(Scene& scene, const SceneKinds& kinds, const AuditOptions& op
   out.spec = st.spec;
   out.material = st.material;
   auto auditor = detail::make_auditor(st.dim, st.spec, st.material, options);
-  detail::FrameAudit initial = detail::audit_frame(*auditor, st.F, st.volume, -1, 0.0);
+  detail::FrameAudit initial =
+      detail::audit_frame(*auditor, st.F, {}, st.volume, -1, 0.0, options.min_softness);
   for (AuditSample& a : initial.samples)
     out.samples.push_back(a);
   // the declared range: principal stretches in the lattice axes, or a list of F
@@ -60,8 +61,8 @@ RunAudit preflight(Scene& scene, const SceneKinds& kinds, const AuditOptions& op
   }
   detail::FrameAudit range;
   if (!declared.empty()) {
-    range =
-        detail::audit_frame(*auditor, declared, std::vector<double>(declared.size(), 1.0), -2, 0.0);
+    range = detail::audit_frame(*auditor, declared, {}, std::vector<double>(declared.size(), 1.0),
+                                -2, 0.0, options.min_softness);
     for (AuditSample& a : range.samples)
       out.samples.push_back(a);
   }

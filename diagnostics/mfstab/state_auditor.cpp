@@ -14,6 +14,9 @@ void AuditOptions::validate() const {
                        ": allowed 1e-8 to 0.1 (on the entries of F)");
   if (threads < 0)
     throw InvalidInput("audit threads = " + std::to_string(threads) + ": must be >= 0");
+  if (!(min_softness >= 0.0 && min_softness <= 1.0))
+    throw InvalidInput("audit min_softness = " + num(min_softness) +
+                       ": allowed 0 to 1 (a fraction of the material's softest wave)");
   stability.validate();
 }
 
@@ -88,7 +91,9 @@ AuditedState StateAuditor<dim>::analyse(const Mat<dim>& F) const {
   s.reason = r.reason;
   for (int a = 0; a < dim; ++a)
     s.k_critical(a) = r.k_critical(a);
-  s.material = exact_state<dim>(material_, density_, F).verdict;
+  const StateResult<dim> m = exact_state<dim>(material_, density_, F);
+  s.material = m.verdict;
+  s.material_min_normalised = m.min_normalised; // min_N Q / mu0
   return s;
 }
 

@@ -34,7 +34,11 @@ struct AuditOptions {
   int threads = 0;                      // analysis and file threads (0: all hardware threads)
   bool cache = true;                    // read and write the run folder's audit_cache.bin
   std::function<void(double)> progress; // fraction of the frames done
-  /// Throws InvalidInput naming the value: tolerance in [1e-8, 0.1], threads >= 0.
+  /// A soft mode: the method's softest mode below this fraction of the material's softest wave
+  /// (AuditedState::soft_mode).
+  double min_softness = 1e-3;
+  /// Throws InvalidInput naming the value: tolerance in [1e-8, 0.1], threads >= 0, min_softness
+  /// in [0, 1].
   void validate() const;
   /// 8 samples per half axis (the maps use 16): the audit meets many states, refinement finds the
   /// extreme between samples.
@@ -53,6 +57,11 @@ struct AuditedState {
   double min_normalised = 0.0;    // min Re(mu)/(mu0 V0 |k|^2)
   Vec3 k_critical = Vec3::Zero(); // rad/m (components beyond the dimension are 0)
   std::string reason;             // why degenerate
+  /// The material's softest wave, min_N N.Q(N).N / mu0 (the acoustic tensor of the tangent; mu0
+  /// the elastic shear modulus): the long-wave limit of min_normalised.
+  double material_min_normalised = 0.0;
+  int plastic = -1; // J2: 1 plastic loading, 0 inside the yield surface; -1 not J2
+  Verdict unloading = Verdict::stable; // J2: the elastic-unloading verdict at the same state
   /// Unstable discretisation where the material is stable or neutral.
   bool method_only_unstable() const {
     return verdict == Verdict::unstable && in_stable_domain(material);
@@ -60,6 +69,14 @@ struct AuditedState {
   /// A zero-energy mode of the discretisation where the material is stable.
   bool method_only_neutral() const {
     return verdict == Verdict::neutral && material == Verdict::stable;
+  }
+  /// A spurious soft mode: the method stable or neutral where the material is stable, and its
+  /// softest mode below min_softness times the material's softest wave,
+  /// min_normalised < min_softness material_min_normalised (relative, because in plastic flow the
+  /// material itself is soft: its min Q / mu0 is about H / (3 G) there).
+  bool soft_mode(double min_softness) const {
+    return in_stable_domain(verdict) && material == Verdict::stable &&
+           min_normalised < min_softness * material_min_normalised;
   }
 };
 
