@@ -9,12 +9,14 @@
 #include "mfstab/all_scene_kinds.hpp"
 #include "mfstab/audit.hpp"
 #include "mfstab/io/atomic_file.hpp"
+#include "mfstab/stabilisation_criterion.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <optional>
 #include <sstream>
 #include <unistd.h>
 
@@ -51,14 +53,28 @@ public:
                      "file stem of the picture (PNG, SVG; default RUN/audit): the states over the "
                      "stable-domain map (2D), or the growth rate against time (1D, 3D)");
     app_->add_flag("--no-plot", no_plot_, "skip the picture");
+    app_->add_option("--min-softness", options_.min_softness,
+                     "a soft mode: the method stable or neutral where the material is stable, "
+                     "its softest mode min Re(mu)/(mu0 V0 |k|^2) below this times the material's "
+                     "min Q/mu0")
+        ->capture_default_str();
+    app_->add_option("--stabilisation", stabilisation_,
+                     "a J2 run: the alpha grid lo:hi:n of the non-affine stabilisation over which "
+                     "to find the smallest alpha with no method-only instability, and with no "
+                     "soft mode either, at any audited state (writes "
+                     "RUN/stabilisation_criterion.json)");
   }
 
   int run() override {
     const FailOn gate = parse_enum<FailOn>(fail_on_, "--fail-on");
     options_.cache = !no_cache_;
     if (::isatty(2)) options_.progress = progress;
+    std::optional<GridRange> alphas;
+    if (!stabilisation_.empty())
+      alphas = GridRange::parse(stabilisation_, "--stabilisation", false);
     const RunAudit a = audit_run(folder_, all_scene_kinds(), options_);
     print(a.report);
+    if (alphas) criterion(a, *alphas);
     if (!no_plot_) draw(a);
     if (a.failed(gate)) {
       std::cerr << "mfstab: --fail-on " << fail_on_
@@ -70,7 +86,7 @@ public:
   }
 
 private:
-  std::string folder_, fail_on_ = "never", plot_;
+  std::string folder_, fail_on_ = "never", plot_, stabilisation_;
   AuditOptions options_;
   bool no_cache_ = false, no_plot_ = false;
 
@@ -109,9 +125,16 @@ private:
       return s.str();
     };
     const auto& c = r["clusters"];
-    std::cout << "first left the stable domain: " << where(r["first_left_stable_domain"])
+    std::cout << "states: " << r["history"].get<std::string>() << "\n"
+              << "first left the stable domain: " << where(r["first_left_stable_domain"])
               << "\nfirst method-only instability: " << where(r["first_method_only_instability"])
-              << "\nworst state: " << where(r["worst"])
+              << "\nfirst soft mode (below " << fmt(r["min_softness"].get<double>())
+              << " of the material's softest wave): " << where(r["first_soft_mode"]);
+    if (r["history"].get<std::string>().rfind("each", 0) == 0) // a J2 run
+      std::cout << "\nin plastic loading: first method-only instability: "
+                << where(r["first_plastic_method_only_instability"])
+                << "\nin plastic loading: first soft mode: " << where(r["first_plastic_soft_mode"]);
+    std::cout << "\nworst state: " << where(r["worst"])
               << "\nclusters: " << c["distinct_states"].get<long>()
               << " distinct states (F rounded to " << fmt(c["tolerance_on_F"].get<double>())
               << ") for " << c["point_frames"].get<long>() << " point-frames; "
@@ -122,6 +145,29 @@ private:
               << fmt(r["timing"]["run_wall_s"].get<double>()) << " s)\nwrote "
               << r["run"].get<std::string>() << "/audit.json, audit.pvd, audit_*.vtu, "
               << "audit_states.csv\n";
+  }
+
+  // The stabilisation criterion over the audited J2 states (stabilisation_criterion.hpp).
+  void criterion(const RunAudit& a, const GridRange& alphas) const {
+    if (!a.j2)
+      throw InvalidInput("--stabilisation: the run in '" + folder_ +
+                         "' has no J2 states (its frames carry no plastic history)");
+    const StabilisationChoice c =
+        a.dim == 2 ? choose_stabilisation<2>(a.spec, *a.j2, a.j2_points, alphas, options_)
+                   : choose_stabilisation<3>(a.spec, *a.j2, a.j2_points, alphas, options_);
+    nlohmann::json j = provenance(invocation_.argc, invocation_.argv);
+    j.update(stabilisation_json(c, options_.min_softness));
+    j["run"] = folder_;
+    write_file_atomically(folder_ + "/stabilisation_criterion.json", j.dump(2) + "\n");
+    auto answer = [](const nlohmann::json& v) {
+      return v.is_null() ? std::string("none of the grid") : "alpha = " + fmt(v.get<double>());
+    };
+    std::cout << "stabilisation criterion over " << c.states << " audited states (" << c.analyses
+              << " analyses, " << fmt(c.seconds) << " s):\n"
+              << "  no method-only instability from " << answer(j["no_method_only_alpha"])
+              << "\n  no method-only instability nor soft mode (below "
+              << fmt(options_.min_softness) << ") from " << answer(j["no_soft_mode_alpha"])
+              << "\nwrote " << folder_ << "/stabilisation_criterion.json\n";
   }
 
   // 2D: the states over the stable-domain map of the run's discretisation, over the states' range;
