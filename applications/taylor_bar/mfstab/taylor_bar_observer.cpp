@@ -42,9 +42,12 @@ void TaylorBarObserver::record(const LeapfrogState& s, const ParticleSystem<3>& 
     return (s.x.segment<3>(3 * I) - xh).norm() / h;
   };
   double sum_face = 0.0, sum_all = 0.0;
-  scatter_max_face = 0.0;
-  for (std::size_t I = 0; I < at_particles.size(); ++I)
-    sum_all += std::pow(scatter(I), 2);
+  scatter_max_face = 0.0, scatter_max = 0.0;
+  for (std::size_t I = 0; I < at_particles.size(); ++I) {
+    const double d = scatter(I);
+    sum_all += d * d;
+    if (d > scatter_max) scatter_max = d, scatter_max_X = sys.force().model().X[I];
+  }
   for (int I : face) {
     const double d = at_particles.empty() ? 0.0 : scatter(std::size_t(I));
     sum_face += d * d, scatter_max_face = std::max(scatter_max_face, d);
@@ -80,7 +83,8 @@ void TaylorBarObserver::record(const LeapfrogState& s, const ParticleSystem<3>& 
 std::string TaylorBarObserver::csv_header() const {
   return ",length_m,face_radius_m,max_radius_m,max_eps_p,elastic_J,plastic_work_J,wall_J,"
          "face_particle_radius_m,surface_radius_m,max_eps_p_stress_points,stabilisation_J,"
-         "scatter_rms_h,scatter_rms_face_h";
+         "scatter_rms_h,scatter_rms_face_h,scatter_max_face_h,scatter_max_h,scatter_max_X_m,"
+         "scatter_max_Y_m,scatter_max_Z_m";
 }
 
 std::string TaylorBarObserver::csv_row(const LeapfrogState& s, const ParticleSystem<3>& sys) const {
@@ -92,7 +96,9 @@ std::string TaylorBarObserver::csv_row(const LeapfrogState& s, const ParticleSys
   return "," + fmt(length) + "," + fmt(face_radius) + "," + fmt(max_radius) + "," + fmt(max_eps_p) +
          "," + fmt(elastic) + "," + fmt(plastic) + "," + fmt(wall_energy) + "," + fmt(radius) +
          "," + fmt(surface_radius) + "," + fmt(max_eps_p_stress_points) + "," + fmt(stabilisation) +
-         "," + fmt(scatter_rms) + "," + fmt(scatter_rms_face);
+         "," + fmt(scatter_rms) + "," + fmt(scatter_rms_face) + "," + fmt(scatter_max_face) + "," +
+         fmt(scatter_max) + "," + fmt(scatter_max_X(0)) + "," + fmt(scatter_max_X(1)) + "," +
+         fmt(scatter_max_X(2));
 }
 
 void TaylorBarObserver::save(Checkpoint& c) const {

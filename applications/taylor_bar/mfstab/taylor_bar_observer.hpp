@@ -5,7 +5,8 @@
 // rim; the mushroom radius: the largest over the side surface up to 2 h above the face), the
 // face's particles' largest radius (face_particle_radius: the particles scatter about x^h by up to
 // a few h without stabilisation, README "The Taylor bar") and their scatter |x_I - x^h(X_I)| / h
-// (particle_scatter_h: rms over all particles and over the face's, the face's largest), the
+// (particle_scatter_h: rms over all particles and over the face's, the face's largest; in
+// time_series.csv also the largest over all particles and where it starts), the
 // largest equivalent plastic strain and where (all quadrature points, and over the stress points
 // alone), energies (kinetic, elastic, plastic work, wall, stabilisation), a time history in
 // time_series.csv, and the mid-section (reference 0 <= Y <= h/2) at the snapshot times in
@@ -38,6 +39,8 @@ struct TaylorBarObserver : Observer<3> {
   double max_eps_p_stress_points = 0.0;
   // rms of |x_I - x^h(X_I)| / h over all particles and over the face's, the face's largest
   double scatter_rms = 0.0, scatter_rms_face = 0.0, scatter_max_face = 0.0;
+  double scatter_max = 0.0;          // the largest over all particles (in time_series.csv)
+  Vec3 scatter_max_X = Vec3::Zero(); // and that particle's reference position (m)
   long max_at = -1;
   Vec3 max_X = Vec3::Zero(), max_x = Vec3::Zero();
   mutable double kinetic = 0.0, elastic = 0.0, plastic = 0.0, wall_energy = 0.0;
