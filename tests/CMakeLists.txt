@@ -39,6 +39,7 @@ add_executable(mfstab_tests
   solver/test_input_checks.cpp
   diagnostics/test_twin_check.cpp
   diagnostics/test_audit.cpp
+  diagnostics/test_j2_audit.cpp
   applications/test_lammps.cpp
   applications/test_bridging.cpp
   applications/test_taylor_bar.cpp
@@ -88,6 +89,8 @@ set_tests_properties(cli_j2_point PROPERTIES TIMEOUT 120)
 add_test(NAME cli_bad_inputs COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_bad_inputs.sh $<TARGET_FILE:mfstab>)
 set_tests_properties(cli_bad_inputs PROPERTIES TIMEOUT 120)
 # The stability audit of a run, --preflight and --fail-on: exit codes 0 / 4 / 2, no output for bad input.
+add_test(NAME cli_j2_audit COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_j2_audit.sh $<TARGET_FILE:mfstab>)
+set_tests_properties(cli_j2_audit PROPERTIES TIMEOUT 300)
 add_test(NAME cli_audit COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_audit.sh $<TARGET_FILE:mfstab>)
 set_tests_properties(cli_audit PROPERTIES TIMEOUT 120)
 # Every shell command of README.md, run in a temporary folder with build/cli on PATH.
