@@ -124,13 +124,17 @@ void TaylorBarObserver::save(Checkpoint& c) const {
                stabilisation,
                scatter_rms,
                scatter_rms_face,
-               scatter_max_face}};
+               scatter_max_face,
+               scatter_max,
+               scatter_max_X(0),
+               scatter_max_X(1),
+               scatter_max_X(2)}};
   for (const auto& snap : snapshots)
     c.series.push_back(snap);
 }
 
 void TaylorBarObserver::load(const Checkpoint& c) {
-  if (c.series.empty() || c.series[0].size() != 23)
+  if (c.series.empty() || c.series[0].size() != 27)
     throw InvalidInput("checkpoint: not a taylor_bar checkpoint (its measurement series differ)");
   const std::vector<double>& v = c.series[0];
   length = v[0], radius = v[1], max_radius = v[2], max_eps_p = v[3], max_penetration = v[4];
@@ -139,6 +143,7 @@ void TaylorBarObserver::load(const Checkpoint& c) {
   kinetic = v[12], elastic = v[13], plastic = v[14], wall_energy = v[15];
   surface_radius = v[16], face_radius = v[17], max_eps_p_stress_points = v[18];
   stabilisation = v[19], scatter_rms = v[20], scatter_rms_face = v[21], scatter_max_face = v[22];
+  scatter_max = v[23], scatter_max_X = Vec3(v[24], v[25], v[26]);
   snapshots.assign(c.series.begin() + 1, c.series.end());
 }
 
