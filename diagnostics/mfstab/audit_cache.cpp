@@ -29,12 +29,13 @@ Verdict verdict_from_code(int c, const std::string& where) {
 
 // The cache file: a text line naming the format, then little-endian binary: the key's length and
 // bytes, the tolerance, the number of states, and per state its rounded F (dim^2 int64), the two
-// verdict codes (one byte each), growth rate, min normalised Re(mu), k (3 doubles) and the length
+// verdict codes (one byte each), growth rate, min normalised Re(mu), the material's min Q / mu0,
+// k (3 doubles) and the length
 // and bytes of the degenerate reason. Binary because a run's audit holds thousands of states and
 // the cache is read and written on every audit.
 namespace {
 
-constexpr const char* cache_format = "mfstab audit cache 2\n";
+constexpr const char* cache_format = "mfstab audit cache 3\n";
 
 template <class T>
 void put(std::string& out, const T& v) {
@@ -94,6 +95,7 @@ bool StateAuditor<dim>::load_cache(const std::string& path) {
     s.material = verdict_from_code(r.get<std::uint8_t>(), path);
     s.growth_rate = r.get<double>();
     s.min_normalised = r.get<double>();
+    s.material_min_normalised = r.get<double>();
     for (int a = 0; a < 3; ++a)
       s.k_critical(a) = r.get<double>();
     const auto reason_size = r.get<std::uint32_t>();
@@ -118,6 +120,7 @@ void StateAuditor<dim>::save_cache(const std::string& path) const {
     put(out, std::uint8_t(verdict_code(s.material)));
     put(out, s.growth_rate);
     put(out, s.min_normalised);
+    put(out, s.material_min_normalised);
     for (int a = 0; a < 3; ++a)
       put(out, double(s.k_critical(a)));
     put(out, std::uint32_t(s.reason.size()));
