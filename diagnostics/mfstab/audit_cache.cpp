@@ -76,6 +76,7 @@ bool StateAuditor<dim>::load_cache(const std::string& path) {
   const std::string head(cache_format);
   if (bytes.compare(0, head.size(), head) != 0) {
     if (bytes.rfind("{", 0) == 0) return false; // the JSON cache of earlier versions: analyse again
+    if (bytes.rfind("mfstab audit cache ", 0) == 0) return false; // an earlier binary format
     throw InvalidInput(path + ": not an audit cache (no '" + head.substr(0, head.size() - 1) +
                        "' line); delete it to start afresh");
   }
