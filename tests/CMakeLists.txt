@@ -23,12 +23,14 @@ add_executable(mfstab_tests
   analysis/test_j2_states.cpp
   core/test_vtk_io.cpp
   core/test_stabilisation.cpp
+  core/test_pair_penalty.cpp
   core/test_mirror_planes.cpp
   core/test_process.cpp
   core/test_line_fit.cpp
   core/test_gsl_numerics.cpp
   core/test_kernel_conventions.cpp
   analysis/test_dispersion.cpp
+  analysis/test_pair_penalty_symbol.cpp
   analysis/test_dispersion_3d.cpp
   analysis/test_finite_body.cpp
   analysis/test_lattice_phonons.cpp
@@ -36,6 +38,7 @@ add_executable(mfstab_tests
   analysis/test_radial_fourier.cpp
   analysis/test_kernel_report.cpp
   solver/test_solver.cpp
+  solver/test_pair_penalty_dynamics.cpp
   solver/test_input_checks.cpp
   diagnostics/test_twin_check.cpp
   diagnostics/test_audit.cpp

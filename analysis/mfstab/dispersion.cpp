@@ -183,6 +183,10 @@ LagrangianSymbol<dim>::LagrangianSymbol(const DiscretisationSpec& spec, const Ma
 template <int dim>
 void LagrangianSymbol<dim>::build(const DiscretisationSpec& spec, const Material& material) {
   spec.validate();
+  if (spec.kernel.pair_penalty.active())
+    throw InvalidInput("the Lagrangian symbol (closed form) with the pair penalty " +
+                       to_string(spec.kernel.pair_penalty.kind) +
+                       ": not offered (the term is not in it); use the general path");
   DiscretisationSpec lag = spec;
   lag.kernel.frame = KernelFrame::lagrangian;
   const int cells = patch_cells_needed<dim>(lag, Mat<dim>::Identity());

@@ -110,8 +110,10 @@ StateAnalyser<dim>::StateAnalyser(DiscretisationSpec spec, Material material,
 template <int dim>
 bool StateAnalyser<dim>::closed_form() const {
   // Precondition of LagrangianSymbol: kernel fixed in the reference frame and a hyperelastic
-  // material (every Material is); valid for every gradient, quadrature and arrangement.
-  return options_.fast_path && spec_.kernel.frame == KernelFrame::lagrangian;
+  // material (every Material is); valid for every gradient, quadrature and arrangement. The
+  // pairwise hourglass penalties (pair_penalty.hpp) are not in it: the AD path then.
+  return options_.fast_path && spec_.kernel.frame == KernelFrame::lagrangian &&
+         !spec_.kernel.pair_penalty.active();
 }
 
 template <int dim>

@@ -16,6 +16,11 @@ void DiscretisationSpec::validate() const {
   if (!(density > 0.0) || !std::isfinite(density))
     throw InvalidInput("density rho0 = " + num(density) + " kg/m^3: must be positive");
   kernel.validate();
+  if (kernel.pair_penalty.active() && integration != Integration::nodal)
+    throw InvalidInput("pair penalty " + to_string(kernel.pair_penalty.kind) + " with " +
+                       to_string(integration) +
+                       " integration: offered with nodal integration only (a pair term between "
+                       "particles that each carry F, as TLSPH)");
 }
 
 double particle_mass(const DiscretisationSpec& spec) {

@@ -24,6 +24,13 @@ void KernelSettings::validate() const {
                        to_string(frame) + " kernel and " + to_string(gradient) +
                        " gradients: offered for the Lagrangian kernel with corrected gradients "
                        "only (its residual vanishes on affine fields only there); use 0");
+  pair_penalty.validate();
+  if (pair_penalty.active() &&
+      (frame != KernelFrame::lagrangian || gradient != GradientKind::corrected))
+    throw InvalidInput("pair penalty " + to_string(pair_penalty.kind) + " with the " +
+                       to_string(frame) + " kernel and " + to_string(gradient) +
+                       " gradients: offered for the Lagrangian kernel with corrected gradients "
+                       "only (F_i X_ij reproduces affine fields only there)");
 }
 
 template <int dim>
@@ -66,11 +73,30 @@ InternalForce<dim>::InternalForce(ParticleModel<dim> model, KernelSettings setti
   const double G = settings_.stabilisation > 0.0 ? shear_modulus(material_) : 0.0;
   stabilisation_ =
       NonAffineStabilisation<dim>(settings_.stabilisation, G, support_radius(), volumes, stencil_);
+  if (settings_.pair_penalty.active()) build_pair_penalty(volumes);
   // The solver's fast path, for models without periodic images: f_s = K_s u with u = x - X and
   // the constant K_s of stabilisation.hpp (the term is quadratic; an image's u would differ from
   // its particle's by (F_box - I) cell n). contribution<S>() keeps the point-wise term.
   if (stabilisation_.active() && !periodic_)
     stabilisation_.assemble_matrix(stencil_, model_.X.size());
+}
+
+template <int dim>
+void InternalForce<dim>::build_pair_penalty(const std::vector<double>& volumes) {
+  // pair_penalty.hpp: a pair term between particles, each a quadrature point (nodal integration)
+  std::vector<int> particle;
+  for (std::size_t q = 0; q < model_.quadrature.size(); ++q) {
+    if (model_.quadrature[q].is_stress_point())
+      throw InvalidInput("pair penalty " + to_string(settings_.pair_penalty.kind) + " at " +
+                         describe(q) +
+                         ": offered with nodal integration only (a pair term between particles "
+                         "that each carry F, as TLSPH); use --integration nodal");
+    particle.push_back(model_.quadrature[q].particle);
+  }
+  const double G = shear_modulus(material_), lambda = lame_lambda(material_);
+  const double E = G * (3.0 * lambda + 2.0 * G) / (lambda + G); // Young's modulus, Pa
+  pair_penalty_ = PairPenalty<dim>(settings_.pair_penalty, E, G, settings_.weight, support_radius(),
+                                   volumes, particle, model_.mass_volume, stencil_);
 }
 
 template <int dim>

@@ -48,22 +48,19 @@
 // (threads, the points' forces added in point order). Its one fast path of its own, the assembled
 // constant stabilisation matrix K_s (f_s = K_s u; precondition: no periodic images), is proven
 // equal to the point-wise term that contribution<S>() differentiates, with every other option
-// combination, by tests/core/test_force_paths.cpp.
+// combination, by tests/core/test_force_paths.cpp. The pairwise hourglass penalties
+// (pair_penalty.hpp) are point-wise in both paths.
 //
 // Files: this header (the interface); reference_stencil.hpp (the stencils, built once);
 // lagrangian_point.hpp and eulerian_point.hpp (one quadrature point of each kernel);
 // internal_force.cpp (construction); internal_force_assembly.cpp (assemble(), the solver's loop).
-//
-// Example:
-//   InternalForce<2> force(model, settings, PaperHyperelastic{});
-//   Configuration<2> c = homogeneous_configuration(model, F);
-//   std::vector<Vec<2>> f = force.assemble(c);
 #pragma once
 
 #include "mfstab/history_material.hpp"
 #include "mfstab/kernel.hpp"
 #include "mfstab/material.hpp"
 #include "mfstab/neighbour_search.hpp"
+#include "mfstab/pair_penalty.hpp"
 #include "mfstab/particle_model.hpp"
 #include "mfstab/reference_stencil.hpp"
 #include "mfstab/stabilisation.hpp"
@@ -95,6 +92,8 @@ struct KernelSettings {
   /// alpha of the non-affine stabilisation (stabilisation.hpp; Lagrangian kernel with corrected
   /// gradients only), 0 = off.
   double stabilisation = 0.0;
+  /// Pairwise hourglass penalty (pair_penalty.hpp: nodal, Lagrangian, corrected only); off.
+  PairPenaltySettings pair_penalty;
   /// Throws InvalidInput naming the offending value and the allowed range.
   void validate() const;
 };
@@ -165,6 +164,7 @@ public:
   double current_support_radius(const Mat<dim>& cell_deformation) const;
   /// The non-affine stabilisation (inactive for settings().stabilisation = 0).
   const NonAffineStabilisation<dim>& stabilisation() const { return stabilisation_; }
+  const PairPenalty<dim>& pair_penalty() const { return pair_penalty_; }
   /// Its energy W_s at configuration c (J m^(dim-3); 0 when off), point by point (positions
   /// relative to each stencil, so no cancellation between large displacements).
   double stabilisation_energy(const Configuration<dim>& c) const;
@@ -220,6 +220,7 @@ private:
   std::shared_ptr<const HistoryMaterial> history_;
   std::vector<ReferenceStencil<dim>> stencil_;
   NonAffineStabilisation<dim> stabilisation_;
+  PairPenalty<dim> pair_penalty_;
   bool periodic_ = false;        // any periodic direction (else every neighbour image is zero)
   double plane_tolerance_ = 0.0; // a particle within this of a mirror plane lies on it (m)
   // The stencils' particles and gradients once more, end to end in point order (point q holds
@@ -235,6 +236,7 @@ private:
   /// plane_tolerance_ for the model's mirror planes; InvalidInput for a model on both sides of a
   /// plane, or with periodic directions or cracks.
   void check_mirror_planes();
+  void build_pair_penalty(const std::vector<double>& volumes); // InvalidInput at a stress point
   /// InvalidInput unless c holds one position per particle.
   void require_positions(const Configuration<dim>& c) const;
   /// W_s at c point by point; sink(q, k, f_k) receives the force on point q's k-th neighbour.
@@ -275,6 +277,10 @@ private:
   template <class S, class Positions, class Sink>
   S stabilise(std::size_t q, const Positions& pos, const std::vector<Vec<dim>>& x,
               const Mat<dim>& cell_now, const Mat<dim, S>& F, const Sink& sink) const;
+  /// The pair penalty of point q at F_q (pair_penalty.hpp), its forces as stabilise()'s.
+  template <class S, class Positions, class Sink>
+  void penalise_pairs(std::size_t q, const Positions& pos, const std::vector<Vec<dim>>& x,
+                      const Mat<dim>& cell_now, const Mat<dim, S>& F, const Sink& sink) const;
   /// The current position of entry j of point q's stencil minus the fixed point c (m): its
   /// particle's position at its periodic image, or reflected to its mirror image.
   template <class S, class Positions>
@@ -304,7 +310,6 @@ private:
       std::size_t q, const std::vector<int>& nb, const std::vector<Eigen::Matrix<int, dim, 1>>& img,
       const std::vector<unsigned char>& mir, const std::vector<Vec<dim, S>>& offsets,
       const std::vector<Vec<dim, S>>& gamma) const;
-
   // Both kernels.
   /// P (3D) at F: the hyperelastic material, or the history material's stress update.
   template <class S>
@@ -316,8 +321,7 @@ private:
                                 const Sink& sink);
 };
 
-// ---- the templated parts of both kernels
-// ---------------------------------------------------------------
+// ---- the templated parts of both kernels ----
 
 template <int dim>
 template <class S, class Positions>

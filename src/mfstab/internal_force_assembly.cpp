@@ -96,6 +96,12 @@ void InternalForce<dim>::assemble_lagrangian(const Configuration<dim>& c, std::v
         f[st.particle[k]] += to_particle<double>(st, k, fk);
       });
     }
+    if (pair_penalty_.active()) { // pair_penalty.hpp: point by point, at F_q of the first phase
+      const ReferenceStencil<dim>& st = stencil_[q];
+      penalise_pairs<double>(q, pos, c.x, cell_now, Fs[q], [&](std::size_t k, const Vec<dim>& fk) {
+        f[st.particle[k]] += to_particle<double>(st, k, fk);
+      });
+    }
   };
   if (threads <= 1) { // one pass: the point's stencil is still cached
     for (long q = 0; q < nq; ++q) {

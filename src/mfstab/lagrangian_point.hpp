@@ -31,6 +31,10 @@ void InternalForce<dim>::lagrangian_contribution(std::size_t q, const Positions&
     stabilise<S>(q, pos, cfg.x, cell_now, out.F, [&](std::size_t k, const Vec<dim, S>& f) {
       out.force[k] += to_particle<S>(st, k, f); // S_m (a + b) = S_m a + S_m b exactly
     });
+  if (pair_penalty_.active())
+    penalise_pairs<S>(q, pos, cfg.x, cell_now, out.F, [&](std::size_t k, const Vec<dim, S>& f) {
+      out.force[k] += to_particle<S>(st, k, f);
+    });
 }
 
 template <int dim>
@@ -93,6 +97,17 @@ S InternalForce<dim>::stabilise(std::size_t q, const Positions& pos, const std::
   const Vec<dim> c = entry_point(st, 0, x, cell_now);
   auto y = [&](std::size_t k) { return entry_offset<S>(q, k, pos, cell_now, c); };
   return stabilisation_.template point<S>(q, st, F, y, sink);
+}
+
+template <int dim>
+template <class S, class Positions, class Sink>
+void InternalForce<dim>::penalise_pairs(std::size_t q, const Positions& pos,
+                                        const std::vector<Vec<dim>>& x, const Mat<dim>& cell_now,
+                                        const Mat<dim, S>& F, const Sink& sink) const {
+  // positions relative to the first neighbour, as stabilise(): x_ij = y_j - y_i exactly
+  const Vec<dim> c = entry_point(stencil_[q], 0, x, cell_now);
+  auto y = [&](std::size_t k) { return entry_offset<S>(q, k, pos, cell_now, c); };
+  pair_penalty_.template point<S>(q, stencil_[q], F, y, sink);
 }
 
 template <int dim>

@@ -82,8 +82,8 @@ template <int dim>
 LagrangianTangent<dim>::LagrangianTangent(const InternalForce<dim>& force, std::vector<int> slot)
     : force_(&force), slot_(std::move(slot)) {
   if (!has_closed_form_tangent<dim>(force))
-    throw InvalidInput("the closed-form tangent needs the Lagrangian kernel and a hyperelastic "
-                       "material");
+    throw InvalidInput("the closed-form tangent needs the Lagrangian kernel, a hyperelastic "
+                       "material and no pair penalty");
   const ParticleModel<dim>& m = force.model();
   const int n_all = static_cast<int>(m.num_particles()) * dim;
   if (slot_.empty()) {

@@ -52,10 +52,12 @@ private:
   std::vector<std::size_t> first_; // first place of quadrature point q
 };
 
-/// Whether assemble_lagrangian_tangent applies to this force (Lagrangian kernel, no history).
+/// Whether assemble_lagrangian_tangent applies to this force (Lagrangian kernel, no history, no
+/// pair penalty: pair_penalty.hpp's term is not in the closed form).
 template <int dim>
 bool has_closed_form_tangent(const InternalForce<dim>& force) {
-  return force.settings().frame == KernelFrame::lagrangian && force.history_material() == nullptr;
+  return force.settings().frame == KernelFrame::lagrangian && force.history_material() == nullptr &&
+         !force.pair_penalty().active();
 }
 
 } // namespace mfstab
