@@ -11,7 +11,7 @@ add_custom_target(mfstab_version
 
 add_library(mfstab_cli STATIC options.cpp output.cpp map_runs.cpp charts.cpp commands.cpp
   did_you_mean.cpp usage_error.cpp
-  map_command.cpp merge_command.cpp charts_command.cpp exact_command.cpp point_command.cpp scheme_point.cpp point_j2.cpp
+  map_command.cpp merge_command.cpp charts_command.cpp exact_command.cpp point_command.cpp scheme_point.cpp scheme_presets.cpp point_j2.cpp
   figure1_command.cpp chain_command.cpp run_command.cpp modes_command.cpp audit_command.cpp
   advise_command.cpp paper_table_command.cpp lattice_map_command.cpp nanoplate_mm_command.cpp nanoplate_command.cpp
   bridging_command.cpp compare_command.cpp report_command.cpp report_page.cpp progress.cpp

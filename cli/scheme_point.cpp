@@ -1,6 +1,7 @@
 #include "scheme_point.hpp"
 
 #include "output.hpp"
+#include "scheme_presets.hpp"
 
 #include "mfstab/map_job.hpp"
 #include "mfstab/ulsph_point.hpp"
@@ -123,13 +124,9 @@ nlohmann::json report_json(const RateScheme& scheme, const std::vector<std::stri
 } // namespace
 
 void add_scheme_options(CLI::App& app, SchemePointOptions& o, bool with_dt) {
-  std::string names;
-  for (const RateScheme& s : rate_schemes())
-    names += (names.empty() ? "" : " | ") + s.name;
-  app.add_option(
-      "--scheme", o.scheme,
-      "a production code's rate-form SPH scheme instead of mfstab's own discretisation: " + names +
-          " (its parameters, formulas and differences below)");
+  app.add_option("--scheme", o.scheme,
+                 "a production code's SPH scheme instead of mfstab's own discretisation: " +
+                     all_scheme_names() + " (its parameters, formulas and differences below)");
   app.add_option("--set", o.sets, "NAME=VALUE in the scheme's own names (repeatable)");
   if (with_dt)
     app.add_option("--dt", o.dt, "time step (s) to compare with the critical steps (--scheme)");
@@ -140,7 +137,7 @@ void add_scheme_options(CLI::App& app, SchemePointOptions& o, bool with_dt) {
   std::string footer;
   for (const RateScheme& s : rate_schemes())
     footer += "\n--scheme " + scheme_help(s);
-  app.footer(footer);
+  app.footer(footer + preset_footer());
 }
 
 void check_scheme_options(const CLI::App& app, const SchemePointOptions& o) {
@@ -150,6 +147,13 @@ void check_scheme_options(const CLI::App& app, const SchemePointOptions& o) {
         throw InvalidInput(std::string(name) + " belongs to --scheme: allowed only with --scheme");
     return;
   }
+  require_known_scheme(o.scheme);
+  if (find_total_lagrangian_scheme(o.scheme))
+    for (const char* name : {"--dt", "--viscosity"})
+      if (app.get_option_no_throw(name) != nullptr && app.count(name) > 0)
+        throw InvalidInput(std::string(name) + " with --scheme " + o.scheme +
+                           ": not offered for the total-Lagrangian schemes (no viscosity, no "
+                           "critical step analysed for them)");
   if (app.get_option_no_throw("--dt") != nullptr && app.count("--dt") > 0 &&
       !(o.dt > 0.0 && std::isfinite(o.dt)))
     throw InvalidInput("--dt = " + fmt(o.dt) + " s: allowed > 0");
@@ -163,6 +167,8 @@ void check_scheme_options(const CLI::App& app, const SchemePointOptions& o) {
 
 int run_scheme_map(const SchemePointOptions& o, const MapRequest& request, const std::string& csv,
                    Invocation invocation) {
+  if (const TotalLagrangianScheme* tl = find_total_lagrangian_scheme(o.scheme))
+    return run_preset_map(o, *tl, request, csv, invocation);
   const RateScheme& scheme = rate_scheme(o.scheme);
   const UlsphSettings settings = scheme_settings(scheme, o.sets);
   const ViscosityLinearisation viscosity = viscosity_linearisation_from_string(o.viscosity);
@@ -195,6 +201,8 @@ int run_scheme_map(const SchemePointOptions& o, const MapRequest& request, const
 }
 
 int run_scheme_point(const SchemePointOptions& o, const Mat<2>& F, Invocation invocation) {
+  if (const TotalLagrangianScheme* tl = find_total_lagrangian_scheme(o.scheme))
+    return run_preset_point(o, *tl, F, invocation);
   const RateScheme& scheme = rate_scheme(o.scheme);
   UlsphPointRequest r;
   r.settings = scheme_settings(scheme, o.sets);

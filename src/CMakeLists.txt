@@ -33,6 +33,7 @@ add_library(mfstab_core
   mfstab/ulsph_settings.cpp
   mfstab/ulsph_patch.cpp
   mfstab/ulsph_scheme.cpp
+  mfstab/tl_scheme.cpp
   mfstab/kernel_convention.cpp
   mfstab/numerics/gsl_status.cpp
   mfstab/numerics/quadrature.cpp

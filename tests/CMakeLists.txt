@@ -75,6 +75,9 @@ add_test(NAME cli_behaviour COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cl
 # mfstab point --scheme pysph-elastic: help, the artificial stress's effect, dt against dt_crit.
 add_test(NAME cli_scheme_point
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_scheme_point.sh $<TARGET_FILE:mfstab>)
+# mfstab point|map --scheme lammps-smd-tlsph|sphinxsys-tl: help, hg's zero modes, bad parameters.
+add_test(NAME cli_scheme_presets
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_scheme_presets.sh $<TARGET_FILE:mfstab>)
 # Usage errors: exit code 2, the unknown name named, with the nearest known one.
 add_test(NAME cli_usage_errors
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_usage_errors.sh $<TARGET_FILE:mfstab>
