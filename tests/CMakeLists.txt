@@ -24,12 +24,14 @@ add_executable(mfstab_tests
   analysis/test_j2_states.cpp
   core/test_vtk_io.cpp
   core/test_stabilisation.cpp
+  core/test_pair_penalty.cpp
   core/test_mirror_planes.cpp
   core/test_process.cpp
   core/test_line_fit.cpp
   core/test_gsl_numerics.cpp
   core/test_kernel_conventions.cpp
   analysis/test_dispersion.cpp
+  analysis/test_pair_penalty_symbol.cpp
   analysis/test_dispersion_3d.cpp
   analysis/test_finite_body.cpp
   analysis/test_lattice_phonons.cpp
@@ -37,6 +39,7 @@ add_executable(mfstab_tests
   analysis/test_radial_fourier.cpp
   analysis/test_kernel_report.cpp
   solver/test_solver.cpp
+  solver/test_pair_penalty_dynamics.cpp
   solver/test_input_checks.cpp
   diagnostics/test_twin_check.cpp
   diagnostics/test_plastic_twin.cpp
@@ -85,6 +88,9 @@ add_test(NAME cli_point_time_step
 add_test(NAME cli_dt_study COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_dt_study.sh
                                    $<TARGET_FILE:mfstab> ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli_dt_study PROPERTIES LABELS slow)
+# mfstab point|map --scheme lammps-smd-tlsph|sphinxsys-tl: help, hg's zero modes, bad parameters.
+add_test(NAME cli_scheme_presets
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_scheme_presets.sh $<TARGET_FILE:mfstab>)
 # Usage errors: exit code 2, the unknown name named, with the nearest known one.
 add_test(NAME cli_usage_errors
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_usage_errors.sh $<TARGET_FILE:mfstab>
