@@ -18,6 +18,7 @@ add_library(mfstab_solver
   mfstab/loop_scene.cpp
   mfstab/patch_scene.cpp
   mfstab/plastic_flow.cpp
+  mfstab/j2_scene_material.cpp
   mfstab/bar_scene.cpp
   mfstab/plate_scene.cpp
   mfstab/solver_scene_kinds.cpp

@@ -1,6 +1,7 @@
 #include "mfstab/plastic_flow.hpp"
 
 #include "mfstab/history_material.hpp"
+#include "mfstab/j2_scene_material.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -84,16 +85,7 @@ PlasticFlow plastic_flow(const J2Plasticity& m, const Mat3& F0, std::optional<do
 }
 
 PlasticFlow read_plastic_flow(const Scene& s, const Mat3& F0) {
-  J2Plasticity m;
-  m.youngs_modulus = s.number("material.youngs_modulus", 117.0) * 1e9;
-  m.poisson_ratio = s.number("material.poisson_ratio", 0.35);
-  m.yield_stress = s.number("material.yield_stress", 400.0) * 1e6;
-  m.hardening_modulus = s.number("material.hardening_modulus", 100.0) * 1e6;
-  try {
-    m.validate();
-  } catch (const InvalidInput& e) {
-    throw InvalidInput(std::string("[material] ") + e.what());
-  }
+  const J2Plasticity m = read_j2_material(s);
   std::optional<double> eps_p;
   const double given = s.number("state.plastic_strain", 0.0); // read even when absent: a known key
   if (s.contains("state.plastic_strain")) eps_p = given;

@@ -3,6 +3,7 @@
 #include "mfstab/history_material.hpp"
 #include "mfstab/input_checks.hpp"
 #include "mfstab/io/gmsh_reader.hpp"
+#include "mfstab/j2_scene_material.hpp"
 #include "mfstab/loop_scene.hpp"
 #include "mfstab/mesh_unfolding.hpp"
 #include "mfstab/taylor_bar_mesh.hpp"
@@ -31,16 +32,7 @@ TaylorBarSettings read_taylor_bar_settings(const Scene& s) {
   t.velocity = s.number("taylor.velocity", 227.0, 0.0, 1e4);
   for (const char* key : {"taylor.snapshot1", "taylor.snapshot2", "taylor.snapshot3"})
     t.snapshots.push_back(s.number(key, key[15] == '1' ? 15e-6 : key[15] == '2' ? 30e-6 : 60e-6));
-  J2Plasticity& j2 = t.material;
-  j2.youngs_modulus = s.number("material.youngs_modulus", 117.0) * 1e9;
-  j2.poisson_ratio = s.number("material.poisson_ratio", 0.35);
-  j2.yield_stress = s.number("material.yield_stress", 400.0) * 1e6;
-  j2.hardening_modulus = s.number("material.hardening_modulus", 100.0) * 1e6;
-  try {
-    j2.validate();
-  } catch (const InvalidInput& e) {
-    throw InvalidInput(std::string("[material] ") + e.what());
-  }
+  t.material = read_j2_material(s);
   t.wall_position = s.number("wall.position", 0.0, -1.0, 1.0);
   t.wall_omega_dt = s.number("wall.omega_dt", 0.5, 1e-3, 1.5);
   // the mesh: a given .msh, or generated from the .geo at the resolution's element size
